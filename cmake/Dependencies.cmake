@@ -1,0 +1,27 @@
+# All dependencies are Debian 12 packages (README, "Set-up").
+find_package(Simbody REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(tomlplusplus REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(SUNDIALS REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+# libsvm ships no CMake or pkg-config files.
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+if(NOT TARGET exoguard_libsvm)
+  add_library(exoguard_libsvm INTERFACE)
+  target_include_directories(exoguard_libsvm INTERFACE ${LIBSVM_INCLUDE_DIR})
+  target_link_libraries(exoguard_libsvm INTERFACE ${LIBSVM_LIBRARY})
+  add_library(exoguard::libsvm ALIAS exoguard_libsvm)
+endif()
+
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(WARNING "gnuplot not found: reports will have no figures (apt-get install gnuplot-nox)")
+endif()
