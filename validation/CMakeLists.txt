@@ -1,3 +1,22 @@
-# exoguard::validation — see the folder's README section in the top-level README.
-add_library(exoguard_validation INTERFACE)
-add_library(exoguard::validation ALIAS exoguard_validation)
+# exoguard::validation — gait analysis against the literature and the `exoguard validate` report.
+# Depends only on Eigen, fmt, nlohmann_json and tomlplusplus (not on model/: it takes a GaitTrial).
+exoguard_library(validation
+  SOURCES
+    csv_table.cpp
+    gait_trial.cpp
+    gait_events.cpp
+    winter_reference.cpp
+    gait_metrics.cpp
+    foot_placement.cpp
+    moore2015.cpp
+  DEPS
+    Eigen3::Eigen
+    fmt::fmt
+    nlohmann_json::nlohmann_json
+    tomlplusplus::tomlplusplus
+)
+
+# Fits the foot-placement references and writes reference_data/foot_placement_moore2015.json.
+add_executable(exoguard_fit_foot_placement fit_foot_placement_main.cpp)
+target_link_libraries(exoguard_fit_foot_placement PRIVATE exoguard::validation)
+exoguard_target_defaults(exoguard_fit_foot_placement)

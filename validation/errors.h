@@ -1,0 +1,32 @@
+#pragma once
+/// @file errors.h
+/// The one exception type of exoguard::validation for bad user input (files, fields, values).
+/// `exoguard validate` maps it to exit code 2. Internal invariants use EXOGUARD_VALIDATION_DEMAND.
+
+#include <stdexcept>
+#include <string>
+
+namespace exoguard::validation {
+
+/// Bad input: a file, a field or a value that the caller supplied. The message names the file
+/// (and line or column where there is one), the field, the value received and what was expected.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// Thrown by EXOGUARD_VALIDATION_DEMAND: a bug in ExoGuard, not in the input.
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& message) : std::logic_error(message) {}
+};
+
+}  // namespace exoguard::validation
+
+/// Always-on internal assertion (never compiled away).
+#define EXOGUARD_VALIDATION_DEMAND(cond)                                                        \
+  do {                                                                                          \
+    if (!(cond))                                                                                \
+      throw ::exoguard::validation::InternalError(std::string(__FILE__) + ":" +                 \
+                                                  std::to_string(__LINE__) + ": failed: " #cond); \
+  } while (false)
