@@ -1,3 +1,9 @@
-# exoguard::controllers — see the folder's README section in the top-level README.
-add_library(exoguard_controllers INTERFACE)
-add_library(exoguard::controllers ALIAS exoguard_controllers)
+# exoguard::controllers — what drives the joints and the exo: PD servos, standing balance, clip
+# tracking, sensor delay lines, the rollout loop and its recorder.
+exoguard_library(controllers
+  SOURCES
+    pd_gains.cpp
+    pd_hold_controller.cpp
+  DEPS
+    exoguard::model
+)

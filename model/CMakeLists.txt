@@ -1,0 +1,17 @@
+# exoguard::model — the Simbody human + exoskeleton, contact, pushes, sensors, reference motion.
+exoguard_library(model
+  SOURCES
+    data_paths.cpp
+    strict_toml.cpp
+    model_description.cpp
+    model_config.cpp
+    human_exo_system.cpp
+    push.cpp
+    simulation.cpp
+  DEPS
+    SimTKsimbody SimTKmath SimTKcommon
+    Eigen3::Eigen
+    tomlplusplus::tomlplusplus
+    nlohmann_json::nlohmann_json
+    fmt::fmt
+)

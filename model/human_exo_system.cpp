@@ -1,0 +1,516 @@
+#include "model/human_exo_system.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+
+using SimTK::AbstractValue; using SimTK::Body; using SimTK::CPodes; using SimTK::CPodesIntegrator;
+using SimTK::ConstrainedBodyIndex; using SimTK::Constraint; using SimTK::DiscreteVariableIndex;
+using SimTK::Force; using SimTK::GeneralForceSubsystem; using SimTK::Inertia; using SimTK::Infinity;
+using SimTK::Integrator; using SimTK::MassProperties; using SimTK::Mat33; using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex; using SimTK::MobilizerQIndex; using SimTK::MobilizerUIndex;
+using SimTK::MultibodySystem; using SimTK::NaN; using SimTK::Pi; using SimTK::Real; using SimTK::Rotation;
+using SimTK::RungeKuttaMersonIntegrator; using SimTK::SemiExplicitEulerIntegrator;
+using SimTK::SimbodyMatterSubsystem; using SimTK::SmoothSphereHalfSpaceForce; using SimTK::SpatialVec;
+using SimTK::Stage; using SimTK::State; using SimTK::Transform; using SimTK::UnitVec3; using SimTK::Value;
+using SimTK::Vec3; using SimTK::Vector; using SimTK::Vector_; using SimTK::XAxis; using SimTK::YAxis;
+using SimTK::ZAxis;
+
+namespace exoguard::model {
+
+namespace {
+
+Vec3 toVec3(const Vec3d& v) { return Vec3(v[0], v[1], v[2]); }
+
+// Rotation whose columns are the mobilizer's axes expressed in the parent: Gimbal rotates about
+// its x, y, z in turn (body-fixed), Universal about x then y, Pin about z.
+Rotation mobilizerFrame(const BodyDescription& b) {
+    const auto& c = b.coordinates;
+    switch (b.joint) {
+        case JointType::Gimbal:
+        case JointType::Universal: {
+            Vec3 a1 = toVec3(c[0].axis), a2 = toVec3(c[1].axis);
+            Vec3 a3 = cross(a1, a2);
+            if (b.joint == JointType::Gimbal && (a3 - toVec3(c[2].axis)).norm() > 1e-9)
+                throw InputError(fmt::format("body '{}': the third axis of '{}' must be axis1 x axis2 "
+                                             "(a right-handed body-fixed sequence)", b.name, c[2].name));
+            Mat33 m;
+            m.col(0) = a1;
+            m.col(1) = a2;
+            m.col(2) = a3;
+            return Rotation(m, true);
+        }
+        case JointType::Pin: return Rotation(UnitVec3(toVec3(c[0].axis)), ZAxis);
+        default: return Rotation();
+    }
+}
+
+constexpr int kCommandFields = 6;  // q_target, u_target, kp, kd, tau_ff, tau_max
+
+}  // namespace
+
+// Joint servos: a Force whose commands are a discrete state variable (so snapshots hold them),
+// evaluated at every integrator stage. Evaluating at each stage, rather than holding a torque
+// over the 2 ms control interval, keeps the light foot's PD stable with 0.5 ms sub-steps.
+class HumanExoSystem::ServoImpl : public Force::Custom::Implementation {
+public:
+    ServoImpl(const GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
+              std::vector<CoordinateHandle> coords)
+        : m_forces(forces), m_matter(matter), m_coords(std::move(coords)) {}
+
+    void realizeTopology(State& state) const override {
+        Vector init(kCommandFields * static_cast<int>(m_coords.size()), 0.0);
+        for (std::size_t i = 0; i < m_coords.size(); ++i) init[kCommandFields * i + 5] = 1e4;
+        m_index = m_forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+    }
+    const Vector& getCommands(const State& s) const {
+        return Value<Vector>::downcast(m_forces.getDiscreteVariable(s, m_index)).get();
+    }
+    Vector& updCommands(State& s) const {
+        return Value<Vector>::updDowncast(m_forces.updDiscreteVariable(s, m_index)).upd();
+    }
+    double torque(const State& s, int i) const {
+        const Vector& c = getCommands(s);
+        const CoordinateHandle& h = m_coords[i];
+        const MobilizedBody& mb = m_matter.getMobilizedBody(h.mobod);
+        const double q = mb.getOneQ(s, h.which), u = mb.getOneU(s, h.which);
+        const int k = kCommandFields * i;
+        const double tau = c[k + 2] * (c[k] - q) + c[k + 3] * (c[k + 1] - u) + c[k + 4];
+        return std::clamp(tau, -c[k + 5], c[k + 5]);
+    }
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
+            const CoordinateHandle& h = m_coords[i];
+            m_matter.getMobilizedBody(h.mobod).applyOneMobilityForce(s, h.which, torque(s, i), mobilityForces);
+        }
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    const GeneralForceSubsystem& m_forces;
+    const SimbodyMatterSubsystem& m_matter;
+    std::vector<CoordinateHandle> m_coords;
+    mutable DiscreteVariableIndex m_index;
+};
+
+HumanExoSystem::HumanExoSystem(HumanDescription human, ModelConfig config)
+    : m_human(std::move(human)), m_config(std::move(config)), m_matter(m_system), m_forces(m_system) {
+    validate(m_config);
+    m_matter.setShowDefaultGeometry(false);
+    Force::Gravity(m_forces, m_matter, -YAxis, 9.81);
+    m_discrete = Force::DiscreteForces(m_forces, m_matter);
+    buildHuman();
+    buildExo();
+    m_servo = new ServoImpl(m_forces, m_matter, m_coords);
+    m_servoForce = Force::Custom(m_forces, m_servo);
+    m_system.realizeTopology();
+    m_defaultState = m_system.getDefaultState();
+    m_system.realizeModel(m_defaultState);
+    m_system.realize(m_defaultState, Stage::Instance);
+}
+
+HumanExoSystem::~HumanExoSystem() = default;
+
+void HumanExoSystem::buildHuman() {
+    const auto& cfg = m_config;
+    for (const auto& b : m_human.bodies) {
+        const Vec3 com = toVec3(b.p_BCom);
+        const Vec3d I = boxInertia(b.mass, b.inertia_box);
+        // MassProperties wants the inertia about the body origin (DEPENDENCY_NOTES).
+        Body::Rigid body(MassProperties(b.mass, com, Inertia(Vec3(I[0], I[1], I[2])).shiftFromMassCenter(com, b.mass)));
+        m_humanMass += b.mass;
+        MobilizedBody& parent = b.parent == "ground" ? m_matter.updGround()
+                                                     : m_bodies[m_human.findBody(b.parent)];
+        const Rotation R_PF = mobilizerFrame(b);
+        const Transform X_PF(R_PF, toVec3(b.p_PJ)), X_BM(R_PF, Vec3(0));
+        MobilizedBody mb;
+        switch (b.joint) {
+            case JointType::Free: mb = MobilizedBody::Free(m_matter.updGround(), Transform(), body, Transform()); break;
+            case JointType::Gimbal: mb = MobilizedBody::Gimbal(parent, X_PF, body, X_BM); break;
+            case JointType::Universal: mb = MobilizedBody::Universal(parent, X_PF, body, X_BM); break;
+            case JointType::Pin: mb = MobilizedBody::Pin(parent, X_PF, body, X_BM); break;
+            case JointType::Weld: mb = MobilizedBody::Weld(parent, X_PF, body, X_BM); break;
+        }
+        for (int k = 0; k < static_cast<int>(b.coordinates.size()); ++k) {
+            const auto& c = b.coordinates[k];
+            m_coords.push_back({c.name, mb.getMobilizedBodyIndex(), k, c.range_low, c.range_high});
+            if (c.damping > 0) Force::MobilityLinearDamper(m_forces, mb, MobilizerUIndex(k), c.damping);
+            if (c.stiffness > 0) Force::MobilityLinearSpring(m_forces, mb, MobilizerQIndex(k), c.stiffness, 0.0);
+            if (cfg.limits.enabled && cfg.limits.stiffness > 0)
+                Force::MobilityLinearStop(m_forces, mb, MobilizerQIndex(k), cfg.limits.stiffness,
+                                          cfg.limits.dissipation, c.range_low, c.range_high);
+        }
+        m_bodies.push_back(mb);
+    }
+    if (static_cast<int>(m_coords.size()) != kNumActuated)
+        throw InputError(fmt::format("{}: the model has {} coordinates besides the root; ExoGuard's "
+                                     "policies need the {} of docs/notation.md", m_human.file,
+                                     m_coords.size(), kNumActuated));
+    m_footL = getBody("foot_l");
+    m_footR = getBody("foot_r");
+    m_thighs = {getBody("thigh_l"), getBody("thigh_r")};
+
+    const auto& cc = cfg.contact;
+    for (const auto& sd : m_human.contact_spheres) {
+        const MobilizedBody& mb = m_bodies[m_human.findBody(sd.body)];
+        SmoothSphereHalfSpaceForce f(m_forces);
+        f.setStiffness(cc.stiffness);
+        f.setDissipation(cc.dissipation);
+        f.setStaticFriction(cc.static_friction);
+        f.setDynamicFriction(cc.dynamic_friction);
+        f.setViscousFriction(cc.viscous_friction);
+        f.setTransitionVelocity(cc.transition_velocity);
+        f.setContactSphereBody(mb);
+        f.setContactSphereLocationInBody(toVec3(sd.p_BS));
+        f.setContactSphereRadius(cc.sphere_radius);
+        f.setContactHalfSpaceBody(m_matter.Ground());
+        // The half-space is "inside" for x > 0 of its frame: x must point down for a y-up ground.
+        f.setContactHalfSpaceFrame(Transform(Rotation(-0.5 * Pi, ZAxis), Vec3(0)));
+        const int foot = sd.body == "foot_l" ? 0 : sd.body == "foot_r" ? 1 : -1;
+        if (foot < 0)
+            throw InputError(fmt::format("{}: contact sphere '{}' is on '{}': only foot_l and foot_r carry "
+                                         "contact spheres", m_human.file, sd.name, sd.body));
+        m_spheres.push_back({f, foot, mb.getMobilizedBodyIndex(), toVec3(sd.p_BS)});
+    }
+    // Fall sentinels: the two ends of every non-foot body's inertia box along its long axis.
+    for (std::size_t i = 0; i < m_human.bodies.size(); ++i) {
+        const auto& b = m_human.bodies[i];
+        if (b.name == "foot_l" || b.name == "foot_r") continue;
+        const Vec3 com = toVec3(b.p_BCom);
+        const auto& s = b.inertia_box;
+        const int axis = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+        Vec3 half(0);
+        half[axis] = 0.5 * s[axis];
+        m_fallSentinels.push_back({m_bodies[i].getMobilizedBodyIndex(), com + half});
+        m_fallSentinels.push_back({m_bodies[i].getMobilizedBodyIndex(), com - half});
+    }
+}
+
+void HumanExoSystem::buildExo() {
+    const ExoConfig& e = m_config.exo;
+    if (e.variant == ExoVariant::None) return;
+    MobilizedBody& pelvis = m_bodies.front();
+    const Vec3 frameCom = toVec3(e.p_PFrameCom);
+    const Vec3d If = boxInertia(e.frame_mass, e.frame_box);
+    Body::Rigid frameBody(MassProperties(e.frame_mass, frameCom,
+                                         Inertia(Vec3(If[0], If[1], If[2])).shiftFromMassCenter(frameCom, e.frame_mass)));
+    // The frame's origin coincides with the pelvis origin, so the anchor frames are identities.
+    if (e.anchor == PelvisAnchor::WeldConstraint) {
+        m_exoFrame = MobilizedBody::Free(m_matter.updGround(), Transform(), frameBody, Transform());
+        m_exoConstraints.push_back(Constraint::Weld(pelvis, Transform(), m_exoFrame, Transform()));
+        m_numConstraintEquations += 6;
+    } else {
+        m_exoFrame = MobilizedBody::Weld(pelvis, Transform(), frameBody, Transform());
+    }
+    m_exoMass = e.frame_mass;
+    for (int side = 0; side < 2; ++side) {
+        const BodyDescription& thigh = m_human.bodies[m_human.findBody(side == 0 ? "thigh_l" : "thigh_r")];
+        const Vec3 p_PHjc = toVec3(thigh.p_PJ);
+        const double lateral = side == 0 ? -1.0 : 1.0;  // -z is left
+        const Vec3 linkCom(0, -e.cuff_distance, lateral * e.link_lateral_offset);
+        const double L = 2 * e.cuff_distance;
+        const Vec3d Il = boxInertia(e.link_mass, {0.04, L, 0.04});
+        Body::Rigid linkBody(MassProperties(e.link_mass, linkCom,
+                                            Inertia(Vec3(Il[0], Il[1], Il[2])).shiftFromMassCenter(linkCom, e.link_mass)));
+        // The link pivots about the human hip centre (an aligned exo joint): flexion about +z,
+        // and for the frontal variant adduction about +x (right) / -x (left), as the human hip.
+        MobilizedBody link;
+        const Vec3 p_KCuff(0, -e.cuff_distance, 0), p_TCuff(0, -e.cuff_distance, 0);
+        if (e.variant == ExoVariant::Sagittal) {
+            link = MobilizedBody::Pin(m_exoFrame, Transform(p_PHjc), linkBody, Transform());
+            // The cuff point on the thigh stays in the link's plane spanned by the pin axis and
+            // the link: one equation, which fixes the link's one DoF; the thigh keeps its three.
+            m_exoConstraints.push_back(Constraint::PointInPlane(link, UnitVec3(XAxis), 0.0, m_thighs[side], p_TCuff));
+            m_numConstraintEquations += 1;
+        } else {
+            Mat33 m;
+            m.col(0) = Vec3(0, 0, 1);
+            m.col(1) = Vec3(lateral, 0, 0);
+            m.col(2) = cross(Vec3(0, 0, 1), Vec3(lateral, 0, 0));
+            const Rotation R(m, true);
+            link = MobilizedBody::Universal(m_exoFrame, Transform(R, p_PHjc), linkBody, Transform(R, Vec3(0)));
+            // The cuff point stays on the link's axis: two equations for the link's two DoF.
+            m_exoConstraints.push_back(Constraint::PointOnLine(link, UnitVec3(-YAxis), p_KCuff, m_thighs[side], p_TCuff));
+            m_numConstraintEquations += 2;
+        }
+        m_exoLinks[side] = link;
+        m_exoMass += e.link_mass;
+    }
+}
+
+int HumanExoSystem::findCoordinate(const std::string& name) const {
+    for (std::size_t i = 0; i < m_coords.size(); ++i)
+        if (m_coords[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+const MobilizedBody& HumanExoSystem::getBody(const std::string& name) const {
+    const int i = m_human.findBody(name);
+    if (i < 0) throw std::out_of_range("no human body named '" + name + "'");
+    return m_bodies[i];
+}
+
+SimTK::State HumanExoSystem::makeDefaultState() const {
+    State s = m_defaultState;
+    std::vector<double> q(kNumActuated, 0.0), zeros(kNumActuated, 0.0);
+    setHumanState(s, Transform(Vec3(0, 1.0, 0)), SpatialVec(Vec3(0), Vec3(0)), q.data(), zeros.data());
+    // Lean the upright body forward about the ankles, feet flat, until the COM is above the middle
+    // of the contact spheres: upright, the COM is only 2.5 cm in front of the heel spheres and
+    // the model tips backwards under any PD.
+    const Vec3 com = calcHumanComPosition(s);
+    const Vec3 p_GAnkle = m_footL.getBodyOriginLocation(s);
+    double supportX = 0;
+    for (const auto& sp : m_spheres) supportX += m_matter.getMobilizedBody(sp.body).findStationLocationInGround(s, sp.p_BS)[0];
+    supportX /= static_cast<double>(m_spheres.size());
+    const double lean = std::atan2(supportX - com[0], com[1] - p_GAnkle[1]);
+    q[findCoordinate("ankle_dorsiflexion_l")] = lean;
+    q[findCoordinate("ankle_dorsiflexion_r")] = lean;
+    const Rotation R_lean(-lean, ZAxis);
+    const Vec3 p_AnkleP = getPelvis().getBodyOriginLocation(s) - Vec3(0, p_GAnkle[1], 0);
+    Transform X_GP(R_lean, R_lean * p_AnkleP + Vec3(0, p_GAnkle[1], 0));
+    setHumanState(s, X_GP, SpatialVec(Vec3(0), Vec3(0)), q.data(), zeros.data());
+    // Stand on the ground with the spheres ~2.3 mm deep (the static penetration under body weight).
+    X_GP.updP()[1] = calcStandingPelvisHeight(s) - 0.0023;
+    setHumanState(s, X_GP, SpatialVec(Vec3(0), Vec3(0)), q.data(), zeros.data());
+    return s;
+}
+
+void HumanExoSystem::setHumanState(State& s, const Transform& X_GP, const SpatialVec& V_GP, const double* q,
+                                   const double* u) const {
+    getPelvis().setQToFitTransform(s, X_GP);
+    getPelvis().setUToFitVelocity(s, V_GP);
+    for (int i = 0; i < kNumActuated; ++i) {
+        const auto& h = m_coords[i];
+        m_matter.getMobilizedBody(h.mobod).setOneQ(s, h.which, q[i]);
+        m_matter.getMobilizedBody(h.mobod).setOneU(s, h.which, u[i]);
+    }
+    assembleExo(s);
+}
+
+void HumanExoSystem::assembleExo(State& s) const {
+    if (!hasExo()) {
+        m_system.realize(s, Stage::Velocity);
+        return;
+    }
+    m_system.realize(s, Stage::Position);
+    if (m_config.exo.anchor == PelvisAnchor::WeldConstraint) {
+        m_exoFrame.setQToFitTransform(s, getPelvis().getBodyTransform(s));
+        m_system.realize(s, Stage::Position);
+    }
+    // Link angles from the cuff point direction in the frame: closed form, then projection.
+    double angles[2][2] = {{0, 0}, {0, 0}};
+    for (int side = 0; side < 2; ++side) {
+        const Transform& X_GE = m_exoFrame.getBodyTransform(s);
+        const Vec3 p_GCuff = m_thighs[side].findStationLocationInGround(s, Vec3(0, -m_config.exo.cuff_distance, 0));
+        const Vec3 p_GHjc = m_thighs[side].getBodyOriginLocation(s);
+        const Vec3 d_E = ~X_GE.R() * (p_GCuff - p_GHjc);  // hip-to-cuff in the frame
+        const double lateral = side == 0 ? -1.0 : 1.0;
+        angles[side][0] = std::atan2(d_E[0], -d_E[1]);                                  // flexion
+        angles[side][1] = std::atan2(-lateral * d_E[2], std::hypot(d_E[0], d_E[1]));     // adduction
+    }
+    for (int side = 0; side < 2; ++side) {
+        m_exoLinks[side].setOneQ(s, 0, angles[side][0]);
+        if (m_config.exo.variant == ExoVariant::SagittalFrontal) m_exoLinks[side].setOneQ(s, 1, angles[side][1]);
+    }
+    m_system.realize(s, Stage::Position);
+    m_system.project(s, m_config.integrator.constraint_tolerance * 0.1);
+    if (m_config.exo.anchor == PelvisAnchor::WeldConstraint)
+        m_exoFrame.setUToFitVelocity(s, getPelvis().getBodyVelocity(s));
+    m_system.realize(s, Stage::Velocity);
+    m_system.project(s, m_config.integrator.constraint_tolerance * 0.1);
+    m_system.realize(s, Stage::Velocity);
+}
+
+void HumanExoSystem::getCoordinateValues(const State& s, double* q) const {
+    for (int i = 0; i < kNumActuated; ++i) q[i] = m_matter.getMobilizedBody(m_coords[i].mobod).getOneQ(s, m_coords[i].which);
+}
+
+void HumanExoSystem::getCoordinateSpeeds(const State& s, double* u) const {
+    for (int i = 0; i < kNumActuated; ++i) u[i] = m_matter.getMobilizedBody(m_coords[i].mobod).getOneU(s, m_coords[i].which);
+}
+
+double HumanExoSystem::calcStandingPelvisHeight(const State& s) const {
+    m_system.realize(s, Stage::Position);
+    double lowest = Infinity;
+    for (const auto& sp : m_spheres) {
+        const Vec3 p = m_matter.getMobilizedBody(sp.body).findStationLocationInGround(s, sp.p_BS);
+        lowest = std::min(lowest, p[1] - m_config.contact.sphere_radius);
+    }
+    return getPelvis().getBodyOriginLocation(s)[1] - lowest;
+}
+
+void HumanExoSystem::setJointCommands(State& s, const std::vector<JointCommand>& commands) const {
+    if (static_cast<int>(commands.size()) != kNumActuated)
+        throw std::invalid_argument(fmt::format("setJointCommands: {} commands, expected {}", commands.size(), kNumActuated));
+    Vector& c = m_servo->updCommands(s);
+    for (int i = 0; i < kNumActuated; ++i) {
+        const JointCommand& j = commands[i];
+        const int k = kCommandFields * i;
+        c[k] = j.q_target;
+        c[k + 1] = j.u_target;
+        c[k + 2] = j.kp;
+        c[k + 3] = j.kd;
+        c[k + 4] = j.tau_ff;
+        c[k + 5] = j.tau_max;
+    }
+}
+
+std::vector<JointCommand> HumanExoSystem::getJointCommands(const State& s) const {
+    const Vector& c = m_servo->getCommands(s);
+    std::vector<JointCommand> out(kNumActuated);
+    for (int i = 0; i < kNumActuated; ++i) {
+        const int k = kCommandFields * i;
+        out[i] = {c[k], c[k + 1], c[k + 2], c[k + 3], c[k + 4], c[k + 5]};
+    }
+    return out;
+}
+
+void HumanExoSystem::calcJointTorques(const State& s, double* tau) const {
+    for (int i = 0; i < kNumActuated; ++i) tau[i] = m_servo->torque(s, i);
+}
+
+std::vector<double> HumanExoSystem::setExoTorques(State& s, const std::vector<double>& tau) const {
+    const int n = numExoActuators();
+    if (static_cast<int>(tau.size()) != n)
+        throw std::invalid_argument(fmt::format("setExoTorques: {} torques for the '{}' exo, expected {}",
+                                                tau.size(), toString(m_config.exo.variant), n));
+    std::vector<double> applied(n);
+    const double limit = m_config.exo.torque_limit;
+    for (int a = 0; a < n; ++a) {
+        // The hard limit: whatever a controller asks (even NaN), the actuator gives at most this.
+        applied[a] = std::isfinite(tau[a]) ? std::clamp(tau[a], -limit, limit) : 0.0;
+        const int side = a % 2, axis = a / 2;
+        m_discrete.setOneMobilityForce(s, m_exoLinks[side], MobilizerUIndex(axis), applied[a]);
+    }
+    return applied;
+}
+
+std::vector<double> HumanExoSystem::getExoTorques(const State& s) const {
+    const int n = numExoActuators();
+    std::vector<double> out(n);
+    const Vector& f = m_discrete.getAllMobilityForces(s);
+    for (int a = 0; a < n; ++a) out[a] = m_exoLinks[a % 2].getOneFromUPartition(s, a / 2, f);
+    return out;
+}
+
+void HumanExoSystem::setPelvisForce(State& s, const Vec3& F_G) const {
+    m_discrete.setOneBodyForce(s, getPelvis(), SpatialVec(Vec3(0), F_G));
+}
+
+double HumanExoSystem::getExoJointAngle(const State& s, int a) const {
+    if (!hasExo()) {
+        const char* names[4] = {"hip_flexion_l", "hip_flexion_r", "hip_adduction_l", "hip_adduction_r"};
+        const auto& h = m_coords[findCoordinate(names[a])];
+        return m_matter.getMobilizedBody(h.mobod).getOneQ(s, h.which);
+    }
+    return m_exoLinks[a % 2].getOneQ(s, a / 2);
+}
+
+double HumanExoSystem::getExoJointRate(const State& s, int a) const {
+    if (!hasExo()) {
+        const char* names[4] = {"hip_flexion_l", "hip_flexion_r", "hip_adduction_l", "hip_adduction_r"};
+        const auto& h = m_coords[findCoordinate(names[a])];
+        return m_matter.getMobilizedBody(h.mobod).getOneU(s, h.which);
+    }
+    return m_exoLinks[a % 2].getOneU(s, a / 2);
+}
+
+double HumanExoSystem::calcConstraintViolation(const State& s) const {
+    if (m_numConstraintEquations == 0) return 0.0;
+    m_system.realize(s, Stage::Position);
+    return s.getQErr().size() ? max(abs(s.getQErr())) : 0.0;
+}
+
+Vector_<SpatialVec> HumanExoSystem::calcAttachmentForcesOnHuman(const State& s) const {
+    Vector_<SpatialVec> out(static_cast<int>(m_bodies.size()), SpatialVec(Vec3(0), Vec3(0)));
+    if (!hasExo()) return out;
+    m_system.realize(s, Stage::Acceleration);
+    for (const Constraint& c : m_exoConstraints) {
+        Vector_<SpatialVec> bodyForcesG;
+        Vector mobilityForces;
+        c.calcConstraintForcesFromMultipliers(s, c.getMultipliersAsVector(s), bodyForcesG, mobilityForces);
+        // bodyForcesG is indexed by the constraint's own body numbering.
+        for (ConstrainedBodyIndex cb(0); cb < c.getNumConstrainedBodies(); ++cb) {
+            const MobilizedBodyIndex mbx = c.getMobilizedBodyFromConstrainedBody(cb).getMobilizedBodyIndex();
+            for (std::size_t i = 0; i < m_bodies.size(); ++i)
+                if (m_bodies[i].getMobilizedBodyIndex() == mbx) out[static_cast<int>(i)] -= bodyForcesG[cb];
+        }
+    }
+    return out;
+}
+
+std::array<Vec3, 2> HumanExoSystem::calcFootGroundForces(const State& s) const {
+    std::array<Vec3, 2> F{Vec3(0), Vec3(0)};
+    m_system.realize(s, Stage::Velocity);
+    Vector_<SpatialVec> bodyForces(m_matter.getNumBodies());
+    Vector_<Vec3> particleForces(0);
+    Vector mobilityForces(s.getNU());
+    for (const auto& sp : m_spheres) {
+        bodyForces.setToZero();
+        mobilityForces.setToZero();
+        sp.force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+        F[sp.foot] += bodyForces[sp.body][1];
+    }
+    return F;
+}
+
+Vec3 HumanExoSystem::calcFootCop(const State& s, int foot) const {
+    m_system.realize(s, Stage::Velocity);
+    Vector_<SpatialVec> bodyForces(m_matter.getNumBodies());
+    Vector_<Vec3> particleForces(0);
+    Vector mobilityForces(s.getNU());
+    Vec3 weighted(0);
+    double total = 0;
+    for (const auto& sp : m_spheres) {
+        if (sp.foot != foot) continue;
+        bodyForces.setToZero();
+        sp.force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
+        const double fy = bodyForces[sp.body][1][1];
+        Vec3 p = m_matter.getMobilizedBody(sp.body).findStationLocationInGround(s, sp.p_BS);
+        p[1] = 0;
+        weighted += fy * p;
+        total += fy;
+    }
+    return total > 0 ? weighted / total : Vec3(NaN);
+}
+
+double HumanExoSystem::calcLowestNonFootHeight(const State& s) const {
+    double lowest = Infinity;
+    for (const auto& [mbx, p] : m_fallSentinels)
+        lowest = std::min(lowest, m_matter.getMobilizedBody(mbx).findStationLocationInGround(s, p)[1]);
+    return lowest;
+}
+
+Vec3 HumanExoSystem::calcHumanComPosition(const State& s) const {
+    Vec3 sum(0);
+    for (const auto& b : m_bodies) sum += b.getBodyMass(s) * b.findMassCenterLocationInGround(s);
+    return sum / m_humanMass;
+}
+
+Vec3 HumanExoSystem::calcHumanComVelocity(const State& s) const {
+    Vec3 sum(0);
+    for (const auto& b : m_bodies) sum += b.getBodyMass(s) * b.findStationVelocityInGround(s, b.getBodyMassCenterStation(s));
+    return sum / m_humanMass;
+}
+
+Vec3 HumanExoSystem::calcHumanComAngularVelocity(const State& s) const {
+    const Vec3 c = calcHumanComPosition(s), vc = calcHumanComVelocity(s);
+    Vec3 L(0);
+    Mat33 I(0);
+    for (const auto& b : m_bodies) {
+        const double m = b.getBodyMass(s);
+        const Vec3 r = b.findMassCenterLocationInGround(s) - c;
+        const Vec3 v = b.findStationVelocityInGround(s, b.getBodyMassCenterStation(s)) - vc;
+        const Rotation& R_GB = b.getBodyRotation(s);
+        const Inertia I_B = b.getBodyMassProperties(s).calcCentralInertia();
+        const Mat33 I_G = R_GB * I_B.toMat33() * ~R_GB;
+        L += I_G * b.getBodyAngularVelocity(s) + m * cross(r, v);
+        I += I_G + m * ((~r * r) * Mat33(1) - r * ~r);
+    }
+    return I.invert() * L;
+}
+
+}  // namespace exoguard::model

@@ -1,0 +1,143 @@
+#include "model/model_config.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+#include "model/strict_toml.h"
+
+namespace exoguard::model {
+
+const char* toString(ExoVariant v) {
+    switch (v) {
+        case ExoVariant::None: return "none";
+        case ExoVariant::Sagittal: return "sagittal";
+        case ExoVariant::SagittalFrontal: return "sagittal+frontal";
+    }
+    return "?";
+}
+
+ExoVariant parseExoVariant(const std::string& text, const std::string& what) {
+    if (text == "none") return ExoVariant::None;
+    if (text == "sagittal") return ExoVariant::Sagittal;
+    if (text == "sagittal+frontal") return ExoVariant::SagittalFrontal;
+    throw InputError(fmt::format("{} = '{}': expected none, sagittal or sagittal+frontal", what, text));
+}
+
+int exoActuatorCount(ExoVariant v) {
+    return v == ExoVariant::None ? 0 : v == ExoVariant::Sagittal ? 2 : 4;
+}
+
+const char* toString(IntegratorKind k) {
+    switch (k) {
+        case IntegratorKind::SemiExplicitEuler: return "semi_explicit_euler";
+        case IntegratorKind::RungeKuttaMerson: return "runge_kutta_merson";
+        case IntegratorKind::CPodes: return "cpodes";
+    }
+    return "?";
+}
+
+namespace {
+
+struct Param {
+    std::function<double&(ModelConfig&)> ref;
+    double low, high;
+    const char* unit;
+};
+
+// Every tunable numeric parameter, by path: one table for reading, setting and validating.
+const std::map<std::string, Param>& parameterTable() {
+    static const std::map<std::string, Param> table = {
+        {"exo.frame_mass", {[](ModelConfig& c) -> double& { return c.exo.frame_mass; }, 1e-3, 20, "kg"}},
+        {"exo.link_mass", {[](ModelConfig& c) -> double& { return c.exo.link_mass; }, 1e-3, 5, "kg"}},
+        {"exo.cuff_distance", {[](ModelConfig& c) -> double& { return c.exo.cuff_distance; }, 0.05, 0.4, "m"}},
+        {"exo.link_lateral_offset", {[](ModelConfig& c) -> double& { return c.exo.link_lateral_offset; }, 0, 0.2, "m"}},
+        {"exo.torque_limit", {[](ModelConfig& c) -> double& { return c.exo.torque_limit; }, 1e-3, 200, "N m"}},
+        {"contact.stiffness", {[](ModelConfig& c) -> double& { return c.contact.stiffness; }, 1e5, 1e9, "Pa"}},
+        {"contact.dissipation", {[](ModelConfig& c) -> double& { return c.contact.dissipation; }, 0, 10, "s/m"}},
+        {"contact.static_friction", {[](ModelConfig& c) -> double& { return c.contact.static_friction; }, 0, 2, ""}},
+        {"contact.dynamic_friction", {[](ModelConfig& c) -> double& { return c.contact.dynamic_friction; }, 0, 2, ""}},
+        {"contact.viscous_friction", {[](ModelConfig& c) -> double& { return c.contact.viscous_friction; }, 0, 10, "s/m"}},
+        {"contact.transition_velocity", {[](ModelConfig& c) -> double& { return c.contact.transition_velocity; }, 1e-4, 1, "m/s"}},
+        {"contact.sphere_radius", {[](ModelConfig& c) -> double& { return c.contact.sphere_radius; }, 0.005, 0.1, "m"}},
+        {"limits.stiffness", {[](ModelConfig& c) -> double& { return c.limits.stiffness; }, 0, 1e5, "N m/rad"}},
+        {"limits.dissipation", {[](ModelConfig& c) -> double& { return c.limits.dissipation; }, 0, 100, "s/rad"}},
+        {"integrator.control_interval", {[](ModelConfig& c) -> double& { return c.integrator.control_interval; }, 1e-4, 0.05, "s"}},
+        {"integrator.substep", {[](ModelConfig& c) -> double& { return c.integrator.substep; }, 1e-5, 0.05, "s"}},
+        {"integrator.accuracy", {[](ModelConfig& c) -> double& { return c.integrator.accuracy; }, 1e-10, 1e-1, ""}},
+        {"integrator.constraint_tolerance", {[](ModelConfig& c) -> double& { return c.integrator.constraint_tolerance; }, 1e-12, 1e-2, "m"}},
+        {"fall.min_pelvis_height", {[](ModelConfig& c) -> double& { return c.fall.min_pelvis_height; }, 0, 2, "m"}},
+    };
+    return table;
+}
+
+void checkRange(const std::string& path, double v, const Param& p) {
+    if (!(v >= p.low && v <= p.high) || !std::isfinite(v))
+        throw InputError(fmt::format("model parameter {} = {}: expected a value in [{}, {}] {}", path, v,
+                                     p.low, p.high, p.unit));
+}
+
+}  // namespace
+
+void setModelParameter(ModelConfig& config, const std::string& path, double value) {
+    const auto& table = parameterTable();
+    auto it = table.find(path);
+    if (it == table.end()) {
+        std::string known;
+        for (const auto& [k, v] : table) known += (known.empty() ? "" : ", ") + k;
+        throw InputError(fmt::format("unknown model parameter '{}': expected one of {}", path, known));
+    }
+    checkRange(path, value, it->second);
+    it->second.ref(config) = value;
+}
+
+void validate(const ModelConfig& config) {
+    ModelConfig copy = config;
+    for (const auto& [path, p] : parameterTable()) checkRange(path, p.ref(copy), p);
+    const double ratio = config.integrator.control_interval / config.integrator.substep;
+    if (config.integrator.kind == IntegratorKind::SemiExplicitEuler &&
+        std::abs(ratio - std::round(ratio)) > 1e-6)
+        throw InputError(fmt::format("integrator.substep = {} s: expected a divisor of control_interval = {} s",
+                                     config.integrator.substep, config.integrator.control_interval));
+}
+
+void readModelConfig(StrictTable& t, ModelConfig& c) {
+    c.human_file = t.getString("human_file", c.human_file);
+    auto readSection = [&](const std::string& section, auto&& extra) {
+        auto sub = t.getTable(section);
+        if (!sub) return;
+        for (const auto& [path, p] : parameterTable()) {
+            if (path.rfind(section + ".", 0) != 0) continue;
+            const std::string key = path.substr(section.size() + 1);
+            if (sub->has(key)) setModelParameter(c, path, sub->requireDouble(key));
+        }
+        extra(*sub);
+        sub->finish();
+    };
+    readSection("exo", [&](StrictTable& s) {
+        if (s.has("variant")) c.exo.variant = parseExoVariant(s.requireString("variant"), s.where("variant"));
+        if (s.has("anchor")) {
+            const std::string a = s.requireString("anchor");
+            if (a == "weld_constraint") c.exo.anchor = PelvisAnchor::WeldConstraint;
+            else if (a == "rigid_mount") c.exo.anchor = PelvisAnchor::RigidMount;
+            else throw InputError(fmt::format("{} = '{}': expected weld_constraint or rigid_mount", s.where("anchor"), a));
+        }
+    });
+    readSection("contact", [](StrictTable&) {});
+    readSection("limits", [&](StrictTable& s) { c.limits.enabled = s.getBool("enabled", c.limits.enabled); });
+    readSection("integrator", [&](StrictTable& s) {
+        if (!s.has("kind")) return;
+        const std::string k = s.requireString("kind");
+        if (k == "semi_explicit_euler") c.integrator.kind = IntegratorKind::SemiExplicitEuler;
+        else if (k == "runge_kutta_merson") c.integrator.kind = IntegratorKind::RungeKuttaMerson;
+        else if (k == "cpodes") c.integrator.kind = IntegratorKind::CPodes;
+        else throw InputError(fmt::format("{} = '{}': expected semi_explicit_euler, runge_kutta_merson or cpodes", s.where("kind"), k));
+    });
+    readSection("fall", [&](StrictTable& s) { c.fall.non_foot_contact = s.getBool("non_foot_contact", c.fall.non_foot_contact); });
+    validate(c);
+}
+
+}  // namespace exoguard::model

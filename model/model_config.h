@@ -1,0 +1,97 @@
+// Configuration of the simulated system around the human: exoskeleton, contact, joint limits,
+// integration and fall detection. Plain structs with defaults; each field: unit, default, bounds.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace exoguard {
+class StrictTable;
+}
+
+namespace exoguard::model {
+
+/// Which exoskeleton the person wears.
+enum class ExoVariant {
+    None,             ///< the human alone
+    Sagittal,         ///< hip flexion/extension actuators (2)
+    SagittalFrontal,  ///< plus hip abduction/adduction actuators (4)
+};
+const char* toString(ExoVariant v);
+/// "none" | "sagittal" | "sagittal+frontal"; otherwise InputError naming `what`.
+ExoVariant parseExoVariant(const std::string& text, const std::string& what);
+int exoActuatorCount(ExoVariant v);
+
+/// How the exo's pelvis frame is held to the pelvis.
+enum class PelvisAnchor {
+    WeldConstraint,  ///< a free body held by a Simbody Weld constraint (6 equations)
+    RigidMount,      ///< a Weld mobilizer child of the pelvis (no equations; same dynamics)
+};
+
+struct ExoConfig {
+    ExoVariant variant = ExoVariant::None;
+    PelvisAnchor anchor = PelvisAnchor::WeldConstraint;
+    double frame_mass = 3.0;          ///< pelvis frame + actuators [kg], (0, 20]
+    std::array<double, 3> p_PFrameCom{-0.12, 0.0, 0.0};  ///< frame COM from pelvis origin, in P [m]
+    std::array<double, 3> frame_box{0.10, 0.15, 0.40};   ///< frame inertia box [m]
+    double link_mass = 0.6;           ///< each thigh link + cuff [kg], (0, 5]
+    double cuff_distance = 0.20;      ///< cuff point below the hip centre on the thigh [m], [0.05, 0.4]
+    double link_lateral_offset = 0.07;///< link COM lateral to the thigh axis [m]
+    double torque_limit = 30.0;       ///< hard actuator limit [N m], (0, 200]
+};
+
+/// SmoothSphereHalfSpaceForce parameters (DEPENDENCY_NOTES: stable on this machine).
+struct ContactConfig {
+    double stiffness = 1e7;           ///< E [Pa], [1e5, 1e9]
+    double dissipation = 0.5;         ///< c [s/m], [0, 10]
+    double static_friction = 0.8;     ///< mu_s [-], [0, 2]
+    double dynamic_friction = 0.8;    ///< mu_d [-], [0, 2]
+    double viscous_friction = 0.0;    ///< mu_v [s/m], [0, 10]
+    double transition_velocity = 0.1; ///< v_t [m/s], [1e-4, 1]
+    double sphere_radius = 0.03;      ///< [m], [0.005, 0.1]
+};
+
+/// Compliant joint limits (Force::MobilityLinearStop), f = -k x (1 + d qdot) past a bound.
+struct JointLimitConfig {
+    bool enabled = true;
+    double stiffness = 300.0;         ///< k [N m/rad], [0, 1e5]
+    double dissipation = 1.0;         ///< d [s/rad], [0, 100]
+};
+
+enum class IntegratorKind { SemiExplicitEuler, RungeKuttaMerson, CPodes };
+const char* toString(IntegratorKind k);
+
+struct IntegratorConfig {
+    IntegratorKind kind = IntegratorKind::SemiExplicitEuler;
+    double control_interval = 0.002;  ///< controllers run every [s] (the paper's 2 ms), [1e-4, 0.05]
+    double substep = 0.0005;          ///< fixed integration step [s] for fixed-step kinds; divides
+                                      ///< control_interval
+    double accuracy = 1e-3;           ///< error-controlled kinds [-]
+    double constraint_tolerance = 1e-8;  ///< [m or rad]
+};
+
+struct FallConfig {
+    double min_pelvis_height = 0.6;   ///< below this the person has fallen [m]; standing 0.91
+    bool non_foot_contact = true;     ///< a body other than the feet touching the ground is a fall
+};
+
+struct ModelConfig {
+    std::string human_file;           ///< empty: the shipped kima port
+    ExoConfig exo;
+    ContactConfig contact;
+    JointLimitConfig limits;
+    IntegratorConfig integrator;
+    FallConfig fall;
+};
+
+/// Reads the [model] section of a config (keys: human_file, [exo], [contact], [limits],
+/// [integrator], [fall]); unknown keys and out-of-range values are InputErrors.
+void readModelConfig(StrictTable& table, ModelConfig& config);
+
+/// Sets a numeric parameter by its path ("contact.stiffness", "exo.torque_limit", ...).
+/// @throws InputError for an unknown path or a value out of range.
+void setModelParameter(ModelConfig& config, const std::string& path, double value);
+/// Checks every field against its bounds (InputError naming the field).
+void validate(const ModelConfig& config);
+
+}  // namespace exoguard::model

@@ -1,0 +1,101 @@
+#include "model/simulation.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+using SimTK::AbstractValue; using SimTK::Body; using SimTK::CPodes; using SimTK::CPodesIntegrator;
+using SimTK::ConstrainedBodyIndex; using SimTK::Constraint; using SimTK::DiscreteVariableIndex;
+using SimTK::Force; using SimTK::GeneralForceSubsystem; using SimTK::Inertia; using SimTK::Infinity;
+using SimTK::Integrator; using SimTK::MassProperties; using SimTK::Mat33; using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex; using SimTK::MobilizerQIndex; using SimTK::MobilizerUIndex;
+using SimTK::MultibodySystem; using SimTK::NaN; using SimTK::Pi; using SimTK::Real; using SimTK::Rotation;
+using SimTK::RungeKuttaMersonIntegrator; using SimTK::SemiExplicitEulerIntegrator;
+using SimTK::SimbodyMatterSubsystem; using SimTK::SmoothSphereHalfSpaceForce; using SimTK::SpatialVec;
+using SimTK::Stage; using SimTK::State; using SimTK::Transform; using SimTK::UnitVec3; using SimTK::Value;
+using SimTK::Vec3; using SimTK::Vector; using SimTK::Vector_; using SimTK::XAxis; using SimTK::YAxis;
+using SimTK::ZAxis;
+
+namespace exoguard::model {
+
+namespace {
+
+std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const IntegratorConfig& c) {
+    std::unique_ptr<Integrator> integ;
+    switch (c.kind) {
+        case IntegratorKind::SemiExplicitEuler:
+            // Fixed sub-steps: 4 x 0.5 ms per 2 ms control step was stable with the light foot
+            // where a single 2 ms step blew up (DEPENDENCY_NOTES).
+            integ = std::make_unique<SemiExplicitEulerIntegrator>(system, c.substep);
+            break;
+        case IntegratorKind::RungeKuttaMerson:
+            integ = std::make_unique<RungeKuttaMersonIntegrator>(system);
+            integ->setAccuracy(c.accuracy);
+            break;
+        case IntegratorKind::CPodes:
+            integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+            integ->setAccuracy(c.accuracy);
+            break;
+    }
+    integ->setConstraintTolerance(c.constraint_tolerance);
+    integ->setAllowInterpolation(false);   // commands are held over the interval: step exactly
+    integ->setReturnEveryInternalStep(false);
+    integ->setProjectInterpolatedStates(false);
+    return integ;
+}
+
+bool finite(const Vector& v) {
+    for (int i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+}  // namespace
+
+Simulation::Simulation(const HumanExoSystem& model)
+    : m_model(model), m_dt(model.getConfig().integrator.control_interval) {
+    m_integrator = makeIntegrator(model.getSystem(), model.getConfig().integrator);
+}
+
+void Simulation::initialize(const State& state) {
+    m_integrator->initialize(state);
+    m_divergence.clear();
+}
+
+StepStatus Simulation::step() {
+    if (!m_divergence.empty()) return StepStatus::Diverged;
+    const double t0 = m_integrator->getTime(), t1 = t0 + m_dt;
+    State& s = m_integrator->updAdvancedState();
+    m_model.setPelvisForce(s, calcAveragePushForce(m_pushes, t0, t1));
+    try {
+        // Step until exactly t1 (report time); events are not used.
+        while (m_integrator->getTime() < t1 - 1e-12) {
+            Integrator::SuccessfulStepStatus st = m_integrator->stepTo(t1);
+            if (st == Integrator::EndOfSimulation) {
+                m_divergence = fmt::format("integrator stopped at t = {:.4f} s: {}", m_integrator->getTime(),
+                                           m_integrator->getTerminationReasonString(m_integrator->getTerminationReason()));
+                return StepStatus::Diverged;
+            }
+        }
+    } catch (const std::exception& e) {
+        m_divergence = fmt::format("integrator failed at t = {:.4f} s: {}", t0, e.what());
+        return StepStatus::Diverged;
+    }
+    const State& after = m_integrator->getState();
+    if (!finite(after.getQ()) || !finite(after.getU())) {
+        m_divergence = fmt::format("state became non-finite at t = {:.4f} s", t1);
+        return StepStatus::Diverged;
+    }
+    ++m_steps;
+    return StepStatus::Ok;
+}
+
+const State& Simulation::getState() const { return m_integrator->getState(); }
+State& Simulation::updCommandState() { return m_integrator->updAdvancedState(); }
+double Simulation::getTime() const { return m_integrator->getTime(); }
+
+Snapshot Simulation::saveSnapshot() const { return Snapshot{m_integrator->getState()}; }
+
+void Simulation::restoreSnapshot(const Snapshot& snapshot) { initialize(snapshot.state); }
+
+}  // namespace exoguard::model

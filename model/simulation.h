@@ -1,0 +1,63 @@
+// Time stepping of a HumanExoSystem at the control interval (2 ms), with fixed sub-steps,
+// pushes, divergence detection and snapshots to branch from.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "model/human_exo_system.h"
+#include "model/push.h"
+
+namespace exoguard::model {
+
+/// Result of one control step.
+enum class StepStatus {
+    Ok,
+    Diverged,  ///< the integrator failed or the state became non-finite: the run is over
+};
+
+/// A saved simulation state (continuous and discrete variables, time) to restore and branch from.
+struct Snapshot {
+    SimTK::State state;
+};
+
+class Simulation {
+public:
+    explicit Simulation(const HumanExoSystem& system);
+
+    /// Starts from `state` (time and all variables); resets the integrator.
+    void initialize(const SimTK::State& state);
+    /// Advances one control interval. Commands, exo torques and pushes set before the call are
+    /// held during it. After Diverged, call initialize() before stepping again.
+    StepStatus step();
+
+    /// The current state, realized through Stage::Velocity.
+    const SimTK::State& getState() const;
+    /// The current state, writable for discrete variables (commands, exo torques) only.
+    SimTK::State& updCommandState();
+    double getTime() const;
+    long long getStepCount() const { return m_steps; }
+    const std::string& getDivergenceMessage() const { return m_divergence; }
+
+    void setPushes(std::vector<Push> pushes) { m_pushes = std::move(pushes); }
+    const std::vector<Push>& getPushes() const { return m_pushes; }
+
+    Snapshot saveSnapshot() const;
+    void restoreSnapshot(const Snapshot& snapshot);
+
+    const HumanExoSystem& getModel() const { return m_model; }
+    double getControlInterval() const { return m_dt; }
+
+private:
+    const HumanExoSystem& m_model;
+    std::unique_ptr<SimTK::Integrator> m_integrator;
+    std::vector<Push> m_pushes;
+    double m_dt;
+    long long m_steps = 0;
+    std::string m_divergence;
+};
+
+}  // namespace exoguard::model
