@@ -9,12 +9,19 @@ exoguard_library(validation
     gait_metrics.cpp
     foot_placement.cpp
     moore2015.cpp
+    thresholds.cpp
+    report.cpp
+    gait_suites.cpp
   DEPS
     Eigen3::Eigen
     fmt::fmt
     nlohmann_json::nlohmann_json
     tomlplusplus::tomlplusplus
 )
+
+if(GNUPLOT_EXECUTABLE)
+  target_compile_definitions(exoguard_validation PRIVATE EXOGUARD_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+endif()
 
 # Fits the foot-placement references and writes reference_data/foot_placement_moore2015.json.
 add_executable(exoguard_fit_foot_placement fit_foot_placement_main.cpp)
