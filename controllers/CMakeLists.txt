@@ -4,6 +4,8 @@ exoguard_library(controllers
   SOURCES
     pd_gains.cpp
     pd_hold_controller.cpp
+    clip_tracking_controller.cpp
+    rollout.cpp
   DEPS
     exoguard::model
 )

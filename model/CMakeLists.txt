@@ -8,6 +8,9 @@ exoguard_library(model
     human_exo_system.cpp
     push.cpp
     simulation.cpp
+    reference_motion.cpp
+    sensors.cpp
+    fall_detector.cpp
   DEPS
     SimTKsimbody SimTKmath SimTKcommon
     Eigen3::Eigen

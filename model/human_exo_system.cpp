@@ -175,17 +175,22 @@ void HumanExoSystem::buildHuman() {
                                          "contact spheres", m_human.file, sd.name, sd.body));
         m_spheres.push_back({f, foot, mb.getMobilizedBodyIndex(), toVec3(sd.p_BS)});
     }
-    // Fall sentinels: the two ends of every non-foot body's inertia box along its long axis.
+    // Fall sentinels: each non-foot body's joint and its distal end (the child's joint, or for a
+    // body without children the point as far beyond the COM as the COM is from the joint). The
+    // inertia boxes are not used: they overlap the next segment (the shank's reaches below the
+    // ankle).
     for (std::size_t i = 0; i < m_human.bodies.size(); ++i) {
         const auto& b = m_human.bodies[i];
         if (b.name == "foot_l" || b.name == "foot_r") continue;
-        const Vec3 com = toVec3(b.p_BCom);
-        const auto& s = b.inertia_box;
-        const int axis = static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
-        Vec3 half(0);
-        half[axis] = 0.5 * s[axis];
-        m_fallSentinels.push_back({m_bodies[i].getMobilizedBodyIndex(), com + half});
-        m_fallSentinels.push_back({m_bodies[i].getMobilizedBodyIndex(), com - half});
+        const MobilizedBodyIndex mbx = m_bodies[i].getMobilizedBodyIndex();
+        m_fallSentinels.push_back({mbx, Vec3(0)});
+        bool hasChild = false;
+        for (const auto& c : m_human.bodies)
+            if (c.parent == b.name) {
+                m_fallSentinels.push_back({mbx, toVec3(c.p_PJ)});
+                hasChild = true;
+            }
+        if (!hasChild) m_fallSentinels.push_back({mbx, 2.0 * toVec3(b.p_BCom)});
     }
 }
 

@@ -1,0 +1,76 @@
+// The reference walking motion: the DeepMimic walking clip retargeted onto the kima model.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "model/human_exo_system.h"
+
+namespace exoguard::model {
+
+/// One pose of the reference: pelvis pose and velocity in G, 23 coordinates and speeds.
+struct ReferencePose {
+    SimTK::Transform X_GP;
+    SimTK::SpatialVec V_GP;                 ///< (w_GP_G, v_GP_G)
+    std::array<double, HumanExoSystem::kNumActuated> q{}, u{};
+};
+
+/// What retargeting did to the clip, for the report.
+struct RetargetReport {
+    double leg_scale = 1;                   ///< kima leg length / clip leg length
+    double period = 0;                      ///< gait cycle [s]
+    double stride_length = 0;               ///< pelvis advance per cycle [m]
+    double speed = 0;                       ///< [m/s]
+    double max_penetration = 0;             ///< deepest contact-sphere penetration [m]
+    double max_stance_slide = 0;            ///< largest horizontal travel of a sphere in one contact [m]
+    double max_fit_residual = 0;            ///< largest rotation lost fitting 3-DoF clip joints onto
+                                            ///< the model's 1-, 2- or 3-DoF joints [rad]
+    std::string worst_fit_joint;
+};
+
+/// A looping reference motion sampled at clip frames, interpolated in between.
+class ReferenceMotion {
+public:
+    /// Retargets DeepMimic's humanoid3d_walk.txt (JSON; frames of duration, root position, root
+    /// quaternion (w,x,y,z), chest, neck, right hip, knee, ankle, shoulder, elbow, left ...).
+    /// Joint angles through the joint map (hip->thigh, knee->shank with its sign, ankle->foot,
+    /// chest->abdomen+thorax, shoulder->upper arm, elbow->forearm; neck dropped: the head is
+    /// welded); root height and stride scaled by the leg-length ratio; velocities by central
+    /// differences around the loop. @throws InputError for a malformed file.
+    static ReferenceMotion loadDeepMimic(const std::string& path, const HumanExoSystem& system);
+    /// Reads a retargeted table written by writeTable() (reference_data/deepmimic_walk/).
+    static ReferenceMotion loadTable(const std::string& path, const HumanExoSystem& system);
+    /// Writes the frames: time_s, pelvis position (m) and quaternion (w,x,y,z), 23 coordinates (rad).
+    void writeTable(const std::string& path) const;
+    /// reference_data/deepmimic_walk/walk_retargeted.csv
+    static std::string defaultTablePath();
+
+    double getPeriod() const { return m_period; }
+    /// Phase in [0, 1) at time t (t = 0 is the clip's first frame).
+    double phaseAt(double t) const;
+    /// The pose at time t, looping: every cycle advances the pelvis by the stride.
+    ReferencePose sample(double t) const;
+    const RetargetReport& getReport() const { return m_report; }
+    int numFrames() const { return static_cast<int>(m_frames.size()); }
+    double getFrameInterval() const { return m_dt; }
+    /// Raw clip angles of a 1-DoF joint (knee, elbow) per frame, for tests: [rad].
+    const std::vector<std::array<double, 4>>& getClipHingeAngles() const { return m_clipHinges; }
+
+private:
+    /// Velocities, penetration and slide from the frames (one cycle plus the closing frame).
+    void finish(const HumanExoSystem& system, std::vector<ReferencePose> frames, double dt);
+    std::vector<ReferencePose> m_frames;  // one cycle, without the closing frame
+    std::vector<std::array<double, 4>> m_clipHinges;  // knee_r, elbow_r, knee_l, elbow_l
+    std::vector<std::string> m_coordinateNames;
+    double m_dt = 0, m_period = 0;
+    SimTK::Vec3 m_cycleAdvance{0};
+    RetargetReport m_report;
+};
+
+/// Sets `state` to a reference pose (exo assembled). Stage::Velocity.
+void applyReferencePose(const HumanExoSystem& system, const ReferencePose& pose, SimTK::State& state);
+
+}  // namespace exoguard::model
