@@ -1,3 +1,36 @@
-# exoguard::learning — see the folder's README section in the top-level README.
-add_library(exoguard_learning INTERFACE)
-add_library(exoguard::learning ALIAS exoguard_learning)
+# exoguard::learning — PPO on Eigen networks, MPI rollouts, checkpoints, exported policies.
+exoguard_library(learning
+  SOURCES
+    adam.cpp
+    atomic_file.cpp
+    bench.cpp
+    binary_io.cpp
+    checkpoint.cpp
+    envs/cartpole_env.cpp
+    exported_policy.cpp
+    gae.cpp
+    gaussian_policy.cpp
+    gradient_clipping.cpp
+    learning_curve_figure.cpp
+    lr_schedule.cpp
+    mlp.cpp
+    mpi_context.cpp
+    policy_export.cpp
+    ppo_config.cpp
+    ppo_loss.cpp
+    ppo_trainer.cpp
+    ppo_update.cpp
+    rollout.cpp
+    running_normalizer.cpp
+    training_log.cpp
+    value_network.cpp
+  DEPS
+    Eigen3::Eigen
+    MPI::MPI_CXX
+    nlohmann_json::nlohmann_json
+    tomlplusplus::tomlplusplus
+    fmt::fmt
+    SimTKsimbody)
+if(GNUPLOT_EXECUTABLE)
+  target_compile_definitions(exoguard_learning PRIVATE EXOGUARD_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+endif()

@@ -1,0 +1,51 @@
+// The versioned checkpoint file of a PPO run: everything needed to continue bit for bit.
+#pragma once
+
+#include "learning/ppo_config.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace exoguard::learning {
+
+/// The state of a run after `iteration` iterations. Parameters and Adam moments are stored as
+/// float64 whatever the precision (float → double → float is exact).
+struct TrainingCheckpoint {
+  Precision precision = Precision::kDouble;
+  int observationSize = 0, actionSize = 0;
+  std::vector<int> policyHidden, valueHidden;
+  int rankCount = 1;               ///< MPI ranks of the run (resume needs the same number)
+  std::int64_t iteration = 0;      ///< iterations completed
+  std::int64_t samplesDone = 0;    ///< env steps collected so far, all ranks
+  double wallTime_s = 0;           ///< training wall time so far (all sessions)
+  Eigen::VectorXd policyParameters;  ///< φ = [θ, log σ]
+  Eigen::VectorXd valueParameters;   ///< ψ
+  Eigen::VectorXd adamFirstMoment, adamSecondMoment;  ///< m, v over [φ, ψ]
+  std::int64_t adamStepCount = 0;                     ///< t
+  double normalizerCount = 0;
+  Eigen::VectorXd normalizerMean, normalizerM2;  ///< (observationSize)
+  std::string updateRngState;                 ///< minibatch shuffling RNG (std::mt19937_64 text)
+  std::vector<std::string> rolloutRngStates;  ///< one per rank, rank order
+  std::string configToml;                     ///< formatPpoConfig() of the run, for the record
+};
+
+/// Current format version of checkpoint files.
+constexpr std::uint32_t kCheckpointVersion = 1;
+
+/// Bytes of a checkpoint: magic "EXGCKPT\n", u32 version, named fields (binary_io.h), checksum.
+std::string encodeCheckpoint(const TrainingCheckpoint& checkpoint);
+/// Parses encodeCheckpoint() output. @param source the file name for messages.
+/// @throws std::runtime_error naming `source` and the field for a wrong magic, an unknown
+/// version, a checksum mismatch, a missing field or inconsistent sizes.
+TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source);
+
+/// encodeCheckpoint() written with writeFileAtomically().
+void writeCheckpoint(const TrainingCheckpoint& checkpoint, const std::filesystem::path& path);
+/// Reads and decodes `path`.
+TrainingCheckpoint readCheckpoint(const std::filesystem::path& path);
+
+}  // namespace exoguard::learning

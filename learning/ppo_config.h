@@ -1,0 +1,73 @@
+// Hyper-parameters of a PPO run and their strict TOML parser.
+#pragma once
+
+#include "learning/lr_schedule.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace exoguard::learning {
+
+/// Floating-point type of the networks and the optimiser.
+enum class Precision : std::uint8_t { kFloat = 0, kDouble = 1 };
+
+/// Everything that defines a PPO run [Schulman 2017]. TOML key in [brackets]; defaults follow
+/// common continuous-control settings [Andrychowicz et al. 2021].
+struct PpoConfig {
+  // [training]
+  std::uint64_t seed = 1;                 ///< seed; any value. [training] seed
+  std::int64_t totalSamples = 1'000'000;  ///< sample budget (env steps, all ranks), ≥ 1
+  int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8]
+  int checkpointEvery = 10;               ///< iterations between checkpoints, [1, 1e6]
+
+  // [ppo]
+  int epochs = 10;                 ///< passes over each iteration's data, [1, 1000]
+  int minibatchSize = 256;         ///< samples per gradient step, [1, samplesPerIteration]
+  double gamma = 0.99;             ///< discount γ, [0, 1]
+  double gaeLambda = 0.95;         ///< GAE λ, [0, 1]
+  double clipRatio = 0.2;          ///< ε of the clipped surrogate, (0, 1)
+  double valueLossCoef = 0.5;      ///< c_V, [0, 1000]
+  double entropyCoef = 0.0;        ///< c_H, [0, 1]
+  double maxGradNorm = 0.5;        ///< global gradient-norm clip, (0, 1e6]
+  double targetKl = 0.0;           ///< stop an iteration's epochs when approx KL > 1.5×; 0 = off, [0, 10]
+  bool normalizeAdvantages = true; ///< standardise Â within each minibatch
+
+  // [optimizer]
+  double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]
+  LrSchedule lrSchedule = LrSchedule::kLinear;  ///< "constant" or "linear"
+  double lrFinalFraction = 0.0;         ///< α at the end of the budget / α₀, [0, 1]
+  double adamBeta1 = 0.9;               ///< [0, 1)
+  double adamBeta2 = 0.999;             ///< [0, 1)
+  double adamEpsilon = 1e-8;            ///< (0, 1)
+
+  // [network]
+  std::vector<int> policyHidden{64, 64};  ///< tanh widths of the policy mean, each [1, 4096]
+  std::vector<int> valueHidden{64, 64};   ///< tanh widths of V, each [1, 4096]
+  double initLogStd = -0.5;               ///< initial log σ (action units), [-10, 2]
+  Precision precision = Precision::kDouble;  ///< "float" or "double"
+
+  // [normalizer]
+  bool normalizeObservations = true;  ///< [normalizer] enabled
+  double observationClip = 10.0;      ///< [normalizer] clip, in standard deviations, (0, 1e6]
+
+  /// Iterations of the budget: ceil(totalSamples / samplesPerIteration).
+  std::int64_t getIterationCount() const {
+    return (totalSamples + samplesPerIteration - 1) / samplesPerIteration;
+  }
+};
+
+/// Reads and parses `path` (TOML). @throws std::runtime_error naming the file on a syntax error
+/// (with line and column) or any error of parsePpoConfig().
+PpoConfig loadPpoConfig(const std::filesystem::path& path);
+
+/// The config as TOML text that loadPpoConfig() reads back to the same struct (written next to
+/// the checkpoints for the record).
+std::string formatPpoConfig(const PpoConfig& config);
+
+/// Checks ranges that span fields (minibatchSize ≤ samplesPerIteration).
+/// @throws std::runtime_error naming the fields.
+void validatePpoConfig(const PpoConfig& config, const std::string& sourceName);
+
+}  // namespace exoguard::learning

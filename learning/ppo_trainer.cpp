@@ -1,0 +1,425 @@
+#include "learning/ppo_trainer.h"
+
+#include "learning/adam.h"
+#include "learning/atomic_file.h"
+#include "learning/checkpoint.h"
+#include "learning/gae.h"
+#include "learning/gaussian_policy.h"
+#include "learning/learning_curve_figure.h"
+#include "learning/mpi_context.h"
+#include "learning/policy_export.h"
+#include "learning/ppo_update.h"
+#include "learning/rollout.h"
+#include "learning/value_network.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace exoguard::learning {
+
+class PpoTrainer::Impl {
+ public:
+  virtual ~Impl() = default;
+  virtual TrainingSummary run() = 0;
+  virtual Eigen::VectorXd getPolicyParameters() const = 0;
+  virtual Eigen::VectorXd getValueParameters() const = 0;
+  virtual const RunningNormalizer& getNormalizer() const = 0;
+  virtual std::int64_t getIteration() const = 0;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::mt19937_64 makeRng(std::uint64_t seed, std::uint32_t stream, std::uint32_t rank) {
+  std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), stream, rank};
+  return std::mt19937_64(seq);
+}
+std::string rngToString(const std::mt19937_64& rng) {
+  std::ostringstream os;
+  os << rng;
+  return os.str();
+}
+void rngFromString(std::mt19937_64& rng, const std::string& text, const std::string& field,
+                   const std::string& file) {
+  std::istringstream is(text);
+  is >> rng;
+  if (is.fail())
+    throw std::runtime_error("checkpoint '" + file + "': field '" + field +
+                             "': not a std::mt19937_64 state");
+}
+
+template <class Scalar>
+class TrainerImpl final : public PpoTrainer::Impl {
+ public:
+  using Vector = typename Mlp<Scalar>::Vector;
+  using Matrix = typename Mlp<Scalar>::Matrix;
+
+  TrainerImpl(EnvironmentFactory factory, PpoConfig config, TrainerOptions options)
+      : m_config(std::move(config)), m_options(std::move(options)), m_mpi(MpiContext::get()) {
+    validatePpoConfig(m_config, "PpoTrainer config");
+    if (m_config.samplesPerIteration < m_mpi.getSize())
+      throw std::runtime_error(fmt::format(
+          "PpoTrainer: [training] samples_per_iteration = {} is less than the {} MPI ranks; "
+          "expected at least one sample per rank",
+          m_config.samplesPerIteration, m_mpi.getSize()));
+    m_env = factory(m_mpi.getRank());
+    if (!m_env) throw std::runtime_error("PpoTrainer: the environment factory returned null");
+    const int n = m_env->getObservationSize(), k = m_env->getActionSize();
+    m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
+    m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
+    std::mt19937_64 initRng = makeRng(m_config.seed, 1, 0);
+    m_policy.initialize(initRng);
+    m_value.initialize(initRng);
+    m_adam = Adam<Scalar>(m_policy.getParameterCount() + m_value.getParameterCount(),
+                          AdamSettings{m_config.adamBeta1, m_config.adamBeta2, m_config.adamEpsilon});
+    m_normalizer = RunningNormalizer(n, m_config.observationClip);
+    m_rolloutRng = makeRng(m_config.seed, 2, std::uint32_t(m_mpi.getRank()));
+    m_updateRng = makeRng(m_config.seed, 3, 0);
+
+    const auto ckptPath = PpoTrainer::getCheckpointPath(m_options.outputDir);
+    std::string error;
+    if (m_mpi.isRoot()) {
+      try {
+        std::filesystem::create_directories(m_options.outputDir);
+        if (m_options.start == StartMode::kFresh && std::filesystem::exists(ckptPath))
+          throw std::runtime_error("PpoTrainer: '" + ckptPath.string() +
+                                   "' exists; resume it (--resume) or choose another output "
+                                   "directory");
+        if (m_options.start == StartMode::kResume && !std::filesystem::exists(ckptPath))
+          throw std::runtime_error("PpoTrainer: cannot resume: no checkpoint '" +
+                                   ckptPath.string() + "'");
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    m_mpi.broadcastFromRoot(error);
+    if (!error.empty()) throw std::runtime_error(error);
+    if (m_options.start == StartMode::kResume) loadCheckpoint(ckptPath);
+    if (m_mpi.isRoot()) {
+      writeFileAtomically(m_options.outputDir / "config.toml", formatPpoConfig(m_config));
+      m_log = std::make_unique<TrainingLog>(
+          PpoTrainer::getLogPath(m_options.outputDir),
+          m_options.start == StartMode::kResume ? TrainingLog::OpenMode::kResume
+                                                : TrainingLog::OpenMode::kFresh,
+          m_iteration);
+    }
+  }
+
+  TrainingSummary run() override {
+    const auto sessionStart = Clock::now();
+    const double wallBefore = m_wallTime_s;
+    const std::int64_t totalIterations = m_config.getIterationCount();
+    const int rank = m_mpi.getRank(), size = m_mpi.getSize();
+    const int steps = m_config.samplesPerIteration / size +
+                      (rank < m_config.samplesPerIteration % size ? 1 : 0);
+    TrainingSummary summary;
+    summary.lastMeanReturn = std::numeric_limits<double>::quiet_NaN();
+    while (m_iteration < totalIterations) {
+      IterationLog row;
+      const auto t0 = Clock::now();
+      row.learningRate = calcLearningRate(m_config.lrSchedule, m_config.learningRate,
+                                          m_config.lrFinalFraction, m_samplesDone,
+                                          m_config.totalSamples);
+      // Rollout and GAE on every rank; an exception on one rank stops all of them.
+      std::vector<double> packed;
+      std::string error;
+      try {
+        packed = collectAndPack(steps);
+      } catch (const std::exception& e) {
+        error = fmt::format("rank {}: {}", rank, e.what());
+      }
+      if (m_mpi.anyRank(!error.empty()))
+        throw std::runtime_error("PpoTrainer: rollout failed" +
+                                 (error.empty() ? std::string(" on another rank") : ": " + error));
+      const auto gathered = m_mpi.gatherToRoot(packed);
+      row.rolloutTime_s = secondsSince(t0);
+
+      const auto t1 = Clock::now();
+      std::vector<double> state;
+      if (m_mpi.isRoot()) {
+        update(gathered, row);
+        state = packState();
+      }
+      m_mpi.broadcastFromRoot(state);
+      unpackState(state);
+      row.updateTime_s = secondsSince(t1);
+
+      ++m_iteration;
+      m_samplesDone += m_config.samplesPerIteration;
+      m_wallTime_s = wallBefore + secondsSince(sessionStart);
+      row.iteration = m_iteration;
+      row.samples = m_samplesDone;
+      row.wallTime_s = m_wallTime_s;
+      if (m_mpi.isRoot()) {
+        m_log->append(row);
+        if (m_options.progress == ProgressOutput::kTerminal) {
+          std::printf("%s\n", formatProgressLine(row, totalIterations).c_str());
+          std::fflush(stdout);
+        }
+      }
+      if (std::isfinite(row.meanReturn)) summary.lastMeanReturn = row.meanReturn;
+      if (m_iteration % m_config.checkpointEvery == 0 || m_iteration == totalIterations)
+        saveCheckpoint();
+      if (m_options.onIterationEnd) m_options.onIterationEnd(row);
+    }
+    if (m_mpi.isRoot()) {
+      writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
+                          PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+      const std::string why = writeLearningCurveFigure(
+          PpoTrainer::getLogPath(m_options.outputDir), m_options.outputDir / "learning_curve",
+          m_options.title);
+      if (!why.empty()) std::fprintf(stderr, "warning: no learning-curve figure: %s\n", why.c_str());
+    }
+    std::vector<double> last{summary.lastMeanReturn};
+    m_mpi.broadcastFromRoot(last);
+    summary.lastMeanReturn = last[0];
+    summary.iterations = m_iteration;
+    summary.samples = m_samplesDone;
+    return summary;
+  }
+
+  Eigen::VectorXd getPolicyParameters() const override {
+    return m_policy.getParameters().template cast<double>();
+  }
+  Eigen::VectorXd getValueParameters() const override {
+    return m_value.getParameters().template cast<double>();
+  }
+  const RunningNormalizer& getNormalizer() const override { return m_normalizer; }
+  std::int64_t getIteration() const override { return m_iteration; }
+
+ private:
+  // Layout of one rank's message: T, then õ (n×T), a (k×T), log π (T), Â (T), R (T),
+  // normaliser statistics of the raw o (count, mean n, M2 n), E, returns (E), lengths (E).
+  std::vector<double> collectAndPack(int steps) {
+    const RolloutBuffer<Scalar> b =
+        collectRollout(*m_env, m_policy, m_value,
+                       m_config.normalizeObservations ? &m_normalizer : nullptr, steps,
+                       m_rolloutRng);
+    const GaeResult gae =
+        calcGae(b.rewards, b.values, b.ends, b.bootstrapValues, m_config.gamma, m_config.gaeLambda);
+    RunningNormalizer local(m_normalizer.getSize(), m_config.observationClip);
+    local.update(b.rawObservations);
+    const int n = int(b.observations.rows()), k = int(b.actions.rows());
+    std::vector<double> out;
+    out.reserve(std::size_t(steps) * (n + k + 3) + 2 * n + 8 + 2 * b.episodeReturns.size());
+    out.push_back(steps);
+    auto append = [&out](const auto& m) {
+      for (Eigen::Index i = 0; i < m.size(); ++i) out.push_back(double(m.data()[i]));
+    };
+    append(b.observations);
+    append(b.actions);
+    out.insert(out.end(), b.logProbs.begin(), b.logProbs.end());
+    out.insert(out.end(), gae.advantages.begin(), gae.advantages.end());
+    out.insert(out.end(), gae.returns.begin(), gae.returns.end());
+    out.push_back(local.getCount());
+    append(local.getMean());
+    append(local.getSumSquaredDeviations());
+    out.push_back(double(b.episodeReturns.size()));
+    out.insert(out.end(), b.episodeReturns.begin(), b.episodeReturns.end());
+    out.insert(out.end(), b.episodeLengths.begin(), b.episodeLengths.end());
+    return out;
+  }
+
+  void update(const std::vector<std::vector<double>>& gathered, IterationLog& row) {
+    const int n = m_policy.getObservationSize(), k = m_policy.getActionSize();
+    Eigen::Index total = 0;
+    for (const auto& m : gathered) total += Eigen::Index(m.at(0));
+    PpoMinibatch<Scalar> data;
+    data.observations.resize(n, total);
+    data.actions.resize(k, total);
+    data.logProbOld.resize(total);
+    data.advantages.resize(total);
+    data.returns.resize(total);
+    double returnSum = 0, lengthSum = 0;
+    std::int64_t episodes = 0;
+    Eigen::Index col = 0;
+    for (const auto& m : gathered) {
+      const Eigen::Index T = Eigen::Index(m[0]);
+      std::size_t p = 1;
+      auto take = [&](auto& block) {
+        for (Eigen::Index i = 0; i < block.size(); ++i) block.data()[i] = Scalar(m[p++]);
+      };
+      Matrix obs(n, T), act(k, T);
+      Vector lp(T), adv(T), ret(T);
+      take(obs);
+      take(act);
+      take(lp);
+      take(adv);
+      take(ret);
+      data.observations.middleCols(col, T) = obs;
+      data.actions.middleCols(col, T) = act;
+      data.logProbOld.segment(col, T) = lp;
+      data.advantages.segment(col, T) = adv;
+      data.returns.segment(col, T) = ret;
+      col += T;
+      RunningNormalizer local(n, m_config.observationClip);
+      const double count = m[p++];
+      Eigen::VectorXd mean(n), m2(n);
+      for (int i = 0; i < n; ++i) mean(i) = m[p++];
+      for (int i = 0; i < n; ++i) m2(i) = m[p++];
+      local.setState(count, mean, m2);
+      if (m_config.normalizeObservations) m_normalizer.merge(local);
+      const std::size_t E = std::size_t(m[p++]);
+      for (std::size_t e = 0; e < E; ++e) returnSum += m[p + e];
+      for (std::size_t e = 0; e < E; ++e) lengthSum += m[p + E + e];
+      episodes += std::int64_t(E);
+    }
+    const PpoUpdateStats stats =
+        runPpoUpdate(m_policy, m_value, m_adam, data, m_config, row.learningRate, m_updateRng);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    row.episodes = episodes;
+    row.meanReturn = episodes ? returnSum / double(episodes) : nan;
+    row.meanEpisodeLength = episodes ? lengthSum / double(episodes) : nan;
+    row.policyLoss = stats.policyLoss;
+    row.valueLoss = stats.valueLoss;
+    row.entropy = stats.entropy;
+    row.approxKl = stats.approxKl;
+    row.clipFraction = stats.clipFraction;
+    row.gradNorm = stats.gradNorm;
+  }
+
+  // φ, ψ, normaliser (count, mean, M2): what every rank needs for the next rollout.
+  std::vector<double> packState() const {
+    std::vector<double> s;
+    auto append = [&s](const auto& v) {
+      for (Eigen::Index i = 0; i < v.size(); ++i) s.push_back(double(v(i)));
+    };
+    append(m_policy.getParameters());
+    append(m_value.getParameters());
+    s.push_back(m_normalizer.getCount());
+    append(m_normalizer.getMean());
+    append(m_normalizer.getSumSquaredDeviations());
+    return s;
+  }
+
+  void unpackState(const std::vector<double>& s) {
+    const Eigen::Index nP = m_policy.getParameterCount(), nV = m_value.getParameterCount();
+    const int n = m_normalizer.getSize();
+    if (Eigen::Index(s.size()) != nP + nV + 1 + 2 * n)
+      throw std::runtime_error("PpoTrainer: broadcast state has the wrong size");
+    Eigen::Map<const Eigen::VectorXd> all(s.data(), Eigen::Index(s.size()));
+    m_policy.setParameters(all.head(nP).cast<Scalar>());
+    m_value.setParameters(all.segment(nP, nV).cast<Scalar>());
+    m_normalizer.setState(all(nP + nV), all.segment(nP + nV + 1, n), all.tail(n));
+  }
+
+  void saveCheckpoint() {
+    const auto rngStates = m_mpi.gatherToRoot(rngToString(m_rolloutRng));
+    if (!m_mpi.isRoot()) return;
+    TrainingCheckpoint c;
+    c.precision = m_config.precision;
+    c.observationSize = m_policy.getObservationSize();
+    c.actionSize = m_policy.getActionSize();
+    c.policyHidden = m_config.policyHidden;
+    c.valueHidden = m_config.valueHidden;
+    c.rankCount = m_mpi.getSize();
+    c.iteration = m_iteration;
+    c.samplesDone = m_samplesDone;
+    c.wallTime_s = m_wallTime_s;
+    c.policyParameters = getPolicyParameters();
+    c.valueParameters = getValueParameters();
+    c.adamFirstMoment = m_adam.getFirstMoment().template cast<double>();
+    c.adamSecondMoment = m_adam.getSecondMoment().template cast<double>();
+    c.adamStepCount = m_adam.getStepCount();
+    c.normalizerCount = m_normalizer.getCount();
+    c.normalizerMean = m_normalizer.getMean();
+    c.normalizerM2 = m_normalizer.getSumSquaredDeviations();
+    c.updateRngState = rngToString(m_updateRng);
+    c.rolloutRngStates = rngStates;
+    c.configToml = formatPpoConfig(m_config);
+    writeCheckpoint(c, PpoTrainer::getCheckpointPath(m_options.outputDir));
+  }
+
+  void loadCheckpoint(const std::filesystem::path& path) {
+    // Rank 0 reads the file and broadcasts its bytes: no shared file system needed.
+    std::string bytes, error;
+    if (m_mpi.isRoot()) {
+      try {
+        bytes = readWholeFile(path);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    m_mpi.broadcastFromRoot(error);
+    if (!error.empty()) throw std::runtime_error(error);
+    m_mpi.broadcastFromRoot(bytes);
+    const std::string file = path.string();
+    const TrainingCheckpoint c = decodeCheckpoint(std::move(bytes), file);
+    auto mismatch = [&](const char* field, const std::string& found, const std::string& expected) {
+      return std::runtime_error(fmt::format(
+          "checkpoint '{}': field '{}': {} does not match this run's {}; resume with the same "
+          "network, environment and MPI rank count",
+          file, field, found, expected));
+    };
+    if (c.precision != m_config.precision)
+      throw mismatch("precision", std::to_string(int(c.precision)),
+                     std::to_string(int(m_config.precision)));
+    if (c.observationSize != m_policy.getObservationSize() ||
+        c.actionSize != m_policy.getActionSize())
+      throw mismatch("observation_size",
+                     fmt::format("{}/{}", c.observationSize, c.actionSize),
+                     fmt::format("{}/{}", m_policy.getObservationSize(), m_policy.getActionSize()));
+    if (c.policyHidden != m_config.policyHidden)
+      throw mismatch("policy_hidden", fmt::format("{}", c.policyHidden.size()) + " layers",
+                     "[network] policy_hidden");
+    if (c.valueHidden != m_config.valueHidden)
+      throw mismatch("value_hidden", fmt::format("{}", c.valueHidden.size()) + " layers",
+                     "[network] value_hidden");
+    if (c.rankCount != m_mpi.getSize())
+      throw mismatch("rank_count", std::to_string(c.rankCount) + " ranks",
+                     std::to_string(m_mpi.getSize()) + " ranks");
+    m_policy.setParameters(c.policyParameters.cast<Scalar>());
+    m_value.setParameters(c.valueParameters.cast<Scalar>());
+    m_adam.setState(c.adamFirstMoment.cast<Scalar>(), c.adamSecondMoment.cast<Scalar>(),
+                    c.adamStepCount);
+    m_normalizer.setState(c.normalizerCount, c.normalizerMean, c.normalizerM2);
+    rngFromString(m_updateRng, c.updateRngState, "rng.update", file);
+    rngFromString(m_rolloutRng, c.rolloutRngStates.at(std::size_t(m_mpi.getRank())),
+                  "rng.rollout." + std::to_string(m_mpi.getRank()), file);
+    m_iteration = c.iteration;
+    m_samplesDone = c.samplesDone;
+    m_wallTime_s = c.wallTime_s;
+  }
+
+  PpoConfig m_config;
+  TrainerOptions m_options;
+  const MpiContext& m_mpi;
+  std::unique_ptr<Environment> m_env;
+  GaussianPolicy<Scalar> m_policy;
+  ValueNetwork<Scalar> m_value;
+  Adam<Scalar> m_adam;
+  RunningNormalizer m_normalizer;
+  std::mt19937_64 m_rolloutRng, m_updateRng;
+  std::int64_t m_iteration = 0, m_samplesDone = 0;
+  double m_wallTime_s = 0;
+  std::unique_ptr<TrainingLog> m_log;
+};
+
+}  // namespace
+
+PpoTrainer::PpoTrainer(EnvironmentFactory factory, PpoConfig config, TrainerOptions options) {
+  if (config.precision == Precision::kFloat)
+    m_impl = std::make_unique<TrainerImpl<float>>(std::move(factory), std::move(config),
+                                                  std::move(options));
+  else
+    m_impl = std::make_unique<TrainerImpl<double>>(std::move(factory), std::move(config),
+                                                   std::move(options));
+}
+PpoTrainer::~PpoTrainer() = default;
+TrainingSummary PpoTrainer::run() { return m_impl->run(); }
+Eigen::VectorXd PpoTrainer::getPolicyParameters() const { return m_impl->getPolicyParameters(); }
+Eigen::VectorXd PpoTrainer::getValueParameters() const { return m_impl->getValueParameters(); }
+const RunningNormalizer& PpoTrainer::getNormalizer() const { return m_impl->getNormalizer(); }
+std::int64_t PpoTrainer::getIteration() const { return m_impl->getIteration(); }
+
+}  // namespace exoguard::learning

@@ -1,0 +1,97 @@
+// A complete PPO training run over MPI ranks: rollouts, updates, logs, checkpoints, export.
+#pragma once
+
+#include "learning/environment.h"
+#include "learning/ppo_config.h"
+#include "learning/running_normalizer.h"
+#include "learning/training_log.h"
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace exoguard::learning {
+
+/// Whether a run starts from scratch or from the checkpoint in the output directory.
+enum class StartMode {
+  kFresh,   ///< new run; an existing checkpoint in the output directory is an error
+  kResume,  ///< continue from "<outputDir>/checkpoint.bin" (must exist)
+};
+
+/// Whether rank 0 prints a progress line per iteration.
+enum class ProgressOutput { kTerminal, kSilent };
+
+/// Where and how a run writes.
+struct TrainerOptions {
+  std::filesystem::path outputDir;  ///< created if missing
+  StartMode start = StartMode::kFresh;
+  ProgressOutput progress = ProgressOutput::kTerminal;
+  std::string title = "PPO";        ///< figure title
+  /// Called on every rank after each iteration (after its checkpoint, if one was written).
+  /// The row is complete on rank 0; other ranks see iteration and samples only.
+  std::function<void(const IterationLog&)> onIterationEnd;
+};
+
+/// What run() did.
+struct TrainingSummary {
+  std::int64_t iterations = 0;   ///< completed, total over sessions
+  std::int64_t samples = 0;      ///< env steps, all ranks, total over sessions
+  double lastMeanReturn = 0;     ///< mean return of the last iteration that ended an episode
+};
+
+/// PPO [Schulman 2017] with GAE [Schulman 2016], clipped surrogate, value loss, entropy bonus,
+/// Adam, gradient-norm clipping, an LR schedule and running observation normalisation.
+///
+/// Parallelism (Open MPI, MpiContext): every rank builds its env with `factory(rank)`, collects
+/// samplesPerIteration/size steps (the first samplesPerIteration % size ranks one more) with its
+/// own RNG, computes GAE on its own trajectory, and sends the samples and its observation
+/// statistics to rank 0. Rank 0 concatenates them in rank order, merges the normaliser, runs the
+/// update (ppo_update.h) and broadcasts the parameters. For a given seed and rank count the
+/// result is bit-identical run to run; without mpirun it is one rank.
+///
+/// Every episode of an iteration starts from env.reset(seed) with a seed drawn from the rank's
+/// RNG, and the open episode at the end of an iteration is truncated (bootstrapped), so the env
+/// needs no state in the checkpoint: a resumed run continues bit for bit.
+///
+/// Files in outputDir (written by rank 0): checkpoint.bin (every checkpointEvery iterations and
+/// at the end, atomically), log.csv, config.toml, learning_curve.{png,svg,gp}, policy.exgp (the
+/// exported policy, at the end).
+class PpoTrainer {
+ public:
+  /// Builds the env, the networks and, for kResume, loads the checkpoint. Collective.
+  /// @throws std::runtime_error on a bad config, a missing or incompatible checkpoint (naming
+  /// the file and the field), or an env whose sizes do not match.
+  PpoTrainer(EnvironmentFactory factory, PpoConfig config, TrainerOptions options);
+  ~PpoTrainer();
+  PpoTrainer(const PpoTrainer&) = delete;
+  PpoTrainer& operator=(const PpoTrainer&) = delete;
+
+  /// Trains until config.totalSamples are collected. Collective over all ranks.
+  TrainingSummary run();
+
+  /// φ = [θ, log σ] and ψ, converted to double; identical on every rank after run().
+  Eigen::VectorXd getPolicyParameters() const;
+  Eigen::VectorXd getValueParameters() const;
+  const RunningNormalizer& getNormalizer() const;
+  std::int64_t getIteration() const;
+
+  static std::filesystem::path getCheckpointPath(const std::filesystem::path& outputDir) {
+    return outputDir / "checkpoint.bin";
+  }
+  static std::filesystem::path getExportedPolicyPath(const std::filesystem::path& outputDir) {
+    return outputDir / "policy.exgp";
+  }
+  static std::filesystem::path getLogPath(const std::filesystem::path& outputDir) {
+    return outputDir / "log.csv";
+  }
+
+  class Impl;
+
+ private:
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace exoguard::learning

@@ -1,0 +1,98 @@
+#include "learning/ppo_update.h"
+
+#include "learning/gradient_clipping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace exoguard::learning {
+
+template <class Scalar>
+PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>& value,
+                            Adam<Scalar>& adam, const PpoMinibatch<Scalar>& data,
+                            const PpoConfig& config, double learningRate, std::mt19937_64& rng) {
+  using Vector = typename Mlp<Scalar>::Vector;
+  const Eigen::Index N = data.observations.cols();
+  const Eigen::Index nPolicy = policy.getParameterCount(), nValue = value.getParameterCount();
+  if (adam.getParameterCount() != nPolicy + nValue)
+    throw std::invalid_argument("runPpoUpdate: Adam has " +
+                                std::to_string(adam.getParameterCount()) +
+                                " parameters, expected policy + value = " +
+                                std::to_string(nPolicy + nValue));
+  if (N == 0) throw std::invalid_argument("runPpoUpdate: no samples");
+  const PpoLossWeights weights{config.clipRatio, config.valueLossCoef, config.entropyCoef};
+  const Eigen::Index M = std::min<Eigen::Index>(config.minibatchSize, N);
+
+  std::vector<Eigen::Index> order(N);
+  PpoMinibatch<Scalar> mb;
+  Vector params(nPolicy + nValue), grad(nPolicy + nValue);
+  Vector gradPolicy(nPolicy), gradValue(nValue);
+  PpoUpdateStats stats;
+  for (int epoch = 0; epoch < config.epochs; ++epoch) {
+    std::iota(order.begin(), order.end(), Eigen::Index(0));
+    std::shuffle(order.begin(), order.end(), rng);
+    double epochKl = 0;
+    int epochSteps = 0;
+    for (Eigen::Index start = 0; start < N; start += M) {
+      const Eigen::Index B = std::min(M, N - start);
+      mb.observations.resize(data.observations.rows(), B);
+      mb.actions.resize(data.actions.rows(), B);
+      mb.logProbOld.resize(B);
+      mb.advantages.resize(B);
+      mb.returns.resize(B);
+      for (Eigen::Index i = 0; i < B; ++i) {
+        const Eigen::Index j = order[start + i];
+        mb.observations.col(i) = data.observations.col(j);
+        mb.actions.col(i) = data.actions.col(j);
+        mb.logProbOld(i) = data.logProbOld(j);
+        mb.advantages(i) = data.advantages(j);
+        mb.returns(i) = data.returns(j);
+      }
+      if (config.normalizeAdvantages) {
+        const Scalar mean = mb.advantages.mean();
+        const Scalar var = (mb.advantages.array() - mean).square().mean();
+        mb.advantages = ((mb.advantages.array() - mean) / (std::sqrt(var) + Scalar(1e-8))).matrix();
+      }
+      gradPolicy.setZero();
+      gradValue.setZero();
+      const PpoLossValue loss = calcPpoLoss(policy, value, mb, weights, &gradPolicy, &gradValue);
+      grad << gradPolicy, gradValue;
+      const Scalar norm = clipGradientNorm<Scalar>(grad, Scalar(config.maxGradNorm));
+      params << policy.getParameters(), value.getParameters();
+      adam.step(params, grad, learningRate);
+      policy.setParameters(params.head(nPolicy));
+      value.setParameters(params.tail(nValue));
+
+      stats.policyLoss += loss.policy;
+      stats.valueLoss += loss.value;
+      stats.entropy += loss.entropy;
+      stats.approxKl += loss.diagnostics.approxKl;
+      stats.clipFraction += loss.diagnostics.clipFraction;
+      stats.gradNorm += double(norm);
+      ++stats.minibatchSteps;
+      epochKl += loss.diagnostics.approxKl;
+      ++epochSteps;
+    }
+    ++stats.epochsDone;
+    if (config.targetKl > 0 && epochKl / epochSteps > 1.5 * config.targetKl) break;
+  }
+  const double s = 1.0 / stats.minibatchSteps;
+  stats.policyLoss *= s;
+  stats.valueLoss *= s;
+  stats.entropy *= s;
+  stats.approxKl *= s;
+  stats.clipFraction *= s;
+  stats.gradNorm *= s;
+  return stats;
+}
+
+template PpoUpdateStats runPpoUpdate<float>(GaussianPolicy<float>&, ValueNetwork<float>&,
+                                            Adam<float>&, const PpoMinibatch<float>&,
+                                            const PpoConfig&, double, std::mt19937_64&);
+template PpoUpdateStats runPpoUpdate<double>(GaussianPolicy<double>&, ValueNetwork<double>&,
+                                             Adam<double>&, const PpoMinibatch<double>&,
+                                             const PpoConfig&, double, std::mt19937_64&);
+
+}  // namespace exoguard::learning

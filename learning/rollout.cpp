@@ -1,0 +1,94 @@
+#include "learning/rollout.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace exoguard::learning {
+namespace {
+void checkObservation(const Eigen::VectorXd& o, int expected) {
+  if (o.size() != expected)
+    throw std::runtime_error("collectRollout: environment returned an observation of size " +
+                             std::to_string(o.size()) + ", expected " + std::to_string(expected));
+  if (!o.allFinite())
+    throw std::runtime_error("collectRollout: environment returned a non-finite observation");
+}
+}  // namespace
+
+template <class Scalar>
+RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scalar>& policy,
+                                     const ValueNetwork<Scalar>& value,
+                                     const RunningNormalizer* normalizer, int steps,
+                                     std::mt19937_64& rng) {
+  using Vector = typename Mlp<Scalar>::Vector;
+  const int n = env.getObservationSize(), k = env.getActionSize();
+  if (n != policy.getObservationSize() || k != policy.getActionSize() ||
+      n != value.getObservationSize())
+    throw std::runtime_error("collectRollout: environment sizes (" + std::to_string(n) + ", " +
+                             std::to_string(k) + ") differ from the policy's (" +
+                             std::to_string(policy.getObservationSize()) + ", " +
+                             std::to_string(policy.getActionSize()) + ")");
+  RolloutBuffer<Scalar> b;
+  b.rawObservations.resize(n, steps);
+  b.observations.resize(n, steps);
+  b.actions.resize(k, steps);
+  b.logProbs.resize(steps);
+  b.values.resize(steps);
+  b.rewards.resize(steps);
+  b.ends.resize(steps);
+  b.bootstrapValues.assign(steps, 0.0);
+  auto normalized = [&](const Eigen::VectorXd& o) -> Vector {
+    return (normalizer ? normalizer->normalize(o) : o).template cast<Scalar>();
+  };
+
+  Eigen::VectorXd obs = env.reset(rng());
+  checkObservation(obs, n);
+  double episodeReturn = 0, episodeLength = 0;
+  for (int t = 0; t < steps; ++t) {
+    const Vector obsN = normalized(obs);
+    const Vector mean = policy.calcMean(obsN);
+    const Vector action = policy.sampleAction(mean, rng);
+    b.rawObservations.col(t) = obs;
+    b.observations.col(t) = obsN;
+    b.actions.col(t) = action;
+    b.logProbs[t] = double(policy.calcLogProb(mean, action));
+    b.values[t] = double(value.calcValue(obsN));
+
+    StepResult result = env.step(action.template cast<double>());
+    checkObservation(result.observation, n);
+    if (!std::isfinite(result.reward))
+      throw std::runtime_error("collectRollout: environment returned a non-finite reward");
+    b.rewards[t] = result.reward;
+    episodeReturn += result.reward;
+    episodeLength += 1;
+    StepEnd end = result.end;
+    if (end != StepEnd::kContinue) {
+      b.episodeReturns.push_back(episodeReturn);
+      b.episodeLengths.push_back(episodeLength);
+    } else if (t + 1 == steps) {
+      end = StepEnd::kTruncated;  // cut by the buffer, not by the env
+    }
+    b.ends[t] = end;
+    if (end == StepEnd::kTruncated)
+      b.bootstrapValues[t] = double(value.calcValue(normalized(result.observation)));
+    if (result.end != StepEnd::kContinue && t + 1 < steps) {
+      obs = env.reset(rng());
+      checkObservation(obs, n);
+      episodeReturn = episodeLength = 0;
+    } else {
+      obs = std::move(result.observation);
+    }
+  }
+  return b;
+}
+
+template RolloutBuffer<float> collectRollout<float>(Environment&, const GaussianPolicy<float>&,
+                                                    const ValueNetwork<float>&,
+                                                    const RunningNormalizer*, int,
+                                                    std::mt19937_64&);
+template RolloutBuffer<double> collectRollout<double>(Environment&, const GaussianPolicy<double>&,
+                                                      const ValueNetwork<double>&,
+                                                      const RunningNormalizer*, int,
+                                                      std::mt19937_64&);
+
+}  // namespace exoguard::learning

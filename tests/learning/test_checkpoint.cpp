@@ -1,0 +1,173 @@
+// Unit tests: the checkpoint format round-trips bit for bit, is written atomically, and a bad,
+// corrupt or unknown-version file gives an error naming the file and the field; the exported
+// policy reproduces the policy mean.
+#define BOOST_TEST_MODULE learning_checkpoint
+#include <boost/test/unit_test.hpp>
+
+#include "learning/atomic_file.h"
+#include "learning/binary_io.h"
+#include "learning/checkpoint.h"
+#include "learning/exported_policy.h"
+#include "learning/gaussian_policy.h"
+#include "learning/policy_export.h"
+#include "tests/learning/scratch_dir.h"
+
+#include <cstring>
+#include <random>
+
+using namespace exoguard::learning;
+using exoguard::learning::test::contains;
+using exoguard::learning::test::ScratchDir;
+
+namespace {
+
+TrainingCheckpoint makeCheckpoint() {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  auto random = [&](Eigen::Index n) {
+    Eigen::VectorXd v(n);
+    for (auto& x : v) x = normal(rng);
+    return v;
+  };
+  TrainingCheckpoint c;
+  c.precision = Precision::kFloat;
+  c.observationSize = 3;
+  c.actionSize = 2;
+  c.policyHidden = {4};
+  c.valueHidden = {5, 2};
+  c.rankCount = 2;
+  c.iteration = 12;
+  c.samplesDone = 12 * 512;
+  c.wallTime_s = 3.25;
+  const Eigen::Index nP = (3 * 4 + 4) + (4 * 2 + 2) + 2, nV = (3 * 5 + 5) + (5 * 2 + 2) + (2 + 1);
+  c.policyParameters = random(nP);
+  c.valueParameters = random(nV);
+  c.adamFirstMoment = random(nP + nV);
+  c.adamSecondMoment = random(nP + nV).cwiseAbs();
+  c.adamStepCount = 96;
+  c.normalizerCount = 6144;
+  c.normalizerMean = random(3);
+  c.normalizerM2 = random(3).cwiseAbs();
+  std::mt19937_64 a(1), b(2);
+  a.discard(17);
+  std::ostringstream sa, sb;
+  sa << a;
+  sb << b;
+  c.updateRngState = sa.str();
+  c.rolloutRngStates = {sa.str(), sb.str()};
+  c.configToml = formatPpoConfig(PpoConfig{});
+  return c;
+}
+
+std::string errorOfDecode(std::string bytes, const std::string& name) {
+  try {
+    decodeCheckpoint(std::move(bytes), name);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(checkpoint_round_trips_bit_for_bit) {
+  ScratchDir dir("ckpt_roundtrip");
+  const TrainingCheckpoint c = makeCheckpoint();
+  const auto path = dir.path() / "checkpoint.bin";
+  writeCheckpoint(c, path);
+  BOOST_CHECK(!std::filesystem::exists(path.string() + ".tmp"));  // renamed, not left behind
+  const TrainingCheckpoint d = readCheckpoint(path);
+  BOOST_CHECK(d.policyParameters == c.policyParameters);  // exact equality
+  BOOST_CHECK(d.valueParameters == c.valueParameters);
+  BOOST_CHECK(d.adamFirstMoment == c.adamFirstMoment);
+  BOOST_CHECK(d.adamSecondMoment == c.adamSecondMoment);
+  BOOST_CHECK(d.normalizerMean == c.normalizerMean && d.normalizerM2 == c.normalizerM2);
+  BOOST_CHECK_EQUAL(d.normalizerCount, c.normalizerCount);
+  BOOST_CHECK_EQUAL(d.iteration, 12);
+  BOOST_CHECK_EQUAL(d.samplesDone, 12 * 512);
+  BOOST_CHECK_EQUAL(d.adamStepCount, 96);
+  BOOST_CHECK(d.precision == Precision::kFloat);
+  BOOST_CHECK((d.valueHidden == std::vector<int>{5, 2}));
+  BOOST_CHECK_EQUAL(d.rolloutRngStates.size(), 2u);
+  BOOST_CHECK_EQUAL(d.rolloutRngStates[1], c.rolloutRngStates[1]);
+  BOOST_CHECK_EQUAL(d.updateRngState, c.updateRngState);
+  BOOST_CHECK_EQUAL(d.configToml, c.configToml);
+  // Overwriting is atomic too: the new content replaces the old one.
+  TrainingCheckpoint c2 = c;
+  c2.iteration = 13;
+  writeCheckpoint(c2, path);
+  BOOST_CHECK_EQUAL(readCheckpoint(path).iteration, 13);
+}
+
+BOOST_AUTO_TEST_CASE(corrupt_checkpoints_are_errors_naming_file_and_field) {
+  const std::string good = encodeCheckpoint(makeCheckpoint());
+  // One flipped bit in the middle.
+  std::string flipped = good;
+  flipped[good.size() / 2] ^= 0x10;
+  const std::string e1 = errorOfDecode(flipped, "run/checkpoint.bin");
+  BOOST_TEST_MESSAGE(e1);
+  BOOST_CHECK(contains(e1, "'run/checkpoint.bin'") && contains(e1, "'checksum'"));
+  // Truncated.
+  const std::string e2 = errorOfDecode(good.substr(0, good.size() - 100), "cut.bin");
+  BOOST_CHECK(contains(e2, "'cut.bin'") && contains(e2, "checksum"));
+  // Wrong magic.
+  const std::string e3 = errorOfDecode("PK\x03\x04 something else entirely, long enough", "zip.bin");
+  BOOST_CHECK(contains(e3, "'zip.bin'") && contains(e3, "'magic'"));
+  // Unknown version (with a valid checksum so the version check is what fails).
+  std::string v2 = good.substr(0, good.size() - 8);
+  const std::uint32_t version = 7;
+  std::memcpy(v2.data() + 8, &version, 4);
+  const std::uint64_t sum = calcFnv1a64(v2.data(), v2.size());
+  v2.append(reinterpret_cast<const char*>(&sum), 8);
+  const std::string e4 = errorOfDecode(v2, "future.bin");
+  BOOST_TEST_MESSAGE(e4);
+  BOOST_CHECK(contains(e4, "'future.bin'") && contains(e4, "'version'") && contains(e4, "7"));
+  // Inconsistent sizes: a checkpoint whose policy vector is short.
+  TrainingCheckpoint bad = makeCheckpoint();
+  bad.policyParameters.conservativeResize(bad.policyParameters.size() - 1);
+  const std::string e5 = errorOfDecode(encodeCheckpoint(bad), "short.bin");
+  BOOST_TEST_MESSAGE(e5);
+  BOOST_CHECK(contains(e5, "'policy.parameters'") && contains(e5, "expected 28 values, found 27"));
+  // Missing file.
+  BOOST_CHECK_EXCEPTION(readCheckpoint("/nonexistent/dir/ckpt.bin"), std::runtime_error,
+                        [](const std::exception& e) { return contains(e.what(), "/nonexistent/dir/ckpt.bin"); });
+}
+
+BOOST_AUTO_TEST_CASE(exported_policy_reproduces_the_policy_mean) {
+  ScratchDir dir("export");
+  std::mt19937_64 rng(11);
+  GaussianPolicy<double> policy(53, {128, 128}, 23, -0.5);
+  policy.initialize(rng);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd phi = policy.getParameters();
+  for (auto& x : phi) x += 0.05 * normal(rng);  // beyond the tiny initial output layer
+  policy.setParameters(phi);
+  RunningNormalizer normalizer(53, 4.0);
+  Eigen::MatrixXd data(53, 100);
+  for (Eigen::Index i = 0; i < data.size(); ++i) data.data()[i] = 2.0 + 3.0 * normal(rng);
+  normalizer.update(data);
+  const auto path = dir.path() / "policy.exgp";
+  writeExportedPolicy(policy, &normalizer, path);
+  BOOST_TEST_MESSAGE("exported size " << std::filesystem::file_size(path) << " bytes");
+  BOOST_CHECK_LT(std::filesystem::file_size(path), 120'000u);
+  const ExportedPolicy exported = ExportedPolicy::load(path.string());
+  BOOST_CHECK_EQUAL(exported.getObservationSize(), 53);
+  BOOST_CHECK_EQUAL(exported.getActionSize(), 23);
+  double worst = 0;
+  for (int i = 0; i < 20; ++i) {
+    Eigen::VectorXd o = data.col(i);
+    o(0) += 50;  // exercise the clip
+    const Eigen::VectorXd expected = policy.calcMean(Eigen::VectorXd(normalizer.normalize(o)));
+    const Eigen::VectorXd got = exported.calcAction(Eigen::VectorXf(o.cast<float>())).cast<double>();
+    worst = std::max(worst, (expected - got).cwiseAbs().maxCoeff() / (1 + expected.cwiseAbs().maxCoeff()));
+  }
+  BOOST_TEST_MESSAGE("worst relative difference float vs double " << worst);
+  BOOST_CHECK_LT(worst, 1e-4);  // float32 rounding through three layers
+  // Corruption is detected and named.
+  std::string bytes = readWholeFile(path);
+  bytes[1000] ^= 1;
+  BOOST_CHECK_EXCEPTION(ExportedPolicy::parse(bytes, "dev/policy.exgp"), std::runtime_error,
+                        [](const std::exception& e) {
+                          return contains(e.what(), "'dev/policy.exgp'") && contains(e.what(), "checksum");
+                        });
+}

@@ -1,0 +1,123 @@
+// Unit tests: the PPO config parser is strict and its messages name the file, key, line, value
+// and range; formatPpoConfig() round-trips.
+#define BOOST_TEST_MODULE learning_config
+#include <boost/test/unit_test.hpp>
+
+#include "learning/ppo_config.h"
+#include "tests/learning/scratch_dir.h"
+
+using namespace exoguard::learning;
+using exoguard::learning::test::contains;
+using exoguard::learning::test::ScratchDir;
+
+namespace {
+std::string errorOf(const std::filesystem::path& path) {
+  try {
+    loadPpoConfig(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_full_config_is_read) {
+  ScratchDir dir("config_full");
+  const auto path = dir.write("ppo.toml", R"([training]
+seed = 7
+total_samples = 100000
+samples_per_iteration = 2048
+checkpoint_every = 5
+[ppo]
+epochs = 4
+minibatch_size = 128
+gamma = 0.98
+gae_lambda = 0.9
+clip_ratio = 0.15
+value_loss_coef = 1
+entropy_coef = 0.001
+max_grad_norm = 1.0
+target_kl = 0.02
+normalize_advantages = false
+[optimizer]
+learning_rate = 1e-3
+lr_schedule = "constant"
+lr_final_fraction = 0.5
+[network]
+policy_hidden = [128, 128]
+value_hidden = [64, 64, 32]
+init_log_std = -1.0
+precision = "float"
+[normalizer]
+enabled = false
+clip = 5.0
+)");
+  const PpoConfig c = loadPpoConfig(path);
+  BOOST_CHECK_EQUAL(c.seed, 7u);
+  BOOST_CHECK_EQUAL(c.totalSamples, 100000);
+  BOOST_CHECK_EQUAL(c.getIterationCount(), 49);
+  BOOST_CHECK_EQUAL(c.epochs, 4);
+  BOOST_CHECK_EQUAL(c.valueLossCoef, 1.0);  // an integer is accepted for a real
+  BOOST_CHECK_EQUAL(c.clipRatio, 0.15);
+  BOOST_CHECK(!c.normalizeAdvantages);
+  BOOST_CHECK(c.lrSchedule == LrSchedule::kConstant);
+  BOOST_CHECK((c.valueHidden == std::vector<int>{64, 64, 32}));
+  BOOST_CHECK(c.precision == Precision::kFloat);
+  BOOST_CHECK(!c.normalizeObservations);
+  BOOST_CHECK_EQUAL(c.observationClip, 5.0);
+
+  // Round trip through the text written next to checkpoints.
+  const PpoConfig back = loadPpoConfig(dir.write("back.toml", formatPpoConfig(c)));
+  BOOST_CHECK_EQUAL(formatPpoConfig(back), formatPpoConfig(c));
+  BOOST_CHECK_EQUAL(back.adamEpsilon, c.adamEpsilon);
+  BOOST_CHECK_EQUAL(back.entropyCoef, c.entropyCoef);
+}
+
+BOOST_AUTO_TEST_CASE(an_empty_file_gives_the_defaults) {
+  ScratchDir dir("config_empty");
+  const PpoConfig c = loadPpoConfig(dir.write("empty.toml", ""));
+  BOOST_CHECK_EQUAL(formatPpoConfig(c), formatPpoConfig(PpoConfig{}));
+}
+
+BOOST_AUTO_TEST_CASE(unknown_keys_are_errors_that_name_key_file_and_line) {
+  ScratchDir dir("config_unknown");
+  const auto path = dir.write("typo.toml", "[ppo]\nepochs = 3\nclip_ration = 0.2\n");
+  const std::string e = errorOf(path);
+  BOOST_TEST_MESSAGE(e);
+  BOOST_CHECK(contains(e, "unknown key 'clip_ration'"));
+  BOOST_CHECK(contains(e, "[ppo]"));
+  BOOST_CHECK(contains(e, path.string()));
+  BOOST_CHECK(contains(e, "line 3"));
+  BOOST_CHECK(contains(e, "clip_ratio"));  // lists the known keys as a hint
+  const std::string e2 = errorOf(dir.write("section.toml", "[optimiser]\nlearning_rate = 1e-3\n"));
+  BOOST_CHECK(contains(e2, "unknown key 'optimiser'"));
+}
+
+BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
+  ScratchDir dir("config_range");
+  const std::string e = errorOf(dir.write("range.toml", "[ppo]\n\nclip_ratio = 1.5\n"));
+  BOOST_TEST_MESSAGE(e);
+  BOOST_CHECK(contains(e, "[ppo] clip_ratio = 1.5"));
+  BOOST_CHECK(contains(e, "line 3"));
+  BOOST_CHECK(contains(e, "expected (0, 1)"));
+  const std::string e2 = errorOf(dir.write("epochs.toml", "[ppo]\nepochs = 0\n"));
+  BOOST_CHECK(contains(e2, "epochs = 0") && contains(e2, "[1, 1000]"));
+  const std::string e3 = errorOf(dir.write("width.toml", "[network]\npolicy_hidden = [64, 0]\n"));
+  BOOST_CHECK(contains(e3, "policy_hidden") && contains(e3, "[1, 4096]"));
+  const std::string e4 = errorOf(dir.write("choice.toml", "[network]\nprecision = \"half\"\n"));
+  BOOST_CHECK(contains(e4, "\"half\"") && contains(e4, "\"float\", \"double\""));
+  const std::string e5 =
+      errorOf(dir.write("cross.toml", "[training]\nsamples_per_iteration = 64\n[ppo]\nminibatch_size = 128\n"));
+  BOOST_CHECK(contains(e5, "minibatch_size = 128") && contains(e5, "samples_per_iteration = 64"));
+}
+
+BOOST_AUTO_TEST_CASE(wrong_types_and_syntax_errors_are_reported) {
+  ScratchDir dir("config_types");
+  const std::string e = errorOf(dir.write("type.toml", "[ppo]\nepochs = \"ten\"\n"));
+  BOOST_CHECK(contains(e, "epochs") && contains(e, "string") && contains(e, "an integer"));
+  const std::string e2 = errorOf(dir.write("syntax.toml", "[ppo]\nepochs = = 3\n"));
+  BOOST_TEST_MESSAGE(e2);
+  BOOST_CHECK(contains(e2, "syntax error") && contains(e2, "line 2"));
+  const std::string e3 = errorOf(dir.path() / "missing.toml");
+  BOOST_CHECK(contains(e3, "missing.toml"));
+}
