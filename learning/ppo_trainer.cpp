@@ -13,6 +13,7 @@
 #include "learning/value_network.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cmath>
@@ -370,11 +371,11 @@ class TrainerImpl final : public PpoTrainer::Impl {
                      fmt::format("{}/{}", c.observationSize, c.actionSize),
                      fmt::format("{}/{}", m_policy.getObservationSize(), m_policy.getActionSize()));
     if (c.policyHidden != m_config.policyHidden)
-      throw mismatch("policy_hidden", fmt::format("{}", c.policyHidden.size()) + " layers",
-                     "[network] policy_hidden");
+      throw mismatch("policy_hidden", fmt::format("[{}]", fmt::join(c.policyHidden, ", ")),
+                     fmt::format("[network] policy_hidden = [{}]", fmt::join(m_config.policyHidden, ", ")));
     if (c.valueHidden != m_config.valueHidden)
-      throw mismatch("value_hidden", fmt::format("{}", c.valueHidden.size()) + " layers",
-                     "[network] value_hidden");
+      throw mismatch("value_hidden", fmt::format("[{}]", fmt::join(c.valueHidden, ", ")),
+                     fmt::format("[network] value_hidden = [{}]", fmt::join(m_config.valueHidden, ", ")));
     if (c.rankCount != m_mpi.getSize())
       throw mismatch("rank_count", std::to_string(c.rankCount) + " ranks",
                      std::to_string(m_mpi.getSize()) + " ranks");

@@ -74,7 +74,13 @@ StepResult CartPoleEnv::step(const Eigen::VectorXd& action) {
   sim.discrete.setOneMobilityForce(advanced, sim.cart, SimTK::MobilizerUIndex(0), force_N);
   sim.integrator->reinitialize(SimTK::Stage::Dynamics, false);
   const double tEnd = double(m_steps + 1) * m_settings.controlInterval_s;
-  sim.integrator->stepTo(tEnd, tEnd);
+  // After reinitialize() the first stepTo() only reports the start of a continuous interval.
+  for (int calls = 0; sim.integrator->getTime() < tEnd; ++calls) {
+    if (calls > 1000)
+      throw std::runtime_error("CartPoleEnv::step: the integrator did not reach t = " +
+                               std::to_string(tEnd) + " s");
+    sim.integrator->stepTo(tEnd, tEnd);
+  }
   ++m_steps;
   StepResult r;
   r.observation = observe(sim.integrator->getState());

@@ -7,3 +7,20 @@ exoguard_add_test(learning_optim SOURCES test_optim.cpp LABELS unit DEPS ${_lear
 exoguard_add_test(learning_gae SOURCES test_gae.cpp LABELS unit DEPS ${_learning_deps})
 exoguard_add_test(learning_config SOURCES test_config.cpp LABELS unit DEPS ${_learning_deps})
 exoguard_add_test(learning_checkpoint SOURCES test_checkpoint.cpp LABELS unit DEPS ${_learning_deps})
+
+# A training program for the tests that run in a child process or under mpirun.
+add_executable(learning_train_helper train_helper.cpp)
+target_link_libraries(learning_train_helper PRIVATE exoguard::learning)
+exoguard_target_defaults(learning_train_helper)
+
+exoguard_add_test(learning_trainer SOURCES test_trainer.cpp LABELS unit DEPS ${_learning_deps})
+
+# Kill-and-resume through child processes, with 1 rank and under mpiexec with 2.
+exoguard_add_test(learning_resume SOURCES test_resume.cpp LABELS unit DEPS ${_learning_deps})
+target_compile_definitions(test_learning_resume PRIVATE
+  EXOGUARD_TRAIN_HELPER="$<TARGET_FILE:learning_train_helper>"
+  EXOGUARD_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_learning_resume learning_train_helper)
+add_test(NAME learning_resume_2ranks COMMAND test_learning_resume)
+set_tests_properties(learning_resume_2ranks PROPERTIES LABELS unit TIMEOUT 600
+  ENVIRONMENT "EXOGUARD_TEST_MPI_RANKS=2")

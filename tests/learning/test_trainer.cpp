@@ -1,0 +1,138 @@
+// Unit tests of PpoTrainer in one process: the same seed gives bit-identical weights after N
+// iterations (double and float), a different seed does not; output files; start-mode errors.
+#define BOOST_TEST_MODULE learning_trainer
+#include <boost/test/unit_test.hpp>
+
+#include "learning/checkpoint.h"
+#include "learning/envs/cartpole_env.h"
+#include "learning/exported_policy.h"
+#include "learning/ppo_trainer.h"
+#include "tests/learning/scratch_dir.h"
+
+#include <fstream>
+
+using namespace exoguard::learning;
+using exoguard::learning::test::contains;
+using exoguard::learning::test::ScratchDir;
+
+namespace {
+
+PpoConfig smallConfig(std::uint64_t seed, Precision precision = Precision::kDouble) {
+  PpoConfig c;
+  c.seed = seed;
+  c.samplesPerIteration = 512;
+  c.totalSamples = 4 * 512;
+  c.checkpointEvery = 2;
+  c.epochs = 3;
+  c.minibatchSize = 128;
+  c.policyHidden = {16, 16};
+  c.valueHidden = {16, 16};
+  c.precision = precision;
+  return c;
+}
+
+EnvironmentFactory cartPole() {
+  return [](int) { return std::make_unique<CartPoleEnv>(); };
+}
+
+struct RunResult {
+  Eigen::VectorXd policy, value, normalizerMean;
+};
+
+RunResult train(const PpoConfig& config, const std::filesystem::path& dir) {
+  TrainerOptions options;
+  options.outputDir = dir;
+  options.progress = ProgressOutput::kSilent;
+  PpoTrainer trainer(cartPole(), config, options);
+  trainer.run();
+  return {trainer.getPolicyParameters(), trainer.getValueParameters(),
+          trainer.getNormalizer().getMean()};
+}
+
+std::string errorOfTrainer(const PpoConfig& config, const std::filesystem::path& dir, StartMode mode) {
+  try {
+    TrainerOptions options;
+    options.outputDir = dir;
+    options.start = mode;
+    options.progress = ProgressOutput::kSilent;
+    PpoTrainer trainer(cartPole(), config, options);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string head(const std::filesystem::path& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string s(n, '\0');
+  in.read(s.data(), std::streamsize(n));
+  return s;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(same_seed_gives_bit_identical_weights_after_n_iterations) {
+  ScratchDir a("det_a"), b("det_b"), c("det_c");
+  const RunResult ra = train(smallConfig(3), a.path());
+  const RunResult rb = train(smallConfig(3), b.path());
+  BOOST_CHECK(ra.policy == rb.policy);  // exact, every bit
+  BOOST_CHECK(ra.value == rb.value);
+  BOOST_CHECK(ra.normalizerMean == rb.normalizerMean);
+  const RunResult rc = train(smallConfig(4), c.path());
+  BOOST_CHECK(ra.policy != rc.policy);  // the seed matters
+  // Training moved the weights (the test would pass vacuously otherwise).
+  ScratchDir d("det_d");
+  PpoConfig none = smallConfig(3);
+  none.totalSamples = 512;
+  BOOST_CHECK(train(none, d.path()).policy != ra.policy);
+}
+
+BOOST_AUTO_TEST_CASE(float_precision_is_deterministic_too) {
+  ScratchDir a("detf_a"), b("detf_b");
+  const RunResult ra = train(smallConfig(5, Precision::kFloat), a.path());
+  const RunResult rb = train(smallConfig(5, Precision::kFloat), b.path());
+  BOOST_CHECK(ra.policy == rb.policy);
+  BOOST_CHECK(ra.value == rb.value);
+  BOOST_CHECK(ra.policy.allFinite());
+}
+
+BOOST_AUTO_TEST_CASE(a_run_writes_log_checkpoint_figure_and_exported_policy) {
+  ScratchDir dir("outputs");
+  const RunResult r = train(smallConfig(6), dir.path());
+  // log.csv: header plus one row per iteration.
+  std::ifstream log(PpoTrainer::getLogPath(dir.path()));
+  std::string line;
+  std::getline(log, line);
+  BOOST_CHECK_EQUAL(line, TrainingLog::getHeader());
+  int rows = 0;
+  while (std::getline(log, line)) ++rows;
+  BOOST_CHECK_EQUAL(rows, 4);
+  const TrainingCheckpoint c = readCheckpoint(PpoTrainer::getCheckpointPath(dir.path()));
+  BOOST_CHECK_EQUAL(c.iteration, 4);
+  BOOST_CHECK_EQUAL(c.samplesDone, 4 * 512);
+  BOOST_CHECK(c.policyParameters == r.policy);
+  BOOST_CHECK_EQUAL(loadPpoConfig(dir.path() / "config.toml").seed, 6u);
+  BOOST_CHECK_EQUAL(head(dir.path() / "learning_curve.png", 4), std::string("\x89PNG"));
+  BOOST_CHECK(contains(head(dir.path() / "learning_curve.svg", 400), "<svg"));
+  const ExportedPolicy exported =
+      ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir.path()).string());
+  BOOST_CHECK_EQUAL(exported.getObservationSize(), 4);
+  BOOST_CHECK_EQUAL(exported.getActionSize(), 1);
+}
+
+BOOST_AUTO_TEST_CASE(start_mode_errors_name_the_file) {
+  ScratchDir dir("start_modes");
+  const std::string none = errorOfTrainer(smallConfig(1), dir.path(), StartMode::kResume);
+  BOOST_CHECK(contains(none, "cannot resume") && contains(none, "checkpoint.bin"));
+  train(smallConfig(1), dir.path());
+  const std::string exists = errorOfTrainer(smallConfig(1), dir.path(), StartMode::kFresh);
+  BOOST_CHECK(contains(exists, "exists") && contains(exists, "--resume"));
+  PpoConfig wider = smallConfig(1);
+  wider.policyHidden = {32, 16};
+  const std::string shape = errorOfTrainer(wider, dir.path(), StartMode::kResume);
+  BOOST_TEST_MESSAGE(shape);
+  BOOST_CHECK(contains(shape, "checkpoint.bin") && contains(shape, "'policy_hidden'"));
+  PpoConfig single = smallConfig(1);
+  single.precision = Precision::kFloat;
+  BOOST_CHECK(contains(errorOfTrainer(single, dir.path(), StartMode::kResume), "'precision'"));
+}
