@@ -2,6 +2,9 @@
 /// @file gait_metrics.h
 /// Comparisons of a cycle curve with a reference curve, and the hip torque loop.
 /// All functions take 101-point curves (0..100 % of the stride, heel strike at 0 %) in SI units.
+/// The last point (100 %) is the next heel strike, the same phase as 0 %, so the metrics use the
+/// points 0..99 % and each phase counts once (Winter's own 0 % and 100 % rows differ slightly: his
+/// ensemble is not exactly periodic).
 
 #include <Eigen/Core>
 
@@ -27,7 +30,8 @@ struct CurveComparison {
   double peak_min_lag_pct = 0;
 };
 
-/// @pre x, m (and s if non-empty) have 101 points. s may be empty (no band fractions: NaN).
+/// @pre x, m (and s if non-empty) have the same number (> 3) of points, the last one at 100 %.
+/// s may be empty (no band fractions: NaN).
 CurveComparison compareCurves(const Eigen::VectorXd& x, const Eigen::VectorXd& m, const Eigen::VectorXd& s);
 
 /// Pearson correlation coefficient; NaN if either vector is constant.
@@ -49,13 +53,13 @@ struct HipLoop {
   /// Net work of the hip moment on the joint over the cycle per kg, W = ∮ τ dθ (J/kg), τ the model's
   /// generalized force (flexor +). Equals the signed (counter-clockwise +) area of the loop in
   /// Winter's plane (θ, −τ): W > 0 means the loop runs counter-clockwise there and the hip generates
-  /// net energy. Trapezoidal rule over the closed 101-point polygon.
+  /// net energy. Trapezoidal rule over the closed polygon of the points 0..99 %.
   double net_work = 0;
   LoopDirection direction = LoopDirection::Degenerate;  ///< sign of net_work (|W| < 1e-9 J/kg: degenerate)
 };
 
 /// @param angle hip flexion angle (rad), 101 points. @param moment generalized force per kg (N·m/kg,
-/// flexor +, the model's sign), 101 points.
+/// flexor +, the model's sign), 101 points; the last (100 %) repeats the phase of the first.
 HipLoop calcHipLoop(const Eigen::VectorXd& angle, const Eigen::VectorXd& moment);
 
 }  // namespace exoguard::validation

@@ -1,1 +1,30 @@
-# tests for validation
+# Tests of exoguard::validation and the shipped reference data. Data via EXOGUARD_SOURCE_DIR.
+exoguard_add_test(validation_gait_events
+  SOURCES test_gait_events.cpp
+  LABELS unit
+  DEPS exoguard::validation)
+
+exoguard_add_test(validation_metrics
+  SOURCES test_metrics.cpp
+  LABELS unit
+  DEPS exoguard::validation)
+
+exoguard_add_test(validation_foot_placement
+  SOURCES test_foot_placement.cpp
+  LABELS unit
+  DEPS exoguard::validation)
+
+exoguard_add_test(validation_input_errors
+  SOURCES test_input_errors.cpp
+  LABELS unit
+  DEPS exoguard::validation)
+
+exoguard_add_test(validation_winter_suites
+  SOURCES test_winter_suites.cpp
+  LABELS validation
+  DEPS exoguard::validation)
+
+exoguard_add_test(validation_reference_data
+  SOURCES test_reference_data.cpp
+  LABELS validation
+  DEPS exoguard::validation)

@@ -1,0 +1,113 @@
+// Validation tests of the shipped reference data (reference_data/):
+//  - the Winter (1991) table regenerates byte for byte from ../shared/reference_sources with
+//    reference_data/convert.py (python3), and reads back with Winter's published values and signs;
+//  - every table has its metadata: citation, sign mapping, the 94 % ankle-moment and variance-floor notes;
+//  - the foot-placement model refits from the raw Moore et al. (2015) trial to the shipped numbers,
+//    and its lateral gains have the sign Wang & Srinivasan (2014) report (a rightward body deviation
+//    in left stance widens the next step).
+// Tolerances: the refit is compared to 1e-9 relative (same code, same data; only the JSON's 17-digit
+// round trip differs). Does not prove: that the transcriptions match Winter's book (see PROVENANCE.md).
+#define BOOST_TEST_MODULE validation_reference_data
+#include <boost/test/unit_test.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "validation/foot_placement.h"
+#include "validation/moore2015.h"
+#include "validation/winter_reference.h"
+
+namespace ev = exoguard::validation;
+namespace tt = boost::test_tools;
+
+namespace {
+const std::filesystem::path kRefDir = ev::getDefaultReferenceDataDir();
+const std::filesystem::path kSources = std::filesystem::path(EXOGUARD_SOURCE_DIR) / ".." / "shared" / "reference_sources";
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(winter_table_regenerates_from_the_sources) {
+  BOOST_TEST_REQUIRE(std::filesystem::exists(kSources / "winter1991"), "raw sources missing at " << kSources);
+  const std::string cmd = "python3 '" + (kRefDir / "convert.py").string() + "' --check --sources '" + kSources.string() +
+                          "' --out '" + kRefDir.string() + "'";
+  BOOST_TEST(std::system(cmd.c_str()) == 0, cmd);
+}
+
+BOOST_AUTO_TEST_CASE(winter_table_reads_back_with_published_values_and_model_signs) {
+  const ev::WinterReference w = ev::loadWinterReference(kRefDir / "winter1991_normal_cadence.csv");
+  const double d = M_PI / 180;
+  BOOST_TEST(w.getCurve("hip_flexion").mean(0) == 19.33 * d, tt::tolerance(1e-12));
+  BOOST_TEST(w.getCurve("hip_flexion").mean(1) == 0.5 * (19.33 + 18.92) * d, tt::tolerance(1e-12));  // 1 %: interpolated
+  BOOST_TEST(w.getCurve("knee_flexion").mean(72) == 64.86 * d, tt::tolerance(1e-12));
+  BOOST_TEST(w.getCurve("ankle_dorsiflexion").mean(66) == -19.77 * d, tt::tolerance(1e-12));
+  BOOST_TEST(w.getCurve("hip_flexion").sd(0) == 5.6401 * d, tt::tolerance(1e-12));
+  // Moments in the model's signs: Winter's hip extensor +0.600 at 2 % is -0.600 here.
+  BOOST_TEST(w.getCurve("hip_flexion_moment").mean(2) == -0.600, tt::tolerance(1e-12));
+  BOOST_TEST(w.getCurve("ankle_dorsiflexion_moment").mean(46) == -1.688, tt::tolerance(1e-12));
+  BOOST_TEST(w.getCurve("ankle_dorsiflexion_moment").mean(94) == -0.006, tt::tolerance(1e-12));  // flagged, interpolated
+  BOOST_TEST(w.getCurve("hip_flexion_moment").sd.size() == 0);
+  BOOST_TEST(w.getCurve("grf_y").mean(14) == 10.82, tt::tolerance(1e-12));
+  BOOST_TEST(w.toe_off_pct == 64.0);
+  BOOST_TEST(w.stride_duration == 1.1396);
+  BOOST_TEST(w.citation.find("Winter DA (1991)") != std::string::npos);
+  const ev::WinterReference l = w.shiftedByHalfCycle();
+  BOOST_TEST(l.getCurve("hip_flexion").mean(50) == w.getCurve("hip_flexion").mean(0), tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(every_table_has_its_metadata) {
+  std::ifstream in(kRefDir / "winter1991_normal_cadence.meta.json");
+  nlohmann::json m;
+  in >> m;
+  BOOST_TEST(m.at("citation").get<std::string>().find("Winter") != std::string::npos);
+  for (const char* c : {"hip_flexion_deg", "knee_flexion_deg", "ankle_dorsiflexion_deg", "hip_flexion_moment_Nm_per_kg",
+                        "knee_flexion_moment_Nm_per_kg", "ankle_dorsiflexion_moment_Nm_per_kg"}) {
+    BOOST_TEST(m.at("sign_mapping").contains(c), c);
+    BOOST_TEST(m.at("units").contains(c), c);
+  }
+  BOOST_TEST(m.at("sign_mapping").at("hip_flexion_moment_Nm_per_kg").at("factor").get<int>() == -1);
+  const std::string notes = m.at("notes").dump();
+  BOOST_TEST(notes.find("94 %") != std::string::npos);
+  BOOST_TEST(notes.find("variance floor") != std::string::npos);
+  for (const auto& e : std::filesystem::directory_iterator(kRefDir)) {
+    if (e.path().extension() != ".csv") continue;
+    auto meta = e.path();
+    meta.replace_extension(".meta.json");
+    BOOST_TEST(std::filesystem::exists(meta), "no metadata for " << e.path());
+  }
+  std::ifstream fin(kRefDir / "foot_placement_moore2015.json");
+  nlohmann::json f;
+  fin >> f;
+  BOOST_TEST(f.at("metadata").at("doi").get<std::string>() == "10.7717/peerj.918");
+  BOOST_TEST(f.at("metadata").at("notes").dump().find("NOT on hand") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(foot_placement_refits_to_the_shipped_model) {
+  BOOST_TEST_REQUIRE(std::filesystem::exists(ev::getDefaultMoore2015Dir()), "Moore 2015 data missing");
+  const ev::GaitTrial t = ev::readMoore2015Trial(ev::getDefaultMoore2015Dir());
+  ev::FootPlacementOptions o;
+  o.leg_length = ev::calcMeanBodyPointHeight(t, o.body_point);
+  const auto steps = ev::extractSteps(t, o);
+  const ev::FootPlacementModel fit = ev::fitFootPlacement(steps, o.leg_length, o);
+  const ev::FootPlacementModel shipped = ev::readFootPlacementModelJson(kRefDir / "foot_placement_moore2015.json");
+  BOOST_TEST(fit.leg_length == shipped.leg_length, tt::tolerance(1e-12));
+  for (ev::Side s : ev::kSides) {
+    const ev::StanceFit& a = fit.getStance(s);
+    const ev::StanceFit& b = shipped.getStance(s);
+    for (int k = 0; k < 4; ++k) {
+      BOOST_TEST(a.lateral.gains(k) == b.lateral.gains(k), tt::tolerance(1e-9));
+      BOOST_TEST(a.fore_aft.gains(k) == b.fore_aft.gains(k), tt::tolerance(1e-9));
+    }
+    BOOST_TEST(a.lateral.r_squared == b.lateral.r_squared, tt::tolerance(1e-9));
+    BOOST_TEST(a.lateral.n == b.lateral.n);
+    BOOST_TEST(a.hof.offset.y() == b.hof.offset.y(), tt::tolerance(1e-9));
+    // About 43 steps per stance leg in 60 s; the lateral model explains most of the variance (Wang: > 80 %
+    // with more predictors and phases) and a rightward (+z) COM deviation moves the next foot right (+z).
+    BOOST_TEST(a.lateral.n > 35);
+    BOOST_TEST(a.lateral.r_squared > 0.6);
+    BOOST_TEST(a.lateral.gains(1) > 0.5);
+    BOOST_TEST(a.lateral.residual_sd < 0.015);
+  }
+  // Step width: the right foot lands to the right of the left one and vice versa.
+  BOOST_TEST(fit.getStance(ev::Side::Left).lateral.mean_output > 0.1);
+  BOOST_TEST(fit.getStance(ev::Side::Right).lateral.mean_output < -0.1);
+}
