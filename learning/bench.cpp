@@ -51,29 +51,31 @@ BenchResult benchMlpInference(int repeats, int callsPerRepeat) {
           "deployed policy 53-128-128-23 tanh, float32, one call"};
 }
 
-BenchResult benchPpoUpdate(int repeats) {
+namespace {
+template <class Scalar>
+double timePpoUpdate(int repeats) {
   constexpr int N = 4096;
   std::mt19937_64 rng(20200602);
   std::normal_distribution<double> normal;
-  GaussianPolicy<double> policy(kObs, {128, 128}, kAct, -0.5);
-  ValueNetwork<double> value(kObs, {128, 128});
+  GaussianPolicy<Scalar> policy(kObs, {128, 128}, kAct, Scalar(-0.5));
+  ValueNetwork<Scalar> value(kObs, {128, 128});
   policy.initialize(rng);
   value.initialize(rng);
-  PpoMinibatch<double> data;
+  PpoMinibatch<Scalar> data;
   data.observations.resize(kObs, N);
   data.actions.resize(kAct, N);
-  for (Eigen::Index i = 0; i < data.observations.size(); ++i) data.observations.data()[i] = normal(rng);
+  for (Eigen::Index i = 0; i < data.observations.size(); ++i)
+    data.observations.data()[i] = Scalar(normal(rng));
   data.logProbOld.resize(N);
-  for (int i = 0; i < N; ++i) {
-    const Eigen::VectorXd mean = policy.calcMean(Eigen::VectorXd(data.observations.col(i)));
-    data.actions.col(i) = policy.sampleAction(mean, rng);
-    data.logProbOld(i) = policy.calcLogProb(mean, data.actions.col(i));
-  }
   data.advantages.resize(N);
   data.returns.resize(N);
   for (int i = 0; i < N; ++i) {
-    data.advantages(i) = normal(rng);
-    data.returns(i) = normal(rng);
+    const typename Mlp<Scalar>::Vector mean = policy.calcMean(
+        typename Mlp<Scalar>::Vector(data.observations.col(i)));
+    data.actions.col(i) = policy.sampleAction(mean, rng);
+    data.logProbOld(i) = policy.calcLogProb(mean, data.actions.col(i));
+    data.advantages(i) = Scalar(normal(rng));
+    data.returns(i) = Scalar(normal(rng));
   }
   PpoConfig config;
   config.samplesPerIteration = N;
@@ -81,17 +83,24 @@ BenchResult benchPpoUpdate(int repeats) {
   config.minibatchSize = 256;
   std::vector<double> times;
   for (int r = 0; r < repeats; ++r) {
-    GaussianPolicy<double> p = policy;
-    ValueNetwork<double> v = value;
-    Adam<double> adam(p.getParameterCount() + v.getParameterCount(), AdamSettings{});
+    GaussianPolicy<Scalar> p = policy;
+    ValueNetwork<Scalar> v = value;
+    Adam<Scalar> adam(p.getParameterCount() + v.getParameterCount(), AdamSettings{});
     std::mt19937_64 shuffle(7);
     const auto t0 = std::chrono::steady_clock::now();
     runPpoUpdate(p, v, adam, data, config, 3e-4, shuffle);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  return {"ppo_update_s_per_4096_samples", median(times), "s",
-          "PPO update of 4096 samples: 10 epochs x 16 minibatches of 256, 2x128 policy and "
-          "value, double"};
+  return median(times);
+}
+}  // namespace
+
+BenchResult benchPpoUpdate(Precision precision, int repeats) {
+  const bool isFloat = precision == Precision::kFloat;
+  return {"ppo_update_s_per_4096_samples",
+          isFloat ? timePpoUpdate<float>(repeats) : timePpoUpdate<double>(repeats), "s",
+          std::string("PPO update of 4096 samples: 10 epochs x 16 minibatches of 256, 2x128 "
+                      "policy and value, ") + (isFloat ? "float" : "double")};
 }
 
 }  // namespace exoguard::learning

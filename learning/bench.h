@@ -1,6 +1,8 @@
 // Micro-benchmarks of the learning core for `exoguard bench --json`.
 #pragma once
 
+#include "learning/ppo_config.h"
+
 #include <string>
 
 namespace exoguard::learning {
@@ -20,7 +22,7 @@ BenchResult benchMlpInference(int repeats = 7, int callsPerRepeat = 20000);
 
 /// "ppo_update_s_per_4096_samples": wall seconds of one PPO update (runPpoUpdate: 10 epochs,
 /// minibatches of 256, Adam, clipping) on 4096 synthetic samples with 53-D observations and a
-/// 23-D action, policy and value 2×128 tanh, double precision; median of `repeats`.
-BenchResult benchPpoUpdate(int repeats = 3);
+/// 23-D action, policy and value 2×128 tanh, in `precision`; median of `repeats`.
+BenchResult benchPpoUpdate(Precision precision = Precision::kFloat, int repeats = 3);
 
 }  // namespace exoguard::learning

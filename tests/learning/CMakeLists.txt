@@ -24,3 +24,13 @@ add_dependencies(test_learning_resume learning_train_helper)
 add_test(NAME learning_resume_2ranks COMMAND test_learning_resume)
 set_tests_properties(learning_resume_2ranks PROPERTIES LABELS unit TIMEOUT 600
   ENVIRONMENT "EXOGUARD_TEST_MPI_RANKS=2")
+
+# The learning test: 1 rank directly, 2 ranks under mpiexec (the same binary).
+exoguard_add_test(learning_cartpole SOURCES test_cartpole_learning.cpp LABELS validation
+  DEPS ${_learning_deps})
+add_test(NAME learning_cartpole_2ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+          $<TARGET_FILE:test_learning_cartpole>)
+set_tests_properties(learning_cartpole_2ranks PROPERTIES LABELS validation TIMEOUT 600)
+
+exoguard_add_test(learning_bench SOURCES test_bench.cpp LABELS unit DEPS ${_learning_deps})

@@ -1,0 +1,98 @@
+// Validation of the learning core: PPO learns to balance a Simbody cart-pole.
+//
+// Task: CartPoleEnv (Gym CartPole-v1 physics on Simbody, continuous force, 500-step limit, so
+// the maximum return is 500). Config: tests/learning/data/cartpole_ppo.toml (seed 1, 61 440
+// samples). Run with 1 rank (learning_cartpole) and under mpiexec with 2 (learning_cartpole_2ranks).
+// Thresholds: an untrained policy balances ~20–40 steps; with this budget the stochastic policy's
+// mean return over the last 3 iterations must reach 400, and the deterministic exported policy
+// (mean action) must average ≥ 475 over 5 fresh episodes. Both were reached with margin at this
+// seed (first reached 500 after ~18 k samples with 1 rank, ~37 k with 2) and are far above chance.
+// What this does not prove: that PPO learns the 53-D walking task or any harder task, or that
+// the thresholds hold for every seed (one seed is tested, for determinism).
+#define BOOST_TEST_MODULE learning_cartpole
+#include <boost/test/unit_test.hpp>
+
+#include "learning/envs/cartpole_env.h"
+#include "learning/exported_policy.h"
+#include "learning/gaussian_policy.h"
+#include "learning/mpi_context.h"
+#include "learning/ppo_trainer.h"
+#include "tests/learning/scratch_dir.h"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+using namespace exoguard::learning;
+using exoguard::learning::test::ScratchDir;
+
+namespace {
+
+std::vector<double> readMeanReturns(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; c < 3; ++c) std::getline(ss, cell, ',');
+    out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(ppo_balances_the_simbody_cart_pole_within_the_budget) {
+  const MpiContext& mpi = MpiContext::get();
+  const PpoConfig config =
+      loadPpoConfig(std::filesystem::path(EXOGUARD_SOURCE_DIR) / "tests/learning/data/cartpole_ppo.toml");
+  ScratchDir dir("cartpole_rank" + std::to_string(mpi.getRank()));
+  TrainerOptions options;
+  options.outputDir = dir.path();
+  options.title = "PPO on the Simbody cart-pole, " + std::to_string(mpi.getSize()) + " rank(s)";
+  const auto t0 = std::chrono::steady_clock::now();
+  PpoTrainer trainer([](int) { return std::make_unique<CartPoleEnv>(); }, config, options);
+  const TrainingSummary summary = trainer.run();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  BOOST_TEST_MESSAGE("ranks " << mpi.getSize() << ": " << summary.samples << " samples in "
+                              << seconds << " s, last mean return " << summary.lastMeanReturn);
+  std::printf("learning_cartpole: %d rank(s), %lld samples, %.1f s\n", mpi.getSize(),
+              (long long)summary.samples, seconds);
+  BOOST_CHECK_EQUAL(summary.samples, 61440);
+
+  // Deterministic evaluation of the trained policy (every rank holds the same weights).
+  const int n = 4, k = 1;
+  GaussianPolicy<double> policy(n, config.policyHidden, k, config.initLogStd);
+  policy.setParameters(trainer.getPolicyParameters());
+  CartPoleEnv env;
+  double total = 0;
+  for (int episode = 0; episode < 5; ++episode) {
+    Eigen::VectorXd o = env.reset(1000 + episode);
+    for (;;) {
+      const StepResult r = env.step(policy.calcMean(Eigen::VectorXd(trainer.getNormalizer().normalize(o))));
+      total += r.reward;
+      if (r.end != StepEnd::kContinue) break;
+      o = r.observation;
+    }
+  }
+  BOOST_TEST_MESSAGE("deterministic mean return " << total / 5);
+  BOOST_CHECK_GE(total / 5, 475.0);
+
+  if (mpi.isRoot()) {
+    const std::vector<double> returns = readMeanReturns(PpoTrainer::getLogPath(dir.path()));
+    BOOST_REQUIRE_EQUAL(returns.size(), 30u);
+    BOOST_CHECK_LT(returns.front(), 100.0);  // it had to learn
+    const double last3 = (returns[27] + returns[28] + returns[29]) / 3;
+    BOOST_TEST_MESSAGE("mean return of the last 3 iterations " << last3);
+    BOOST_CHECK_GE(last3, 400.0);
+    // The exported policy (float32, Eigen only) gives the same actions as the trained one.
+    const ExportedPolicy exported =
+        ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir.path()).string());
+    Eigen::VectorXd o = env.reset(77);
+    const double a = policy.calcMean(Eigen::VectorXd(trainer.getNormalizer().normalize(o)))(0);
+    const double b = exported.calcAction(Eigen::VectorXf(o.cast<float>()))(0);
+    BOOST_CHECK_SMALL(a - b, 1e-4 * (1 + std::abs(a)));
+  }
+}
