@@ -1,1 +1,15 @@
-# the exoguard program
+# The exoguard command-line program.
+add_executable(exoguard
+  main.cpp
+  model_setup.cpp
+  cmd_model.cpp
+  cmd_simulate.cpp
+  cmd_bench.cpp
+  cmd_validate.cpp
+  cmd_reference.cpp
+  clip_trial.cpp
+)
+target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(exoguard PRIVATE exoguard::validation exoguard::learning exoguard::controllers
+  exoguard::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+exoguard_target_defaults(exoguard)

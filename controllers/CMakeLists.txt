@@ -6,6 +6,7 @@ exoguard_library(controllers
     pd_hold_controller.cpp
     clip_tracking_controller.cpp
     rollout.cpp
+    trajectory_files.cpp
   DEPS
     exoguard::model
 )

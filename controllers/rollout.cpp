@@ -17,6 +17,8 @@ RecordedStep record(const model::HumanExoSystem& sys, const SimTK::State& s) {
     sys.calcJointTorques(s, r.tau.data());
     r.exo_tau = sys.getExoTorques(s);
     r.p_GP = sys.getPelvis().getBodyOriginLocation(s);
+    r.R_GP = sys.getPelvis().getBodyRotation(s);
+    r.v_GP = sys.getPelvis().getBodyOriginVelocity(s);
     r.p_GCom = sys.calcHumanComPosition(s);
     r.v_GCom = sys.calcHumanComVelocity(s);
     r.F_foot = sys.calcFootGroundForces(s);

@@ -30,6 +30,8 @@ struct RecordedStep {
     std::array<double, 23> q{}, u{}, tau{};  ///< coordinates, speeds, servo torques
     std::vector<double> exo_tau;             ///< applied exo torques
     SimTK::Vec3 p_GP{0}, p_GCom{0}, v_GCom{0};
+    SimTK::Rotation R_GP;                    ///< pelvis orientation
+    SimTK::Vec3 v_GP{0};                     ///< pelvis origin velocity
     std::array<SimTK::Vec3, 2> F_foot{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< GRF on left, right foot
     std::array<SimTK::Vec3, 2> p_heel{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< heel sphere centres
     std::array<SimTK::Vec3, 2> p_toe{SimTK::Vec3(0), SimTK::Vec3(0)};

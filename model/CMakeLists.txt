@@ -11,6 +11,7 @@ exoguard_library(model
     reference_motion.cpp
     sensors.cpp
     fall_detector.cpp
+    inverse_dynamics.cpp
   DEPS
     SimTKsimbody SimTKmath SimTKcommon
     Eigen3::Eigen

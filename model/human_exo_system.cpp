@@ -156,6 +156,14 @@ void HumanExoSystem::buildHuman() {
     const auto& cc = cfg.contact;
     for (const auto& sd : m_human.contact_spheres) {
         const MobilizedBody& mb = m_bodies[m_human.findBody(sd.body)];
+        const int foot = sd.body == "foot_l" ? 0 : sd.body == "foot_r" ? 1 : -1;
+        if (foot < 0)
+            throw InputError(fmt::format("{}: contact sphere '{}' is on '{}': only foot_l and foot_r carry "
+                                         "contact spheres", m_human.file, sd.name, sd.body));
+        if (!cc.enabled) {  // keep the geometry (standing height, support) without the force
+            m_spheres.push_back({SimTK::Force(), foot, mb.getMobilizedBodyIndex(), toVec3(sd.p_BS)});
+            continue;
+        }
         SmoothSphereHalfSpaceForce f(m_forces);
         f.setStiffness(cc.stiffness);
         f.setDissipation(cc.dissipation);
@@ -169,10 +177,6 @@ void HumanExoSystem::buildHuman() {
         f.setContactHalfSpaceBody(m_matter.Ground());
         // The half-space is "inside" for x > 0 of its frame: x must point down for a y-up ground.
         f.setContactHalfSpaceFrame(Transform(Rotation(-0.5 * Pi, ZAxis), Vec3(0)));
-        const int foot = sd.body == "foot_l" ? 0 : sd.body == "foot_r" ? 1 : -1;
-        if (foot < 0)
-            throw InputError(fmt::format("{}: contact sphere '{}' is on '{}': only foot_l and foot_r carry "
-                                         "contact spheres", m_human.file, sd.name, sd.body));
         m_spheres.push_back({f, foot, mb.getMobilizedBodyIndex(), toVec3(sd.p_BS)});
     }
     // Fall sentinels: each non-foot body's joint and its distal end (the child's joint, or for a
@@ -454,6 +458,7 @@ std::array<Vec3, 2> HumanExoSystem::calcFootGroundForces(const State& s) const {
     Vector_<Vec3> particleForces(0);
     Vector mobilityForces(s.getNU());
     for (const auto& sp : m_spheres) {
+        if (sp.force.isEmptyHandle()) continue;
         bodyForces.setToZero();
         mobilityForces.setToZero();
         sp.force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
@@ -470,7 +475,7 @@ Vec3 HumanExoSystem::calcFootCop(const State& s, int foot) const {
     Vec3 weighted(0);
     double total = 0;
     for (const auto& sp : m_spheres) {
-        if (sp.foot != foot) continue;
+        if (sp.foot != foot || sp.force.isEmptyHandle()) continue;
         bodyForces.setToZero();
         sp.force.calcForceContribution(s, bodyForces, particleForces, mobilityForces);
         const double fy = bodyForces[sp.body][1][1];

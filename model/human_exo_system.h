@@ -121,7 +121,7 @@ public:
 private:
     class ServoImpl;
     struct ContactSphere {
-        SimTK::SmoothSphereHalfSpaceForce force;
+        SimTK::Force force;  // empty when contact is disabled
         int foot;  // 0 left, 1 right
         SimTK::MobilizedBodyIndex body;
         SimTK::Vec3 p_BS;

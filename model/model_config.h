@@ -42,6 +42,7 @@ struct ExoConfig {
 
 /// SmoothSphereHalfSpaceForce parameters (DEPENDENCY_NOTES: stable on this machine).
 struct ContactConfig {
+    bool enabled = true;              ///< false: no ground contact (inverse dynamics of a clip)
     double stiffness = 1e7;           ///< E [Pa], [1e5, 1e9]
     double dissipation = 0.5;         ///< c [s/m], [0, 10]
     double static_friction = 0.8;     ///< mu_s [-], [0, 2]

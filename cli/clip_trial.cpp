@@ -1,0 +1,76 @@
+#include "cli/clip_trial.h"
+
+#include "model/inverse_dynamics.h"
+
+namespace exoguard::cli {
+
+validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const model::ReferenceMotion& clip, int cycles) {
+    const double dt = 0.002;
+    const int n = static_cast<int>(std::lround(cycles * clip.getPeriod() / dt));
+    std::vector<model::ReferencePose> poses;
+    for (int i = 0; i < n; ++i) poses.push_back(clip.sample(i * dt));
+    // Inverse dynamics over exactly one cycle, repeated (the clip loops).
+    const int perCycle = static_cast<int>(std::lround(clip.getPeriod() / dt));
+    std::vector<model::ReferencePose> cycle;
+    const double dtc = clip.getPeriod() / perCycle;
+    for (int i = 0; i < perCycle; ++i) cycle.push_back(clip.sample(i * dtc));
+    const auto id = model::calcClipInverseDynamics(sys, cycle, dtc);
+
+    validation::GaitTrial t;
+    t.name = "retargeted DeepMimic walking clip, inverse dynamics";
+    t.body_mass = sys.getHumanMass();
+    t.time.resize(n);
+    for (auto& f : t.feet) {
+        f.p_GHeel.resize(3, n);
+        f.p_GToe.resize(3, n);
+        f.F_GFoot.resize(3, n);
+        f.contact.resize(n);
+    }
+    t.p_GPelvis.resize(3, n);
+    t.v_GPelvis.resize(3, n);
+    t.p_GCom.resize(3, n);
+    t.v_GCom.resize(3, n);
+    t.F_GPelvisResidual.resize(3, n);
+    t.M_GPelvisResidual.resize(3, n);
+    t.F_GPush = Eigen::Matrix3Xd::Zero(3, n);
+    const auto& coords = sys.getCoordinates();
+    for (const auto& c : coords) {
+        t.q[c.name].resize(n);
+        t.tau[c.name].resize(n);
+    }
+    SimTK::State s = sys.makeDefaultState();
+    const auto& spheres = sys.getHuman().contact_spheres;
+    auto put = [](Eigen::Matrix3Xd& m, int i, const SimTK::Vec3& v) { m.col(i) << v[0], v[1], v[2]; };
+    for (int i = 0; i < n; ++i) {
+        model::applyReferencePose(sys, poses[i], s);
+        const auto& d = id[i % perCycle];
+        t.time(i) = i * dt;
+        for (int k = 0; k < model::HumanExoSystem::kNumActuated; ++k) {
+            t.q[coords[k].name](i) = poses[i].q[k];
+            t.tau[coords[k].name](i) = d.tau[k];
+        }
+        for (int side = 0; side < 2; ++side) {
+            SimTK::Vec3 heel(0), toe(0);
+            int nh = 0, nt = 0;
+            for (const auto& sp : spheres) {
+                if (sp.body != (side == 0 ? "foot_l" : "foot_r")) continue;
+                const SimTK::Vec3 p = sys.getFoot(side).findStationLocationInGround(s, SimTK::Vec3(sp.p_BS[0], sp.p_BS[1], sp.p_BS[2]));
+                if (sp.p_BS[0] < 0.05) { heel += p; ++nh; } else { toe += p; ++nt; }
+            }
+            auto& f = t.feet[side];
+            put(f.p_GHeel, i, heel / std::max(nh, 1));
+            put(f.p_GToe, i, toe / std::max(nt, 1));
+            put(f.F_GFoot, i, d.F_GFoot[side]);
+            f.contact(i) = d.contact[side] ? 1.0 : 0.0;
+        }
+        put(t.p_GPelvis, i, poses[i].X_GP.p());
+        put(t.v_GPelvis, i, poses[i].V_GP[1]);
+        put(t.p_GCom, i, sys.calcHumanComPosition(s));
+        put(t.v_GCom, i, sys.calcHumanComVelocity(s));
+        put(t.F_GPelvisResidual, i, d.F_GPelvisResidual);
+        put(t.M_GPelvisResidual, i, d.M_GPelvisResidual);
+    }
+    return t;
+}
+
+}  // namespace exoguard::cli

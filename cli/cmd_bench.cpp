@@ -1,0 +1,89 @@
+// exoguard bench: simulation speed, single thread, median of several runs.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "controllers/pd_hold_controller.h"
+#include "controllers/rollout.h"
+#include "model/input_error.h"
+#include "model/simulation.h"
+
+namespace exoguard::cli {
+
+namespace {
+
+struct Stats {
+    double median, min, max;
+};
+
+Stats stats(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return {v[v.size() / 2], v.front(), v.back()};
+}
+
+// Steps per second of standing under PD hold with ankle balance (no recording, no fall checks
+// beyond the rollout's own), for one model variant.
+std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int runs) {
+    model::ModelConfig cfg;
+    cfg.exo.variant = variant;
+    model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), cfg);
+    const SimTK::State s0 = sys.makeDefaultState();
+    std::array<double, controllers::kNumActuated> pose;
+    sys.getCoordinateValues(s0, pose.data());
+    std::vector<double> rates;
+    for (int r = 0; r < runs; ++r) {
+        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+        model::Simulation sim(sys);
+        sim.initialize(s0);
+        controllers::RolloutOptions opt;
+        opt.duration = seconds;
+        opt.record = false;
+        const auto res = controllers::runRollout(sim, ctrl, nullptr, opt);
+        rates.push_back(sim.getStepCount() / res.wall_seconds);
+    }
+    return rates;
+}
+
+}  // namespace
+
+Runner addBenchCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("bench", "Measure simulation speed (single thread)");
+    auto json = std::make_shared<bool>(false);
+    auto seconds = std::make_shared<double>(2.0);
+    auto runs = std::make_shared<int>(3);
+    cmd->add_flag("--json", *json, "Machine-readable output on stdout");
+    cmd->add_option("--seconds", *seconds, "Simulated seconds per run")->capture_default_str();
+    cmd->add_option("--runs", *runs, "Runs per measurement (median, min, max)")->capture_default_str();
+    return [json, seconds, runs]() {
+        if (*runs < 1 || *runs > 100) throw InputError(fmt::format("--runs = {}: expected 1..100", *runs));
+        if (!(*seconds > 0 && *seconds <= 600)) throw InputError(fmt::format("--seconds = {}: expected (0, 600]", *seconds));
+        nlohmann::json j;
+        j["runs"] = *runs;
+        j["sim_seconds_per_run"] = *seconds;
+        j["control_interval_s"] = 0.002;
+        j["task"] = "standing, PD hold + ankle balance, SemiExplicitEuler 4 x 0.5 ms per 2 ms step";
+        const std::pair<const char*, model::ExoVariant> variants[] = {
+            {"human", model::ExoVariant::None},
+            {"human_sagittal", model::ExoVariant::Sagittal},
+            {"human_sagittal_frontal", model::ExoVariant::SagittalFrontal}};
+        for (const auto& [key, v] : variants) {
+            const Stats st = stats(benchVariant(v, *seconds, *runs));
+            j[std::string(key) + "_steps_per_s"] = st.median;
+            j[std::string(key) + "_steps_per_s_min"] = st.min;
+            j[std::string(key) + "_steps_per_s_max"] = st.max;
+            j[std::string(key) + "_realtime_factor"] = st.median * 0.002;
+            if (!*json)
+                fmt::print("{:<24} {:>8.0f} steps/s (min {:.0f}, max {:.0f}), {:.1f}x real time\n", key, st.median,
+                           st.min, st.max, st.median * 0.002);
+        }
+        j["sagittal_cost_ratio"] = j["human_steps_per_s"].get<double>() / j["human_sagittal_steps_per_s"].get<double>();
+        if (*json) std::cout << j.dump(2) << "\n";
+        return 0;
+    };
+}
+
+}  // namespace exoguard::cli

@@ -1,0 +1,110 @@
+// exoguard simulate: one rollout of the person (and device), with pushes.
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/model_setup.h"
+#include "controllers/clip_tracking_controller.h"
+#include "controllers/pd_hold_controller.h"
+#include "controllers/rollout.h"
+#include "controllers/trajectory_files.h"
+#include "model/input_error.h"
+#include "model/reference_motion.h"
+
+namespace exoguard::cli {
+
+namespace {
+
+struct SimulateFlags {
+    ModelFlags model;
+    double duration = 5.0;
+    std::vector<std::string> pushes;
+    std::string out;
+    std::string controller = "clip";
+    bool json = false;
+};
+
+}  // namespace
+
+Runner addSimulateCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("simulate", "Run the person (and device) forward in time");
+    auto f = std::make_shared<SimulateFlags>();
+    f->model.add(*cmd);
+    cmd->add_option("--duration", f->duration, "Simulated time [s]")->capture_default_str();
+    cmd->add_option("--push", f->pushes, "A push: magnitude=N,direction=DEG,start=S,duration=S (repeatable)");
+    cmd->add_option("--controller", f->controller,
+                    "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
+                    "the standing pose with ankle balance")->capture_default_str();
+    cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
+    cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
+    return [f]() {
+        // Check all input before building or writing anything.
+        if (!(f->duration > 0 && f->duration <= 3600))
+            throw InputError(fmt::format("--duration = {} s: expected a value in (0, 3600] s", f->duration));
+        if (f->controller != "clip" && f->controller != "stand")
+            throw InputError(fmt::format("--controller = '{}': expected clip or stand", f->controller));
+        controllers::RolloutOptions opt;
+        opt.duration = f->duration;
+        for (const auto& p : f->pushes) opt.pushes.push_back(model::parsePush(p));
+        auto sys = f->model.build();
+        model::Simulation sim(*sys);
+        SimTK::State s = sys->makeDefaultState();
+        std::unique_ptr<controllers::HumanController> human;
+        std::unique_ptr<model::ReferenceMotion> ref;
+        if (f->controller == "clip") {
+            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
+                model::ReferenceMotion::defaultTablePath(), *sys));
+            model::applyReferencePose(*sys, ref->sample(0.0), s);
+            human = std::make_unique<controllers::ClipTrackingController>(*ref, controllers::defaultPdGains());
+        } else {
+            std::array<double, controllers::kNumActuated> pose;
+            sys->getCoordinateValues(s, pose.data());
+            human = std::make_unique<controllers::PdHoldController>(controllers::defaultPdGains(), pose);
+        }
+        sim.initialize(s);
+        opt.record = true;
+        const controllers::RolloutResult r = controllers::runRollout(sim, *human, nullptr, opt);
+        if (!f->out.empty()) {
+            std::filesystem::create_directories(f->out);
+            controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
+            controllers::writeTrajectoryCsv(f->out + "/trajectory.csv", *sys, r.steps);
+        }
+        nlohmann::json j;
+        j["fell"] = r.fell;
+        j["fall_time_s"] = r.fell ? nlohmann::json(r.fall_time) : nlohmann::json(nullptr);
+        j["fall_reason"] = r.fall_reason;
+        j["diverged"] = r.diverged;
+        if (r.diverged) j["divergence"] = r.divergence;
+        j["com_velocity_change_mps"] = r.com_velocity_change;
+        j["max_constraint_violation_m"] = r.max_constraint_violation;
+        j["max_exo_torque_Nm"] = r.max_exo_torque;
+        j["sim_seconds"] = r.sim_seconds;
+        j["wall_seconds"] = r.wall_seconds;
+        j["exo"] = f->model.exo;
+        j["controller"] = f->controller;
+        if (!r.steps.empty()) {
+            const auto& a = r.steps.front().p_GP;
+            const auto& b = r.steps.back().p_GP;
+            j["pelvis_travel_m"] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        }
+        if (f->json) {
+            std::cout << j.dump(2) << "\n";
+        } else {
+            fmt::print("simulated {:.3f} s in {:.2f} s wall ({:.1f}x real time)\n", r.sim_seconds, r.wall_seconds,
+                       r.sim_seconds / std::max(r.wall_seconds, 1e-9));
+            if (r.fell) fmt::print("fell at {:.3f} s: {}\n", r.fall_time, r.fall_reason);
+            else fmt::print("did not fall\n");
+            if (r.diverged) fmt::print("simulation diverged: {}\n", r.divergence);
+            for (std::size_t k = 0; k < r.com_velocity_change.size(); ++k)
+                fmt::print("push {}: COM velocity change {:.3f} m/s\n", k + 1, r.com_velocity_change[k]);
+            fmt::print("max constraint violation {:.2e} m, max exo torque {:.2f} N m\n", r.max_constraint_violation,
+                       r.max_exo_torque);
+        }
+        return r.diverged ? 3 : 0;
+    };
+}
+
+}  // namespace exoguard::cli

@@ -1,0 +1,51 @@
+// exoguard validate: the validation suites and their report.
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/clip_trial.h"
+#include "cli/commands.h"
+#include "model/input_error.h"
+#include "validation/gait_suites.h"
+
+namespace exoguard::cli {
+
+namespace {
+struct ValidateFlags {
+    std::string motion, policy, out = "validation_report";
+    std::vector<std::string> suites;
+    bool no_figures = false;
+};
+}  // namespace
+
+Runner addValidateCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
+    auto f = std::make_shared<ValidateFlags>();
+    auto* motion = cmd->add_option("--motion", f->motion, "A GaitTrial CSV (validation/gait_trial.h) to validate");
+    cmd->add_option("--policy", f->policy, "A trained walking policy directory")->excludes(motion);
+    cmd->add_option("--suite", f->suites, "Run only this suite (repeatable); default: all");
+    cmd->add_option("--out", f->out, "Report directory")->capture_default_str();
+    cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
+    return [f]() {
+        validation::ValidateOptions opt;
+        opt.out_dir = f->out;
+        opt.suites = f->suites;
+        opt.make_figures = !f->no_figures;
+        if (!f->motion.empty()) {
+            opt.motion = f->motion;
+            return validation::validateMotionFile(f->motion, opt, std::cout, std::cerr);
+        }
+        if (!f->policy.empty())
+            throw InputError(fmt::format("--policy {}: no walking policy can be loaded yet (issue 5); validate "
+                                         "the reference clip (no arguments) or a --motion file", f->policy));
+        // The best motion the project has today: the retargeted clip and its inverse dynamics.
+        model::ModelConfig cfg;
+        cfg.contact.enabled = false;
+        model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), cfg);
+        const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+        opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
+        return validation::validateGaitTrial(makeClipGaitTrial(sys, clip), opt, std::cout, std::cerr);
+    };
+}
+
+}  // namespace exoguard::cli

@@ -1,0 +1,18 @@
+// The exoguard subcommands. Each registers its flags and returns the process exit code:
+// 0 success, 1 a check failed (validate), 2 bad input.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace exoguard::cli {
+
+using Runner = std::function<int()>;
+
+Runner addModelCommand(CLI::App& app);
+Runner addSimulateCommand(CLI::App& app);
+Runner addBenchCommand(CLI::App& app);
+Runner addValidateCommand(CLI::App& app);
+Runner addReferenceCommand(CLI::App& app);
+
+}  // namespace exoguard::cli

@@ -1,0 +1,20 @@
+// Building the model from the common flags (--model FILE, --exo VARIANT).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "model/human_exo_system.h"
+
+namespace exoguard::cli {
+
+struct ModelFlags {
+    std::string model_file;       ///< empty: the shipped kima port
+    std::string exo = "none";
+    void add(CLI::App& cmd);
+    std::unique_ptr<model::HumanExoSystem> build() const;
+};
+
+}  // namespace exoguard::cli
