@@ -168,6 +168,12 @@ FootPlacementModel fitFootPlacement(const std::vector<Step>& steps, double leg_l
   return m;
 }
 
+FootPlacementModel fitFootPlacementOnTrial(const GaitTrial& trial, const FootPlacementOptions& options) {
+  FootPlacementOptions o = options;
+  if (!(o.leg_length > 0)) o.leg_length = calcMeanBodyPointHeight(trial, o.body_point);
+  return fitFootPlacement(extractSteps(trial, o), o.leg_length, o);
+}
+
 namespace {
 
 nlohmann::json fitToJson(const LinearFit& f, const char* out_unit) {

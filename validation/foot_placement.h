@@ -116,6 +116,10 @@ double calcMeanBodyPointHeight(const GaitTrial& trial, BodyPoint body_point);
 FootPlacementModel fitFootPlacement(const std::vector<Step>& steps, double leg_length,
                                     const FootPlacementOptions& options = {});
 
+/// extractSteps + fitFootPlacement on one trial (what exoguard_fit_foot_placement does), with
+/// options.leg_length = 0 meaning the trial's mean body-point height. Metadata is left empty.
+FootPlacementModel fitFootPlacementOnTrial(const GaitTrial& trial, const FootPlacementOptions& options = {});
+
 /// Recomputes Step::xcom_landing for ω0 = sqrt(g / leg_length).
 void setXcomForLegLength(std::vector<Step>& steps, double leg_length);
 

@@ -63,9 +63,10 @@ Figure makeCycleFigure(const GaitContext& ctx, const std::string& stem, const st
                      "'" + ylabel + "'\nset xrange [0:100]\nplot ";
   if (ref.sd.size()) plot += "$ref using 1:($2-$3):($2+$3) with filledcurves fc rgb '#c8d8f0' fs solid 0.7 title '" +
                              ref_label + " +-1 SD', ";
-  plot += "$ref using 1:2 with lines ls 1 title '" + ref_label + " mean', "
-          "$sim using 1:2 with lines ls 2 title 'simulated, right leg', "
-          "$sim using 1:4 with lines ls 3 title 'simulated, left leg'";
+  // The reference's dashed mean goes last so that it stays visible on top of matching curves.
+  plot += "$sim using 1:2 with lines ls 2 title 'simulated, right leg', "
+          "$sim using 1:4 with lines ls 3 title 'simulated, left leg', "
+          "$ref using 1:2 with lines ls 1 title '" + ref_label + " mean'";
   f.gnuplot = plot;
   f.caption = fmt::format("Mean over strides of each leg, each stride normalised from its heel strike (0 %) to the "
                           "next (100 %). Strides: right {}, left {}.",
@@ -250,8 +251,7 @@ class HipLoopSuite : public Suite {
     f.data.push_back({"ref", {"hip_flexion_deg", "hip_extensor_moment_Nm_per_kg"}, {toStd(ra.mean * kRadToDeg), toStd(-rm.mean)}});
     std::string plot = std::string(kLineStyles) +
                        "set xlabel 'hip flexion (deg)'\nset ylabel 'hip extensor moment (N*m/kg)'\n"
-                       "plot $ref using 1:2 with lines ls 1 title 'Winter 1991', "
-                       "$ref every ::0::0 using 1:2 with points pt 7 ps 1.5 lc rgb '#1f4e9c' title 'heel strike'";
+                       "plot $ref every ::0::0 using 1:2 with points pt 7 ps 1.5 lc rgb '#1f4e9c' title 'heel strike'";
     bool any = false;
     for (Side side : kSides) {
       const LegCycles& leg = ctx.analysis.getLeg(side);
@@ -287,6 +287,7 @@ class HipLoopSuite : public Suite {
                           "points pt 7 ps 1.5 lc rgb '{}' notitle",
                           bn, side == Side::Right ? 2 : 3, sn, bn, side == Side::Right ? "#c0392b" : "#e67e22");
     }
+    plot += ", $ref using 1:2 with lines ls 1 title 'Winter 1991'";
     f.gnuplot = plot;
     f.caption = "Mean stride of each leg; the dot marks heel strike (0 %).";
     if (any) s.figures.push_back(f);

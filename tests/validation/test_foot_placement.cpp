@@ -11,6 +11,11 @@
 
 #include "validation/errors.h"
 #include "validation/foot_placement.h"
+#include "validation/gait_suites.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
 
 namespace ev = exoguard::validation;
 namespace tt = boost::test_tools;
@@ -39,6 +44,49 @@ std::vector<ev::Step> makeSteps(int n_per_leg, double noise_sd, std::mt19937_64&
     }
   }
   return steps;
+}
+
+// Overground walking at 1 m/s: feet alternate at x = 0.6 j, z = -+0.1; the COM moves at 1 m/s with a
+// lateral sway; contact from flags. Landing j at t = 0.6 j (even j: right foot). Each foot is in
+// contact 0.8 s of its 1.2 s stride (double support 0.2 s). If push_dz != 0, a push acts on
+// [2.05, 2.15] s, after which the COM is displaced laterally by push_dz (velocity unchanged), and the
+// right foot's landing at 2.4 s (left stance) is displaced by landing_dz.
+ev::GaitTrial makeSteppingTrial(double push_dz = 0, double landing_dz = 0) {
+  ev::GaitTrial t;
+  t.name = "synthetic steps";
+  t.body_mass = 70;
+  const double rate = 100, T = 0.6;
+  const int n = static_cast<int>(6.0 * rate) + 1;
+  t.time = Eigen::VectorXd::LinSpaced(n, 0, (n - 1) / rate);
+  t.p_GCom.resize(3, n);
+  t.v_GCom.resize(3, n);
+  if (push_dz != 0) t.F_GPush = Eigen::Matrix3Xd::Zero(3, n);
+  for (ev::Side s : ev::kSides) {
+    t.updFoot(s).p_GHeel = Eigen::Matrix3Xd::Zero(3, n);
+    t.updFoot(s).contact = Eigen::VectorXd::Zero(n);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double ti = i / rate;
+    t.p_GCom.col(i) << ti, 1.0, 0.02 * std::sin(M_PI * ti / T) + (push_dz != 0 && i >= 215 ? push_dz : 0.0);
+    t.v_GCom.col(i) << 1.0, 0.0, 0.02 * M_PI / T * std::cos(M_PI * ti / T);
+    if (push_dz != 0 && i >= 205 && i <= 215) t.F_GPush.col(i) << 0.0, 0.0, 100.0;
+    for (ev::Side s : ev::kSides) {
+      const int first = s == ev::Side::Right ? 0 : 1;
+      int j = -1;  // this foot's last landing at or before sample i
+      for (int jj = first; jj * 60 <= i; jj += 2) j = jj;
+      ev::FootSignals& f = t.updFoot(s);
+      const double z = s == ev::Side::Right ? 0.1 : -0.1;
+      if (j < 0) {
+        f.p_GHeel.col(i) << -0.6 * (2 - first), 0.0, z;
+        f.contact(i) = i < 20 ? 1.0 : 0.0;  // stands until 0.2 s, then swings
+        continue;
+      }
+      const int since = i - j * 60;  // samples since landing
+      f.contact(i) = since < 80 ? 1.0 : 0.0;
+      f.p_GHeel.col(i) << 0.6 * j, since < 80 ? 0.0 : 0.05, z + (j == 4 ? landing_dz : 0.0);
+    }
+  }
+  return t;
 }
 
 }  // namespace
@@ -116,44 +164,8 @@ BOOST_AUTO_TEST_CASE(steps_that_obey_the_model_are_predicted_with_zero_error) {
 }
 
 BOOST_AUTO_TEST_CASE(steps_from_a_synthetic_trial_have_the_built_geometry) {
-  // Overground walking at 1 m/s: feet alternate at x = 0.6 k, z = -+0.1; the COM moves at 1 m/s with
-  // a lateral sway; contact from flags. Step k: stance foot lands at 0.6 k, swing foot at 0.6 (k + 1).
-  ev::GaitTrial t;
-  t.name = "synthetic steps";
-  t.body_mass = 70;
-  const double rate = 100, T = 0.6;  // step time 0.6 s
-  const int n = static_cast<int>(6.0 * rate) + 1;
-  t.time = Eigen::VectorXd::LinSpaced(n, 0, (n - 1) / rate);
-  t.p_GCom.resize(3, n);
-  t.v_GCom.resize(3, n);
-  for (ev::Side s : ev::kSides) {
-    t.updFoot(s).p_GHeel = Eigen::Matrix3Xd::Zero(3, n);
-    t.updFoot(s).contact = Eigen::VectorXd::Zero(n);
-  }
-  for (int i = 0; i < n; ++i) {
-    const double ti = t.time(i);
-    t.p_GCom.col(i) << ti, 1.0, 0.02 * std::sin(M_PI * ti / T);
-    t.v_GCom.col(i) << 1.0, 0.0, 0.02 * M_PI / T * std::cos(M_PI * ti / T);
-    // Step j starts at t = j T (heel strike of foot j % 2: even = right). Each foot: stance 0.8 s of
-    // its 1.2 s stride (double support 0.1 s at each end of single support).
-    for (ev::Side s : ev::kSides) {
-      const int first = s == ev::Side::Right ? 0 : 1;
-      // Index of this foot's last landing at or before i.
-      const int ii = i;
-      int j = -1;
-      for (int jj = first; jj * 60 <= ii; jj += 2) j = jj;
-      ev::FootSignals& f = t.updFoot(s);
-      const double z = s == ev::Side::Right ? 0.1 : -0.1;
-      if (j < 0) {
-        f.p_GHeel.col(i) << -0.6 * (2 - first), 0.0, z;
-        f.contact(i) = ii < 20 ? 1.0 : 0.0;  // stands until 0.2 s, then swings
-        continue;
-      }
-      const int since = ii - j * 60;  // samples since landing
-      f.contact(i) = since < 80 ? 1.0 : 0.0;
-      f.p_GHeel.col(i) << 0.6 * j, since < 80 ? 0.0 : 0.05, z;
-    }
-  }
+  const double T = 0.6;
+  const ev::GaitTrial t = makeSteppingTrial();
   ev::FootPlacementOptions o;
   o.leg_length = 1.0;
   const auto steps = ev::extractSteps(t, o);
@@ -189,4 +201,41 @@ BOOST_AUTO_TEST_CASE(model_json_round_trips) {
     BOOST_TEST(r.getStance(s).hof.offset.y() == m.getStance(s).hof.offset.y());
   }
   std::filesystem::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(foot_placement_suite_after_a_push_uses_the_shipped_model) {
+  // After the push the COM is 2 cm further right, its velocity unchanged: Hof's rule predicts the next
+  // foot 2 cm further right; the Wang-type model predicts K(:, p_z) * 2 cm. The foot lands 2 cm right:
+  // Hof's error is zero and the Wang-type error is |(K_x,pz, K_z,pz - 1)| * 2 cm (left stance gains).
+  const double dz = 0.02;
+  auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
+  const ev::StanceFit& left = refs->foot_placement.getStance(ev::Side::Left);
+  const double expected_wang_cm =
+      100 * dz * std::hypot(left.fore_aft.gains(1), left.lateral.gains(1) - 1.0);
+  for (double landing : {dz, dz + 0.05}) {
+    auto trial = std::make_shared<const ev::GaitTrial>(makeSteppingTrial(dz, landing));
+    ev::ValidateOptions o;
+    o.out_dir = std::filesystem::temp_directory_path() / "exoguard_test_report_push";
+    o.make_figures = false;
+    o.suites = {"foot_placement"};
+    std::ostringstream out, err;
+    const int rc = ev::runValidation(o, ev::makeGaitSuites(trial, refs), out, err);
+    std::ifstream in(o.out_dir / "metrics.json");
+    nlohmann::json j;
+    in >> j;
+    std::map<std::string, nlohmann::json> checks;
+    for (const auto& c : j.at("checks")) checks[c.at("name").get<std::string>()] = c;
+    BOOST_TEST_REQUIRE(checks.size() == 2u);
+    const double hof = checks.at("foot_placement.hof_max_error").at("value").get<double>();
+    const double wang = checks.at("foot_placement.wang_max_error").at("value").get<double>();
+    if (landing == dz) {
+      BOOST_TEST(hof < 1e-9);
+      BOOST_TEST(wang == expected_wang_cm, tt::tolerance(1e-6));
+      BOOST_TEST(rc == (expected_wang_cm < 4.0 ? 0 : 1), out.str());
+    } else {  // the foot lands 5 cm wider than Hof predicts: both fail
+      BOOST_TEST(hof == 5.0, tt::tolerance(1e-6));
+      BOOST_TEST(rc == 1);
+      BOOST_TEST(!checks.at("foot_placement.hof_max_error").at("pass").get<bool>());
+    }
+  }
 }

@@ -10,11 +10,15 @@
 #define BOOST_TEST_MODULE validation_reference_data
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <cstdlib>
+#include <map>
+#include <sstream>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "validation/foot_placement.h"
+#include "validation/gait_suites.h"
 #include "validation/moore2015.h"
 #include "validation/winter_reference.h"
 
@@ -110,4 +114,35 @@ BOOST_AUTO_TEST_CASE(foot_placement_refits_to_the_shipped_model) {
   // Step width: the right foot lands to the right of the left one and vice versa.
   BOOST_TEST(fit.getStance(ev::Side::Left).lateral.mean_output > 0.1);
   BOOST_TEST(fit.getStance(ev::Side::Right).lateral.mean_output < -0.1);
+}
+
+BOOST_AUTO_TEST_CASE(moore_trial_through_the_suites_reproduces_the_fit_residuals) {
+  // Validating the Moore trial itself: both legs have their ~44 strides, and predicting every step
+  // from the trial's own mean step with the model fitted on it leaves exactly the fit's residuals:
+  // RMS^2 = sum over stance legs of (N - 5)(sd_x^2 + sd_z^2) / N_total.
+  BOOST_TEST_REQUIRE(std::filesystem::exists(ev::getDefaultMoore2015Dir()), "Moore 2015 data missing");
+  auto trial = std::make_shared<const ev::GaitTrial>(ev::readMoore2015Trial(ev::getDefaultMoore2015Dir()));
+  auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
+  ev::ValidateOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / "exoguard_test_report_moore";
+  o.make_figures = false;
+  o.suites = {"gait_cycle", "foot_placement"};
+  std::ostringstream out, err;
+  BOOST_TEST(ev::runValidation(o, ev::makeGaitSuites(trial, refs), out, err) == 0, out.str() << err.str());
+  std::ifstream in(o.out_dir / "metrics.json");
+  nlohmann::json j;
+  in >> j;
+  std::map<std::string, double> v;
+  for (const auto& c : j.at("checks")) v[c.at("name").get<std::string>()] = c.at("value").get<double>();
+  for (const auto& m : j.at("metrics")) v[m.at("name").get<std::string>()] = m.at("value").get<double>();
+  BOOST_TEST(v.at("gait_cycle.left.strides") >= 40.0);
+  BOOST_TEST(v.at("gait_cycle.right.strides") >= 40.0);
+  BOOST_TEST(v.at("gait_cycle.right.stride_duration") == 1.33, tt::tolerance(0.05));  // event file: ~1.3 s
+  double ss = 0, n = 0;
+  for (ev::Side s : ev::kSides) {
+    const ev::StanceFit& f = refs->foot_placement.getStance(s);
+    ss += (f.lateral.n - 5) * (std::pow(f.lateral.residual_sd, 2) + std::pow(f.fore_aft.residual_sd, 2));
+    n += f.lateral.n;
+  }
+  BOOST_TEST(v.at("foot_placement.all_steps_wang_rms_error") == 100 * std::sqrt(ss / n), tt::tolerance(1e-9));
 }
