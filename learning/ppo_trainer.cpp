@@ -18,6 +18,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -73,8 +75,16 @@ class TrainerImpl final : public PpoTrainer::Impl {
           "PpoTrainer: [training] samples_per_iteration = {} is less than the {} MPI ranks; "
           "expected at least one sample per rank",
           m_config.samplesPerIteration, m_mpi.getSize()));
-    m_env = factory(m_mpi.getRank());
-    if (!m_env) throw std::runtime_error("PpoTrainer: the environment factory returned null");
+    std::string error;
+    try {
+      m_env = factory(m_mpi.getRank());
+      if (!m_env) throw std::runtime_error("the environment factory returned null");
+    } catch (const std::exception& e) {
+      error = fmt::format("rank {}: {}", m_mpi.getRank(), e.what());
+    }
+    if (m_mpi.anyRank(!error.empty()))
+      throw std::runtime_error("PpoTrainer: building the environment failed" +
+                               (error.empty() ? std::string(" on another rank") : ": " + error));
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
     m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
@@ -88,32 +98,25 @@ class TrainerImpl final : public PpoTrainer::Impl {
     m_updateRng = makeRng(m_config.seed, 3, 0);
 
     const auto ckptPath = PpoTrainer::getCheckpointPath(m_options.outputDir);
-    std::string error;
-    if (m_mpi.isRoot()) {
-      try {
-        std::filesystem::create_directories(m_options.outputDir);
-        if (m_options.start == StartMode::kFresh && std::filesystem::exists(ckptPath))
-          throw std::runtime_error("PpoTrainer: '" + ckptPath.string() +
-                                   "' exists; resume it (--resume) or choose another output "
-                                   "directory");
-        if (m_options.start == StartMode::kResume && !std::filesystem::exists(ckptPath))
-          throw std::runtime_error("PpoTrainer: cannot resume: no checkpoint '" +
-                                   ckptPath.string() + "'");
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    m_mpi.broadcastFromRoot(error);
-    if (!error.empty()) throw std::runtime_error(error);
+    onRoot([&] {
+      std::filesystem::create_directories(m_options.outputDir);
+      if (m_options.start == StartMode::kFresh && std::filesystem::exists(ckptPath))
+        throw std::runtime_error("PpoTrainer: '" + ckptPath.string() +
+                                 "' exists; resume it (--resume) or choose another output "
+                                 "directory");
+      if (m_options.start == StartMode::kResume && !std::filesystem::exists(ckptPath))
+        throw std::runtime_error("PpoTrainer: cannot resume: no checkpoint '" +
+                                 ckptPath.string() + "'");
+    });
     if (m_options.start == StartMode::kResume) loadCheckpoint(ckptPath);
-    if (m_mpi.isRoot()) {
+    onRoot([&] {
       writeFileAtomically(m_options.outputDir / "config.toml", formatPpoConfig(m_config));
       m_log = std::make_unique<TrainingLog>(
           PpoTrainer::getLogPath(m_options.outputDir),
           m_options.start == StartMode::kResume ? TrainingLog::OpenMode::kResume
                                                 : TrainingLog::OpenMode::kFresh,
           m_iteration);
-    }
+    });
   }
 
   TrainingSummary run() override {
@@ -147,10 +150,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
 
       const auto t1 = Clock::now();
       std::vector<double> state;
-      if (m_mpi.isRoot()) {
+      onRoot([&] {
         update(gathered, row);
         state = packState();
-      }
+      });
       m_mpi.broadcastFromRoot(state);
       unpackState(state);
       row.updateTime_s = secondsSince(t1);
@@ -161,26 +164,24 @@ class TrainerImpl final : public PpoTrainer::Impl {
       row.iteration = m_iteration;
       row.samples = m_samplesDone;
       row.wallTime_s = m_wallTime_s;
-      if (m_mpi.isRoot()) {
+      onRoot([&] {
         m_log->append(row);
         if (m_options.progress == ProgressOutput::kTerminal) {
           std::printf("%s\n", formatProgressLine(row, totalIterations).c_str());
           std::fflush(stdout);
         }
-      }
+      });
       if (std::isfinite(row.meanReturn)) summary.lastMeanReturn = row.meanReturn;
-      if (m_iteration % m_config.checkpointEvery == 0 || m_iteration == totalIterations)
+      if (m_iteration % m_config.checkpointEvery == 0 || m_iteration == totalIterations) {
         saveCheckpoint();
+        onRoot([&] { writeFigure(); });
+      }
       if (m_options.onIterationEnd) m_options.onIterationEnd(row);
     }
-    if (m_mpi.isRoot()) {
+    onRoot([&] {
       writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
                           PpoTrainer::getExportedPolicyPath(m_options.outputDir));
-      const std::string why = writeLearningCurveFigure(
-          PpoTrainer::getLogPath(m_options.outputDir), m_options.outputDir / "learning_curve",
-          m_options.title);
-      if (!why.empty()) std::fprintf(stderr, "warning: no learning-curve figure: %s\n", why.c_str());
-    }
+    });
     std::vector<double> last{summary.lastMeanReturn};
     m_mpi.broadcastFromRoot(last);
     summary.lastMeanReturn = last[0];
@@ -316,7 +317,36 @@ class TrainerImpl final : public PpoTrainer::Impl {
 
   void saveCheckpoint() {
     const auto rngStates = m_mpi.gatherToRoot(rngToString(m_rolloutRng));
-    if (!m_mpi.isRoot()) return;
+    onRoot([&] { writeCheckpointOnRoot(rngStates); });
+  }
+
+  void writeFigure() const {
+    const std::string why = writeLearningCurveFigure(
+        PpoTrainer::getLogPath(m_options.outputDir), m_options.outputDir / "learning_curve",
+        m_options.title);
+    if (!why.empty()) std::fprintf(stderr, "warning: no learning-curve figure: %s\n", why.c_str());
+  }
+
+  /// Runs `work` on rank 0 only. An exception there is rethrown on rank 0 and reported as a
+  /// std::runtime_error on the other ranks, so that no rank waits forever in a collective.
+  void onRoot(const std::function<void()>& work) const {
+    std::string error;
+    std::exception_ptr failure;
+    if (m_mpi.isRoot()) {
+      try {
+        work();
+      } catch (const std::exception& e) {
+        failure = std::current_exception();
+        error = e.what();
+        if (error.empty()) error = "unknown error";
+      }
+    }
+    if (m_mpi.getSize() > 1) m_mpi.broadcastFromRoot(error);
+    if (failure) std::rethrow_exception(failure);
+    if (!error.empty()) throw std::runtime_error("PpoTrainer: rank 0 failed: " + error);
+  }
+
+  void writeCheckpointOnRoot(const std::vector<std::string>& rngStates) const {
     TrainingCheckpoint c;
     c.precision = m_config.precision;
     c.observationSize = m_policy.getObservationSize();
@@ -343,16 +373,8 @@ class TrainerImpl final : public PpoTrainer::Impl {
 
   void loadCheckpoint(const std::filesystem::path& path) {
     // Rank 0 reads the file and broadcasts its bytes: no shared file system needed.
-    std::string bytes, error;
-    if (m_mpi.isRoot()) {
-      try {
-        bytes = readWholeFile(path);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    m_mpi.broadcastFromRoot(error);
-    if (!error.empty()) throw std::runtime_error(error);
+    std::string bytes;
+    onRoot([&] { bytes = readWholeFile(path); });
     m_mpi.broadcastFromRoot(bytes);
     const std::string file = path.string();
     const TrainingCheckpoint c = decodeCheckpoint(std::move(bytes), file);

@@ -1,6 +1,7 @@
 // Unit test: a training run killed with SIGKILL after a checkpoint and resumed ends with the
 // same weights, Adam state, normaliser and RNG states, bit for bit, as a run never killed; two
-// uninterrupted runs in separate processes agree bit for bit. The runs are child processes
+// uninterrupted runs in separate processes agree bit for bit; an env failing on one rank stops
+// all ranks with an error instead of a hang. The runs are child processes
 // (learning_train_helper); with EXOGUARD_TEST_MPI_RANKS = N > 1 they run under mpiexec -np N.
 #define BOOST_TEST_MODULE learning_resume
 #include <boost/test/unit_test.hpp>
@@ -123,4 +124,14 @@ BOOST_AUTO_TEST_CASE(killed_and_resumed_run_ends_with_the_same_weights) {
   std::ifstream pa(straight / "policy.exgp", std::ios::binary), pb(killed / "policy.exgp", std::ios::binary);
   const std::string ea((std::istreambuf_iterator<char>(pa)), {}), eb((std::istreambuf_iterator<char>(pb)), {});
   BOOST_CHECK(!ea.empty() && ea == eb);
+}
+
+BOOST_AUTO_TEST_CASE(a_failing_environment_on_the_last_rank_stops_every_rank) {
+  // Without the collective error check the other ranks would wait forever in a gather.
+  ScratchDir dir("failure");
+  const auto config = writeConfig(dir);
+  const int status = runHelper({"--config", config.string(), "--out", (dir.path() / "out").string(),
+                                "--fail-on-rank", std::to_string(rankCount() - 1)});
+  BOOST_CHECK(WIFEXITED(status) && WEXITSTATUS(status) != 0);
+  BOOST_CHECK(!std::filesystem::exists(dir.path() / "out" / "checkpoint.bin"));
 }
