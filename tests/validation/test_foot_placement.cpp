@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "test_paths.h"
 #include "validation/errors.h"
 #include "validation/foot_placement.h"
 #include "validation/gait_suites.h"
@@ -190,7 +191,7 @@ BOOST_AUTO_TEST_CASE(model_json_round_trips) {
                                Eigen::Vector2d(0.01, 0.02));
   ev::FootPlacementModel m = ev::fitFootPlacement(steps, 0.97);
   m.metadata = {{"citation", "test"}};
-  const auto path = std::filesystem::temp_directory_path() / "exoguard_test_fp_model.json";
+  const auto path = exoguard::validation::test::scratchPath("fp_model.json");
   ev::writeFootPlacementModelJson(m, path);
   const ev::FootPlacementModel r = ev::readFootPlacementModelJson(path);
   BOOST_TEST(r.leg_length == 0.97);
@@ -215,7 +216,7 @@ BOOST_AUTO_TEST_CASE(foot_placement_suite_after_a_push_uses_the_shipped_model) {
   for (double landing : {dz, dz + 0.05}) {
     auto trial = std::make_shared<const ev::GaitTrial>(makeSteppingTrial(dz, landing));
     ev::ValidateOptions o;
-    o.out_dir = std::filesystem::temp_directory_path() / "exoguard_test_report_push";
+    o.out_dir = exoguard::validation::test::scratchPath("report_push");
     o.make_figures = false;
     o.suites = {"foot_placement"};
     std::ostringstream out, err;

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "test_paths.h"
 #include "validation/csv_table.h"
 #include "validation/errors.h"
 #include "validation/gait_trial.h"
@@ -24,7 +25,7 @@ std::string readFile(const std::filesystem::path& p) {
 }
 
 std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("exoguard_test_" + name);
+  const auto p = exoguard::validation::test::scratchPath(name);
   std::ofstream(p) << text;
   return p;
 }
@@ -109,7 +110,7 @@ BOOST_AUTO_TEST_CASE(gait_trial_csv_round_trips_and_rejects_bad_files) {
   t.updFoot(ev::Side::Right).contact = Eigen::VectorXd::Ones(n);
   t.p_GCom = Eigen::Matrix3Xd::Constant(3, n, 0.9);
   t.F_GPush = Eigen::Matrix3Xd::Zero(3, n);
-  const auto path = std::filesystem::temp_directory_path() / "exoguard_test_trial.csv";
+  const auto path = exoguard::validation::test::scratchPath("trial.csv");
   ev::writeGaitTrialCsv(t, path);
   const ev::GaitTrial r = ev::readGaitTrialCsv(path);
   BOOST_TEST(r.name == "round trip");
@@ -126,15 +127,15 @@ BOOST_AUTO_TEST_CASE(gait_trial_csv_round_trips_and_rejects_bad_files) {
 
   const std::string text = readFile(path);
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("a.csv", replaceOnce(text, "hip_flexion_r", "hip_flex_r"))); },
-                   {"exoguard_test_a.csv", "column 'hip_flex_r'", "x_"});
+                   {"_a.csv", "column 'hip_flex_r'", "x_"});
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("b.csv", replaceOnce(text, "p_GCom_z", "x_p_GCom_z"))); },
-                   {"exoguard_test_b.csv", "p_GCom", "2 of its 3"});
+                   {"_b.csv", "p_GCom", "2 of its 3"});
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("c.csv", replaceOnce(text, "# body_mass = 76.65", "# body_mass = -3"))); },
-                   {"exoguard_test_c.csv", "body_mass", "-3", "> 0 kg"});
+                   {"_c.csv", "body_mass", "-3", "> 0 kg"});
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("d.csv", replaceOnce(text, "# body_mass = 76.65\n", ""))); },
-                   {"exoguard_test_d.csv", "body_mass"});
+                   {"_d.csv", "body_mass"});
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("e.csv", replaceOnce(text, "\n0.02,", "\n0.025,"))); },
-                   {"exoguard_test_e.csv", "field time", "fixed rate"});
+                   {"_e.csv", "field time", "fixed rate"});
   // A contact flag that is not 0 or 1.
   ev::GaitTrial bad = t;
   bad.updFoot(ev::Side::Right).contact(3) = 0.5;
@@ -146,7 +147,7 @@ BOOST_AUTO_TEST_CASE(gait_trial_csv_round_trips_and_rejects_bad_files) {
 }
 
 BOOST_AUTO_TEST_CASE(winter_table_without_metadata_is_refused) {
-  const auto dir = std::filesystem::temp_directory_path() / "exoguard_test_winter";
+  const auto dir = exoguard::validation::test::scratchPath("winter");
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(ev::getDefaultReferenceDataDir() / "winter1991_normal_cadence.csv",
                              dir / "winter1991_normal_cadence.csv", std::filesystem::copy_options::overwrite_existing);

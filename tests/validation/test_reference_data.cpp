@@ -17,6 +17,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "test_paths.h"
 #include "validation/foot_placement.h"
 #include "validation/gait_suites.h"
 #include "validation/moore2015.h"
@@ -124,7 +125,7 @@ BOOST_AUTO_TEST_CASE(moore_trial_through_the_suites_reproduces_the_fit_residuals
   auto trial = std::make_shared<const ev::GaitTrial>(ev::readMoore2015Trial(ev::getDefaultMoore2015Dir()));
   auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
   ev::ValidateOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / "exoguard_test_report_moore";
+  o.out_dir = exoguard::validation::test::scratchPath("report_moore");
   o.make_figures = false;
   o.suites = {"gait_cycle", "foot_placement"};
   std::ostringstream out, err;

@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "synthetic_gait.h"
+#include "test_paths.h"
 #include "validation/csv_table.h"
 #include "validation/gait_suites.h"
 
@@ -41,7 +42,7 @@ Run runSuites(const ev::GaitTrial& trial, const std::string& tag, std::vector<st
               bool figures = false) {
   auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
   ev::ValidateOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / ("exoguard_test_report_" + tag);
+  o.out_dir = exoguard::validation::test::scratchPath("report_" + tag);
   std::filesystem::remove_all(o.out_dir);
   o.make_figures = figures;
   o.suites = std::move(suites);
@@ -208,12 +209,31 @@ BOOST_AUTO_TEST_CASE(no_strides_fail_and_bad_input_exits_two) {
 }
 
 BOOST_AUTO_TEST_CASE(motion_file_round_trip_validates_the_same) {
-  const auto path = std::filesystem::temp_directory_path() / "exoguard_test_winter_motion.csv";
+  const auto path = exoguard::validation::test::scratchPath("winter_motion.csv");
   ev::writeGaitTrialCsv(ev::test::makeSyntheticWinterTrial(winter()), path);
   ev::ValidateOptions o;
-  o.out_dir = std::filesystem::temp_directory_path() / "exoguard_test_report_file";
+  o.out_dir = exoguard::validation::test::scratchPath("report_file");
   o.make_figures = false;
   std::ostringstream out, err;
   BOOST_TEST(ev::validateMotionFile(path, o, out, err) == 0, out.str() << err.str());
   std::filesystem::remove(path);
+}
+
+BOOST_AUTO_TEST_CASE(a_missing_gnuplot_is_reported_not_fatal) {
+  auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
+  ev::ValidateOptions o;
+  o.out_dir = exoguard::validation::test::scratchPath("report_nognuplot");
+  std::filesystem::remove_all(o.out_dir);
+  o.gnuplot = "/nonexistent/gnuplot";
+  o.suites = {"hip_loop"};
+  std::ostringstream out, err;
+  const auto trial = std::make_shared<const ev::GaitTrial>(ev::test::makeSyntheticWinterTrial(winter()));
+  BOOST_TEST(ev::runValidation(o, ev::makeGaitSuites(trial, refs), out, err) == 0);
+  BOOST_TEST(err.str().find("gnuplot failed") != std::string::npos, err.str());
+  std::ifstream html(o.out_dir / "index.html");
+  std::stringstream hs;
+  hs << html.rdbuf();
+  BOOST_TEST(hs.str().find("Figure not drawn") != std::string::npos);
+  BOOST_TEST(std::filesystem::exists(o.out_dir / "figures/hip_loop.gp"));  // the script stays for redrawing
+  BOOST_TEST(!std::filesystem::exists(o.out_dir / "figures/hip_loop.png"));
 }
