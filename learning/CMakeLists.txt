@@ -15,6 +15,7 @@ exoguard_library(learning
     lr_schedule.cpp
     mlp.cpp
     mpi_context.cpp
+    policy_evaluation.cpp
     policy_export.cpp
     ppo_config.cpp
     ppo_loss.cpp

@@ -82,9 +82,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     } catch (const std::exception& e) {
       error = fmt::format("rank {}: {}", m_mpi.getRank(), e.what());
     }
-    if (m_mpi.anyRank(!error.empty()))
-      throw std::runtime_error("PpoTrainer: building the environment failed" +
-                               (error.empty() ? std::string(" on another rank") : ": " + error));
+    throwIfAnyRankFailed("building the environment", error);
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
     m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
@@ -142,9 +140,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
       } catch (const std::exception& e) {
         error = fmt::format("rank {}: {}", rank, e.what());
       }
-      if (m_mpi.anyRank(!error.empty()))
-        throw std::runtime_error("PpoTrainer: rollout failed" +
-                                 (error.empty() ? std::string(" on another rank") : ": " + error));
+      throwIfAnyRankFailed("the rollout", error);
       const auto gathered = m_mpi.gatherToRoot(packed);
       row.rolloutTime_s = secondsSince(t0);
 
@@ -325,6 +321,20 @@ class TrainerImpl final : public PpoTrainer::Impl {
         PpoTrainer::getLogPath(m_options.outputDir), m_options.outputDir / "learning_curve",
         m_options.title);
     if (!why.empty()) std::fprintf(stderr, "warning: no learning-curve figure: %s\n", why.c_str());
+  }
+
+  /// Collective: if `localError` is not empty on any rank, every rank throws; rank 0's message
+  /// lists the errors of all ranks.
+  void throwIfAnyRankFailed(const char* what, const std::string& localError) const {
+    if (!m_mpi.anyRank(!localError.empty())) return;
+    const std::vector<std::string> all = m_mpi.gatherToRoot(localError);
+    std::string message = localError.empty() ? "failed on another rank (see rank 0)" : localError;
+    if (m_mpi.isRoot()) {
+      message.clear();
+      for (const auto& e : all)
+        if (!e.empty()) message += (message.empty() ? "" : "; ") + e;
+    }
+    throw std::runtime_error(fmt::format("PpoTrainer: {} failed: {}", what, message));
   }
 
   /// Runs `work` on rank 0 only. An exception there is rethrown on rank 0 and reported as a

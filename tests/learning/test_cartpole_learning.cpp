@@ -16,6 +16,7 @@
 #include "learning/exported_policy.h"
 #include "learning/gaussian_policy.h"
 #include "learning/mpi_context.h"
+#include "learning/policy_evaluation.h"
 #include "learning/ppo_trainer.h"
 #include "tests/learning/scratch_dir.h"
 
@@ -66,19 +67,13 @@ BOOST_AUTO_TEST_CASE(ppo_balances_the_simbody_cart_pole_within_the_budget) {
   const int n = 4, k = 1;
   GaussianPolicy<double> policy(n, config.policyHidden, k, config.initLogStd);
   policy.setParameters(trainer.getPolicyParameters());
+  const RunningNormalizer& normalizer = trainer.getNormalizer();
   CartPoleEnv env;
-  double total = 0;
-  for (int episode = 0; episode < 5; ++episode) {
-    Eigen::VectorXd o = env.reset(1000 + episode);
-    for (;;) {
-      const StepResult r = env.step(policy.calcMean(Eigen::VectorXd(trainer.getNormalizer().normalize(o))));
-      total += r.reward;
-      if (r.end != StepEnd::kContinue) break;
-      o = r.observation;
-    }
-  }
-  BOOST_TEST_MESSAGE("deterministic mean return " << total / 5);
-  BOOST_CHECK_GE(total / 5, 475.0);
+  const EvaluationResult eval = evaluatePolicy(
+      env, [&](const Eigen::VectorXd& o) { return policy.calcMean(normalizer.normalize(o)); }, 5,
+      1000, 500);
+  BOOST_TEST_MESSAGE("deterministic mean return " << eval.meanReturn);
+  BOOST_CHECK_GE(eval.meanReturn, 475.0);
 
   if (mpi.isRoot()) {
     const std::vector<double> returns = readMeanReturns(PpoTrainer::getLogPath(dir.path()));
@@ -91,7 +86,7 @@ BOOST_AUTO_TEST_CASE(ppo_balances_the_simbody_cart_pole_within_the_budget) {
     const ExportedPolicy exported =
         ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir.path()).string());
     Eigen::VectorXd o = env.reset(77);
-    const double a = policy.calcMean(Eigen::VectorXd(trainer.getNormalizer().normalize(o)))(0);
+    const double a = policy.calcMean(normalizer.normalize(o))(0);
     const double b = exported.calcAction(Eigen::VectorXf(o.cast<float>()))(0);
     BOOST_CHECK_SMALL(a - b, 1e-4 * (1 + std::abs(a)));
   }

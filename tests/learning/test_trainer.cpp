@@ -1,11 +1,13 @@
 // Unit tests of PpoTrainer in one process: the same seed gives bit-identical weights after N
-// iterations (double and float), a different seed does not; output files; start-mode errors.
+// iterations (double and float), a different seed does not; output files; start-mode errors;
+// deterministic policy evaluation.
 #define BOOST_TEST_MODULE learning_trainer
 #include <boost/test/unit_test.hpp>
 
 #include "learning/checkpoint.h"
 #include "learning/envs/cartpole_env.h"
 #include "learning/exported_policy.h"
+#include "learning/policy_evaluation.h"
 #include "learning/ppo_trainer.h"
 #include "tests/learning/scratch_dir.h"
 
@@ -135,4 +137,16 @@ BOOST_AUTO_TEST_CASE(start_mode_errors_name_the_file) {
   PpoConfig single = smallConfig(1);
   single.precision = Precision::kFloat;
   BOOST_CHECK(contains(errorOfTrainer(single, dir.path(), StartMode::kResume), "'precision'"));
+}
+
+BOOST_AUTO_TEST_CASE(evaluation_runs_fixed_seed_episodes_and_caps_their_length) {
+  CartPoleEnv env;
+  const PolicyFunction zero = [](const Eigen::VectorXd&) { return Eigen::VectorXd::Zero(1); };
+  const EvaluationResult free = evaluatePolicy(env, zero, 3, 10, 1000);
+  BOOST_CHECK_EQUAL(free.returns.size(), 3u);
+  BOOST_CHECK(free.meanReturn > 5 && free.meanReturn < 100);  // the pole falls without control
+  BOOST_CHECK(free.returns == evaluatePolicy(env, zero, 3, 10, 1000).returns);  // seeded
+  const EvaluationResult capped = evaluatePolicy(env, zero, 2, 10, 7);
+  BOOST_CHECK(capped.lengths == (std::vector<int>{7, 7}));
+  BOOST_CHECK_THROW(evaluatePolicy(env, zero, 0, 10, 7), std::invalid_argument);
 }
