@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "validation/csv_table.h"
 #include "validation/errors.h"
 
@@ -48,6 +50,21 @@ GaitTrial readMoore2015Trial(const std::filesystem::path& dir) {
   t.updFoot(Side::Right).p_GHeel = read3("RightFoot");
   t.updFoot(Side::Left).F_GFoot = read3("LeftGRF");
   t.updFoot(Side::Right).F_GFoot = read3("RightGRF");
+  // Sagittal angles and moments (see the header for the mapping and how it was established).
+  for (Side s : kSides) {
+    const std::string src = s == Side::Left ? "Left" : "Right";
+    const std::string sfx = std::string("_") + getSideSuffix(s);
+    auto col = [&](const std::string& name) {
+      const auto& c = data.getColumn(src + name);
+      return Eigen::Map<const Eigen::VectorXd>(c.data(), n).eval();
+    };
+    t.q["hip_flexion" + sfx] = col("HipFlexionAngle");
+    t.q["knee_flexion" + sfx] = col("KneeFlexionAngle");
+    t.q["ankle_dorsiflexion" + sfx] = -(col("AnklePlantarFlexionAngle").array() + M_PI / 2).matrix();
+    t.tau["hip_flexion" + sfx] = col("HipFlexionMoment");
+    t.tau["knee_flexion" + sfx] = col("KneeFlexionMoment");
+    t.tau["ankle_dorsiflexion" + sfx] = -col("AnklePlantarFlexionMoment");
+  }
   t.p_GCom = read3("COM");
   t.v_GCom = calcDerivative(t.p_GCom, dt);
   checkGaitTrial(t, data.getSource());

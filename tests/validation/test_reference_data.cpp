@@ -147,3 +147,30 @@ BOOST_AUTO_TEST_CASE(moore_trial_through_the_suites_reproduces_the_fit_residuals
   }
   BOOST_TEST(v.at("foot_placement.all_steps_wang_rms_error") == 100 * std::sqrt(ss / n), tt::tolerance(1e-9));
 }
+
+BOOST_AUTO_TEST_CASE(a_healthy_adult_passes_the_hip_and_knee_checks) {
+  // Property of the thresholds: one healthy adult's treadmill walking (Moore et al. 2015, 0.8 m/s,
+  // slower than Winter's 1.33 m/s) passes every hip- and knee-angle check on both legs, so those
+  // thresholds are not stricter than human variation. Not asserted, and reported to review: this
+  // slow trial fails ankle r >= 0.8 (r ~ 0.5-0.66: later toe-off at 66 % stance) and, on the left,
+  // the hip moment range (-32 %).
+  auto trial = std::make_shared<const ev::GaitTrial>(ev::readMoore2015Trial(ev::getDefaultMoore2015Dir()));
+  auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
+  ev::ValidateOptions o;
+  o.out_dir = exoguard::validation::test::scratchPath("report_moore_angles");
+  o.make_figures = false;
+  o.suites = {"joint_angles"};
+  std::ostringstream out, err;
+  ev::runValidation(o, ev::makeGaitSuites(trial, refs), out, err);
+  std::ifstream in(o.out_dir / "metrics.json");
+  nlohmann::json j;
+  in >> j;
+  int n = 0;
+  for (const auto& c : j.at("checks")) {
+    const std::string name = c.at("name").get<std::string>();
+    if (name.find(".hip_") == std::string::npos && name.find(".knee_") == std::string::npos) continue;
+    ++n;
+    BOOST_TEST(c.at("pass").get<bool>(), name << " = " << c.at("value"));
+  }
+  BOOST_TEST(n == 10);  // (3 hip + 2 knee) x 2 legs
+}
