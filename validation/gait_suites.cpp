@@ -64,8 +64,8 @@ Figure makeCycleFigure(const GaitContext& ctx, const std::string& stem, const st
   if (ref.sd.size()) plot += "$ref using 1:($2-$3):($2+$3) with filledcurves fc rgb '#c8d8f0' fs solid 0.7 title '" +
                              ref_label + " +-1 SD', ";
   // The reference's dashed mean goes last so that it stays visible on top of matching curves.
-  plot += "$sim using 1:2 with lines ls 2 title 'simulated, right leg', "
-          "$sim using 1:4 with lines ls 3 title 'simulated, left leg', "
+  plot += "$sim using 1:2 with lines ls 2 title 'motion, right leg', "
+          "$sim using 1:4 with lines ls 3 title 'motion, left leg', "
           "$ref using 1:2 with lines ls 1 title '" + ref_label + " mean'";
   f.gnuplot = plot;
   f.caption = fmt::format("Mean over strides of each leg, each stride normalised from its heel strike (0 %) to the "
@@ -283,7 +283,7 @@ class HipLoopSuite : public Suite {
       s.metrics.push_back({p + ".moment_range", h.moment_range, "N*m/kg", "hip moment range"});
       const std::string bn = std::string("sim_") + getSideSuffix(side);
       f.data.push_back({bn, {"hip_flexion_deg", "hip_extensor_moment_Nm_per_kg"}, {toStd(a->mean * kRadToDeg), toStd(-m->mean)}});
-      plot += fmt::format(", ${} using 1:2 with lines ls {} title 'simulated, {} leg', ${} every ::0::0 using 1:2 with "
+      plot += fmt::format(", ${} using 1:2 with lines ls {} title 'motion, {} leg', ${} every ::0::0 using 1:2 with "
                           "points pt 7 ps 1.5 lc rgb '{}' notitle",
                           bn, side == Side::Right ? 2 : 3, sn, bn, side == Side::Right ? "#c0392b" : "#e67e22");
     }
@@ -493,18 +493,21 @@ class FootPlacementSuite : public Suite {
         std::vector<double> tl, sim, wang, hof;
         for (const auto& q : preds) {
           tl.push_back(q.step.t_landing);
-          sim.push_back(100 * q.step.foot(axis));
-          wang.push_back(100 * q.predicted_wang(axis));
-          hof.push_back(100 * q.predicted_hof(axis));
+          // Deviations from the nominal step: the absolute step width would hide them.
+          sim.push_back(100 * (q.step.foot(axis) - q.nominal_foot(axis)));
+          wang.push_back(100 * (q.predicted_wang(axis) - q.nominal_foot(axis)));
+          hof.push_back(100 * (q.predicted_hof(axis) - q.nominal_foot(axis)));
         }
-        f.data.push_back({"fp", {"t_landing_s", "simulated_cm", "wang_cm", "hof_cm"}, {tl, sim, wang, hof}});
+        f.data.push_back({"fp", {"t_landing_s", "motion_dev_cm", "wang_dev_cm", "hof_dev_cm"}, {tl, sim, wang, hof}});
         f.gnuplot = std::string(kLineStyles) + "set xlabel 'landing time (s)'\nset ylabel '" +
-                    (axis == 0 ? "fore-aft position from the stance foot (cm)" : "lateral position from the stance foot, + right (cm)") +
-                    "'\nplot $fp using 1:2 with points pt 7 ps 1.4 lc rgb '#c0392b' title 'simulated', "
+                    (axis == 0 ? "fore-aft deviation from the nominal step (cm)" : "lateral deviation from the nominal step, + right (cm)") +
+                    "'\nplot $fp using 1:2 with points pt 7 ps 1.4 lc rgb '#c0392b' title 'this motion', "
                     "$fp using 1:3 with points pt 6 ps 1.8 lc rgb '#1f4e9c' title 'Wang-type model (Moore 2015 fit)', "
                     "$fp using 1:4 with points pt 4 ps 1.8 lc rgb '#27ae60' title 'Hof XcoM rule'";
-        f.caption = pushes.empty() ? "Every step of the motion, predicted from its mean step."
-                                   : "The first step after each push whose mid-stance follows the push.";
+        f.caption = std::string("Landing position of the swing foot relative to the stance foot, minus the nominal "
+                                "(mean unperturbed) step of the same stance leg. ") +
+                    (pushes.empty() ? "Every step of the motion, predicted from its mean step."
+                                    : "The first step after each push whose mid-stance follows the push.");
         s.figures.push_back(f);
       }
     }
