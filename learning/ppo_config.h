@@ -17,9 +17,11 @@ enum class Precision : std::uint8_t { kFloat = 0, kDouble = 1 };
 /// common continuous-control settings [Andrychowicz et al. 2021].
 struct PpoConfig {
   // [training]
-  std::uint64_t seed = 1;                 ///< seed; any value. [training] seed
-  std::int64_t totalSamples = 1'000'000;  ///< sample budget (env steps, all ranks), ≥ 1
-  int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8]
+  std::uint64_t seed = 1;                 ///< master seed, [0, 2^63 − 1] (TOML integers are signed)
+  std::int64_t totalSamples = 1'000'000;  ///< sample budget (env steps, all ranks), [1, 2^50];
+                                          ///< rounded up to whole iterations
+  int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8];
+                                          ///< each rank's share should exceed a typical episode
   int checkpointEvery = 10;               ///< iterations between checkpoints, [1, 1e6]
 
   // [ppo]

@@ -13,6 +13,7 @@
 #include "learning/value_network.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <fmt/ranges.h>
 
 #include <chrono>
@@ -174,13 +175,24 @@ class TrainerImpl final : public PpoTrainer::Impl {
       }
       if (m_options.onIterationEnd) m_options.onIterationEnd(row);
     }
-    onRoot([&] {
-      writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
-                          PpoTrainer::getExportedPolicyPath(m_options.outputDir));
-    });
     std::vector<double> last{summary.lastMeanReturn};
     m_mpi.broadcastFromRoot(last);
     summary.lastMeanReturn = last[0];
+    onRoot([&] {
+      writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
+                          PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+      nlohmann::json json;
+      json["iterations"] = m_iteration;
+      json["samples"] = m_samplesDone;
+      json["mpi_ranks"] = m_mpi.getSize();
+      json["seed"] = m_config.seed;
+      json["precision"] = m_config.precision == Precision::kFloat ? "float" : "double";
+      if (std::isfinite(summary.lastMeanReturn)) json["last_mean_return"] = summary.lastMeanReturn;
+      else json["last_mean_return"] = nullptr;
+      json["wall_time_s"] = m_wallTime_s;
+      json["exported_policy"] = PpoTrainer::getExportedPolicyPath(m_options.outputDir).filename().string();
+      writeFileAtomically(m_options.outputDir / "summary.json", json.dump(2) + "\n");
+    });
     summary.iterations = m_iteration;
     summary.samples = m_samplesDone;
     return summary;

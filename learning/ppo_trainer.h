@@ -54,11 +54,18 @@ struct TrainingSummary {
 ///
 /// Every episode of an iteration starts from env.reset(seed) with a seed drawn from the rank's
 /// RNG, and the open episode at the end of an iteration is truncated (bootstrapped), so the env
-/// needs no state in the checkpoint: a resumed run continues bit for bit.
+/// needs no state in the checkpoint: a resumed run continues bit for bit. Hence each rank's
+/// share of samplesPerIteration should be longer than a typical episode, or late-episode states
+/// are never visited.
+///
+/// Resuming needs the same network sizes, precision and rank count (checked, with an error
+/// naming the checkpoint field). Other config values may change (e.g. a larger total_samples to
+/// extend a run), but then the run is no longer identical to an uninterrupted one.
 ///
 /// Files in outputDir (written by rank 0): checkpoint.bin (every checkpointEvery iterations and
-/// at the end, atomically), log.csv, config.toml, learning_curve.{png,svg,gp}, policy.exgp (the
-/// exported policy, at the end).
+/// at the end, atomically), log.csv, config.toml, learning_curve.{png,svg,gp} (at each
+/// checkpoint), and at the end policy.exgp (the exported policy) and summary.json (iterations,
+/// samples, ranks, last mean return, wall time).
 class PpoTrainer {
  public:
   /// Builds the env, the networks and, for kResume, loads the checkpoint. Collective.

@@ -116,6 +116,8 @@ BOOST_AUTO_TEST_CASE(killed_and_resumed_run_ends_with_the_same_weights) {
   BOOST_CHECK_EQUAL(countLogRows(killed / "log.csv"), 3);  // iteration 3 was logged, not saved
   BOOST_CHECK(!std::filesystem::exists(killed / "policy.exgp"));
 
+  // A kill in the middle of a checkpoint write leaves a partial temp file; it must not matter.
+  dir.write("killed/checkpoint.bin.tmp", "EXGCKPT\n partial");
   BOOST_REQUIRE_EQUAL(runHelper({"--config", cfg, "--out", killed.string(), "--resume"}), 0);
   const TrainingCheckpoint k = readCheckpoint(killed / "checkpoint.bin");
   checkSameState(s, k);

@@ -116,6 +116,9 @@ BOOST_AUTO_TEST_CASE(a_run_writes_log_checkpoint_figure_and_exported_policy) {
   BOOST_CHECK_EQUAL(loadPpoConfig(dir.path() / "config.toml").seed, 6u);
   BOOST_CHECK_EQUAL(head(dir.path() / "learning_curve.png", 4), std::string("\x89PNG"));
   BOOST_CHECK(contains(head(dir.path() / "learning_curve.svg", 400), "<svg"));
+  std::ifstream summary(dir.path() / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(summary)), {});
+  BOOST_CHECK(contains(json, "\"iterations\": 4") && contains(json, "\"samples\": 2048"));
   const ExportedPolicy exported =
       ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir.path()).string());
   BOOST_CHECK_EQUAL(exported.getObservationSize(), 4);
