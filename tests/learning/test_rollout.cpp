@@ -1,0 +1,111 @@
+// Unit tests of rollout collection: episode ends are recorded as the env reports them, the open
+// episode at the end of the buffer becomes a truncation, bootstrap values are V of the final
+// observation, resets draw seeds from the RNG, and the policy's log-probabilities are stored.
+#define BOOST_TEST_MODULE learning_rollout
+#include <boost/test/unit_test.hpp>
+
+#include "learning/rollout.h"
+
+#include <random>
+
+using namespace exoguard::learning;
+
+namespace {
+
+/// Episodes of exactly `length` steps, ended by `end`. o = (steps so far, seed mod 1000), r = 1.
+class FixedLengthEnv final : public Environment {
+ public:
+  FixedLengthEnv(int length, StepEnd end) : m_length(length), m_end(end) {}
+  int getObservationSize() const override { return 2; }
+  int getActionSize() const override { return 1; }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    m_step = 0;
+    m_seed = double(seed % 1000);
+    seeds.push_back(seed);
+    return observe();
+  }
+  StepResult step(const Eigen::VectorXd&) override {
+    ++m_step;
+    StepResult r;
+    r.observation = observe();
+    r.reward = 1.0;
+    r.end = m_step == m_length ? m_end : StepEnd::kContinue;
+    return r;
+  }
+  std::vector<std::uint64_t> seeds;
+
+ private:
+  Eigen::VectorXd observe() const { return Eigen::Vector2d(m_step, m_seed); }
+  int m_length;
+  StepEnd m_end;
+  int m_step = 0;
+  double m_seed = 0;
+};
+
+struct Nets {
+  GaussianPolicy<double> policy{2, {4}, 1, -1.0};
+  ValueNetwork<double> value{2, {4}};
+  Nets() {
+    std::mt19937_64 rng(1);
+    policy.initialize(rng);
+    value.initialize(rng);
+  }
+};
+
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(time_limits_and_buffer_end_are_truncations_with_bootstrap, Nets) {
+  FixedLengthEnv env(3, StepEnd::kTruncated);
+  std::mt19937_64 rng(5);
+  const RolloutBuffer<double> b = collectRollout(env, policy, value, nullptr, 8, rng);
+  const std::vector<StepEnd> expected{StepEnd::kContinue, StepEnd::kContinue, StepEnd::kTruncated,
+                                      StepEnd::kContinue, StepEnd::kContinue, StepEnd::kTruncated,
+                                      StepEnd::kContinue, StepEnd::kTruncated};
+  BOOST_CHECK(b.ends == expected);
+  // The two episodes the env ended count; the one cut by the buffer does not.
+  BOOST_CHECK((b.episodeReturns == std::vector<double>{3, 3}));
+  BOOST_CHECK((b.episodeLengths == std::vector<double>{3, 3}));
+  // Bootstrap V(final observation): (3, seed) after a time limit, (2, seed) at the buffer end.
+  const double seed0 = double(env.seeds[0] % 1000), seed2 = double(env.seeds[2] % 1000);
+  BOOST_CHECK_EQUAL(b.bootstrapValues[2], value.calcValue(Eigen::Vector2d(3, seed0)));
+  BOOST_CHECK_EQUAL(b.bootstrapValues[7], value.calcValue(Eigen::Vector2d(2, seed2)));
+  BOOST_CHECK_EQUAL(b.bootstrapValues[0], 0.0);
+  // Three resets, seeds from the RNG (distinct), observations restart at 0.
+  BOOST_REQUIRE_EQUAL(env.seeds.size(), 3u);
+  BOOST_CHECK(env.seeds[0] != env.seeds[1]);
+  BOOST_CHECK_EQUAL(b.rawObservations(0, 3), 0.0);
+  BOOST_CHECK_EQUAL(b.rawObservations(1, 3), double(env.seeds[1] % 1000));
+  // Stored log π and V match the networks at the stored observation and action.
+  const Eigen::VectorXd o4 = b.observations.col(4), a4 = b.actions.col(4);
+  BOOST_CHECK_EQUAL(b.logProbs[4], policy.calcLogProb(policy.calcMean(o4), a4));
+  BOOST_CHECK_EQUAL(b.values[4], value.calcValue(o4));
+}
+
+BOOST_FIXTURE_TEST_CASE(terminations_are_not_bootstrapped_and_normaliser_is_applied, Nets) {
+  FixedLengthEnv env(2, StepEnd::kTerminated);
+  std::mt19937_64 rng(6);
+  RunningNormalizer normalizer(2, 10.0);
+  Eigen::MatrixXd data(2, 3);
+  data << 0, 1, 2, 100, 300, 500;
+  normalizer.update(data);
+  const RolloutBuffer<double> b = collectRollout(env, policy, value, &normalizer, 4, rng);
+  BOOST_CHECK(b.ends[1] == StepEnd::kTerminated && b.ends[3] == StepEnd::kTerminated);
+  BOOST_CHECK_EQUAL(b.bootstrapValues[1], 0.0);
+  BOOST_CHECK((b.observations.col(2) - normalizer.normalize(b.rawObservations.col(2))).norm() == 0);
+  // Same RNG seed, same buffer, bit for bit.
+  FixedLengthEnv env2(2, StepEnd::kTerminated);
+  std::mt19937_64 rng2(6);
+  const RolloutBuffer<double> c = collectRollout(env2, policy, value, &normalizer, 4, rng2);
+  BOOST_CHECK(b.actions == c.actions);
+}
+
+BOOST_FIXTURE_TEST_CASE(wrong_sized_environments_are_rejected, Nets) {
+  FixedLengthEnv env(2, StepEnd::kTerminated);
+  GaussianPolicy<double> wide(3, {4}, 1, -1.0);
+  ValueNetwork<double> wideValue(3, {4});
+  std::mt19937_64 rng(7);
+  BOOST_CHECK_EXCEPTION(collectRollout(env, wide, wideValue, nullptr, 4, rng), std::runtime_error,
+                        [](const std::exception& e) {
+                          return std::string(e.what()).find("differ from the policy") != std::string::npos;
+                        });
+}
