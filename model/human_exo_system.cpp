@@ -137,7 +137,7 @@ void HumanExoSystem::buildHuman() {
         for (int k = 0; k < static_cast<int>(b.coordinates.size()); ++k) {
             const auto& c = b.coordinates[k];
             m_coords.push_back({c.name, mb.getMobilizedBodyIndex(), k, c.range_low, c.range_high});
-            if (c.damping > 0) Force::MobilityLinearDamper(m_forces, mb, MobilizerUIndex(k), c.damping);
+            if (c.damping > 0 && cfg.limits.joint_damping) Force::MobilityLinearDamper(m_forces, mb, MobilizerUIndex(k), c.damping);
             if (c.stiffness > 0) Force::MobilityLinearSpring(m_forces, mb, MobilizerQIndex(k), c.stiffness, 0.0);
             if (cfg.limits.enabled && cfg.limits.stiffness > 0)
                 Force::MobilityLinearStop(m_forces, mb, MobilizerQIndex(k), cfg.limits.stiffness,
@@ -401,6 +401,7 @@ std::vector<double> HumanExoSystem::getExoTorques(const State& s) const {
     const int n = numExoActuators();
     std::vector<double> out(n);
     const Vector& f = m_discrete.getAllMobilityForces(s);
+    if (f.size() == 0) return out;  // never set: zero
     for (int a = 0; a < n; ++a) out[a] = m_exoLinks[a % 2].getOneFromUPartition(s, a / 2, f);
     return out;
 }

@@ -126,8 +126,11 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
             else throw InputError(fmt::format("{} = '{}': expected weld_constraint or rigid_mount", s.where("anchor"), a));
         }
     });
-    readSection("contact", [](StrictTable&) {});
-    readSection("limits", [&](StrictTable& s) { c.limits.enabled = s.getBool("enabled", c.limits.enabled); });
+    readSection("contact", [&](StrictTable& s) { c.contact.enabled = s.getBool("enabled", c.contact.enabled); });
+    readSection("limits", [&](StrictTable& s) {
+        c.limits.enabled = s.getBool("enabled", c.limits.enabled);
+        c.limits.joint_damping = s.getBool("joint_damping", c.limits.joint_damping);
+    });
     readSection("integrator", [&](StrictTable& s) {
         if (!s.has("kind")) return;
         const std::string k = s.requireString("kind");

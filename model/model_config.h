@@ -55,6 +55,7 @@ struct ContactConfig {
 /// Compliant joint limits (Force::MobilityLinearStop), f = -k x (1 + d qdot) past a bound.
 struct JointLimitConfig {
     bool enabled = true;
+    bool joint_damping = true;        ///< the description's joint damping (false: for energy tests)
     double stiffness = 300.0;         ///< k [N m/rad], [0, 1e5]
     double dissipation = 1.0;         ///< d [s/rad], [0, 100]
 };

@@ -1,0 +1,154 @@
+// Unit: impulse of a push, energy conservation, attachment constraints, the exo torque clamp,
+// the sensor delay.
+#define BOOST_TEST_MODULE model_dynamics
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "model/delay_line.h"
+#include "model/sensors.h"
+#include "controllers/pd_hold_controller.h"
+#include "controllers/rollout.h"
+#include "tests/model/test_helpers.h"
+
+using namespace exoguard;
+using namespace exoguard::model;
+
+namespace {
+
+// Free-floating: no contact, the model held in the air (gravity acts vertically only).
+ModelConfig freeFloating(ExoVariant v = ExoVariant::None) {
+    ModelConfig c = test::withExo(v);
+    c.contact.enabled = false;
+    return c;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(push_changes_com_velocity_by_impulse_over_mass) {
+    // Newton: a horizontal 800 N push for 50 ms changes the COM's horizontal velocity by
+    // F dt / M = 40 / 76.652 = 0.522 m/s (the paper's "roughly 0.5 m/s"), whatever the joints do.
+    for (ExoVariant v : {ExoVariant::None, ExoVariant::Sagittal}) {
+        auto sys = test::makeSystem(freeFloating(v));
+        Simulation sim(*sys);
+        SimTK::State s = sys->makeDefaultState();
+        sim.initialize(s);
+        // Not aligned with the 2 ms grid on purpose: the push impulse must still be exact.
+        sim.setPushes({Push{800.0, 0.0, 0.0031, 0.050}});
+        const auto& matter = sys->getMatter();
+        const SimTK::Vec3 v0 = matter.calcSystemMassCenterVelocityInGround(sim.getState());
+        for (int i = 0; i < 40; ++i) BOOST_REQUIRE(sim.step() == StepStatus::Ok);
+        const SimTK::Vec3 v1 = matter.calcSystemMassCenterVelocityInGround(sim.getState());
+        const double M = sys->getHumanMass() + sys->getExoMass();
+        BOOST_TEST_INFO("exo " << toString(v) << " dv " << v1[0] - v0[0]);
+        BOOST_CHECK_CLOSE(v1[0] - v0[0], 800.0 * 0.050 / M, 1.0);  // within 1 %
+        BOOST_CHECK_SMALL(v1[2] - v0[2], 1e-9);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(energy_is_conserved_without_contact_damping_or_actuation) {
+    // With no contact, damping, limits or actuation the system is conservative. Semi-explicit
+    // Euler is symplectic: its energy error oscillates with amplitude O(h) and does not drift (1.2 %
+    // of the kinetic energy measured with every joint spinning at 1 rad/s at h = 0.5 ms; we allow
+    // 2 %), and must be larger than the error of an accurate RK-Merson run (1e-4 % allowed).
+    double worstByKind[2] = {0, 0};
+    for (IntegratorKind kind : {IntegratorKind::SemiExplicitEuler, IntegratorKind::RungeKuttaMerson}) {
+        ModelConfig c = freeFloating();
+        c.limits.enabled = false;
+        c.limits.joint_damping = false;
+        c.integrator.kind = kind;
+        c.integrator.accuracy = 1e-8;
+        auto sys = test::makeSystem(c);
+        SimTK::State s = sys->makeDefaultState();
+        // Spin the limbs: every joint moving at 1 rad/s, the pelvis tumbling.
+        std::array<double, 23> q{}, u{};
+        for (auto& x : u) x = 1.0;
+        sys->setHumanState(s, SimTK::Transform(SimTK::Vec3(0, 2, 0)),
+                           SimTK::SpatialVec(SimTK::Vec3(0.5, 0.2, -0.3), SimTK::Vec3(1, 2, 0)), q.data(), u.data());
+        Simulation sim(*sys);
+        sim.initialize(s);
+        const auto& system = sys->getSystem();
+        const double E0 = system.calcEnergy(sim.getState());
+        const double KE0 = system.calcKineticEnergy(sim.getState());
+        double worst = 0;
+        for (int i = 0; i < 500; ++i) {
+            BOOST_REQUIRE(sim.step() == StepStatus::Ok);
+            worst = std::max(worst, std::abs(system.calcEnergy(sim.getState()) - E0));
+        }
+        const double tol = kind == IntegratorKind::SemiExplicitEuler ? 2e-2 : 1e-6;
+        BOOST_TEST_INFO(toString(kind) << ": worst energy error " << worst << " J of KE " << KE0 << " J");
+        BOOST_CHECK_LT(worst, tol * KE0);
+        worstByKind[kind == IntegratorKind::SemiExplicitEuler ? 0 : 1] = worst;
+    }
+    BOOST_CHECK_GT(worstByKind[0], worstByKind[1]);
+}
+
+BOOST_AUTO_TEST_CASE(attachment_constraints_hold_during_motion) {
+    for (ExoVariant v : {ExoVariant::Sagittal, ExoVariant::SagittalFrontal}) {
+        auto sys = test::makeSystem(test::withExo(v));
+        SimTK::State s = sys->makeDefaultState();
+        BOOST_CHECK_LT(sys->calcConstraintViolation(s), 1e-6);
+        // Swing the legs hard: PD towards a flexed, abducted pose while the exo pushes.
+        std::array<double, 23> pose{};
+        sys->getCoordinateValues(s, pose.data());
+        pose[0] = 0.6;
+        pose[6] = -0.3;
+        pose[1] = -0.2;
+        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+        Simulation sim(*sys);
+        sim.initialize(s);
+        controllers::RolloutOptions opt;
+        opt.duration = 1.0;
+        opt.stop_on_fall = false;
+        const auto r = controllers::runRollout(sim, ctrl, nullptr, opt);
+        BOOST_TEST_INFO(toString(v) << " worst violation " << r.max_constraint_violation);
+        BOOST_CHECK(!r.diverged);
+        BOOST_CHECK_LT(r.max_constraint_violation, 1e-6);  // metres (and radians)
+    }
+}
+
+BOOST_AUTO_TEST_CASE(exo_torque_clamp_holds_whatever_is_asked) {
+    auto sys = test::makeSystem(test::withExo(ExoVariant::SagittalFrontal));
+    SimTK::State s = sys->makeDefaultState();
+    const auto applied = sys->setExoTorques(s, {1000.0, -1e9, NAN, 12.5});
+    BOOST_CHECK_EQUAL(applied[0], 30.0);
+    BOOST_CHECK_EQUAL(applied[1], -30.0);
+    BOOST_CHECK_EQUAL(applied[2], 0.0);
+    BOOST_CHECK_EQUAL(applied[3], 12.5);
+    const auto held = sys->getExoTorques(s);
+    for (int a = 0; a < 4; ++a) BOOST_CHECK_EQUAL(held[a], applied[a]);
+    BOOST_CHECK_THROW(sys->setExoTorques(s, {1.0}), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(delay_line_is_exact_to_one_step) {
+    DelayLine<int> line(20);
+    line.reset(-1);
+    for (int i = 0; i < 100; ++i) {
+        const int out = line.push(i);
+        BOOST_CHECK_EQUAL(out, i >= 20 ? i - 20 : -1);
+    }
+    BOOST_CHECK_EQUAL(delayInSteps(0.040, 0.002, "delay"), 20);
+    BOOST_CHECK_THROW(delayInSteps(0.041, 0.002, "delay"), std::exception);
+}
+
+BOOST_AUTO_TEST_CASE(device_sensors_deliver_the_reading_of_40_ms_ago) {
+    auto sys = test::makeSystem(test::withExo(ExoVariant::Sagittal));
+    SimTK::State s = sys->makeDefaultState();
+    Simulation sim(*sys);
+    sim.initialize(s);
+    sim.setPushes({Push{300.0, 0.5, 0.0, 0.2}});  // something that moves
+    DeviceSensors sensors(*sys, SensorConfig{}, 0.002);
+    sensors.reset(sim.getState());
+    std::vector<DeviceReading> newest;
+    for (int i = 0; i < 60; ++i) {
+        BOOST_REQUIRE(sim.step() == StepStatus::Ok);
+        const DeviceReading d = sensors.update(sim.getState());
+        newest.push_back(sensors.getNewest());
+        if (i >= 20) {
+            BOOST_CHECK_EQUAL(d.w_GE[0], newest[i - 20].w_GE[0]);
+            BOOST_CHECK_EQUAL(d.hip_q[0], newest[i - 20].hip_q[0]);
+            BOOST_CHECK_EQUAL(d.v_GCom[2], newest[i - 20].v_GCom[2]);
+        }
+    }
+    BOOST_CHECK_NE(newest[59].v_GCom[2], newest[39].v_GCom[2]);  // the test saw motion
+}

@@ -1,0 +1,75 @@
+// Unit: the kima port's mass, DoF and exo attachment counts; strict model-file parsing.
+#define BOOST_TEST_MODULE model_structure
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "model/input_error.h"
+#include "tests/model/test_helpers.h"
+
+using namespace exoguard;
+using namespace exoguard::model;
+
+BOOST_AUTO_TEST_CASE(total_mass_and_dof) {
+    auto sys = test::makeSystem();
+    // kima_human_edited.skel: 76.652 kg in 16 bodies (the paper's ~76.7 kg 50th-percentile male).
+    BOOST_CHECK_CLOSE(sys->getHumanMass(), 76.652, 1e-9);
+    BOOST_CHECK_EQUAL(sys->numHumanDofs(), 29);
+    BOOST_CHECK_EQUAL(sys->getCoordinates().size(), 23u);
+    BOOST_CHECK_EQUAL(sys->getMatter().getNumMobilities(), 29);
+    BOOST_CHECK_EQUAL(sys->getCoordinates()[0].name, "hip_flexion_l");
+    BOOST_CHECK_EQUAL(sys->getCoordinates()[22].name, "elbow_flexion_r");
+    BOOST_CHECK_EQUAL(sys->numConstraintEquations(), 0);
+}
+
+BOOST_AUTO_TEST_CASE(exo_variants_have_no_redundant_equations) {
+    // Sagittal: pelvis weld (6) + one point-in-plane per cuff; frontal: point-on-line (2) per cuff.
+    auto sag = test::makeSystem(test::withExo(ExoVariant::Sagittal));
+    BOOST_CHECK_EQUAL(sag->numConstraintEquations(), 8);
+    BOOST_CHECK_CLOSE(sag->getExoMass(), 4.2, 1e-9);
+    BOOST_CHECK_EQUAL(sag->numExoActuators(), 2);
+    // Mobilities: 29 human + 6 free exo frame + 2 link pins; equations 8 -> 29 free DoF remain.
+    BOOST_CHECK_EQUAL(sag->getMatter().getNumMobilities() - sag->numConstraintEquations(), 29);
+    auto sf = test::makeSystem(test::withExo(ExoVariant::SagittalFrontal));
+    BOOST_CHECK_EQUAL(sf->numConstraintEquations(), 10);
+    BOOST_CHECK_EQUAL(sf->numExoActuators(), 4);
+    BOOST_CHECK_EQUAL(sf->getMatter().getNumMobilities() - sf->numConstraintEquations(), 29);
+}
+
+namespace {
+std::string shippedModelText() {
+    std::ifstream in(std::string(EXOGUARD_SOURCE_DIR) + "/model/data/kima_human.toml");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+std::string loadError(const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() / "exoguard_bad_model.toml";
+    std::ofstream(path) << text;
+    try {
+        loadHumanDescription(path.string());
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(bad_model_files_name_field_and_value) {
+    const std::string good = shippedModelText();
+    std::string neg = std::regex_replace(good, std::regex("mass_kg = 7.6"), "mass_kg = -1.0", std::regex_constants::format_first_only);
+    const std::string e1 = loadError(neg);
+    BOOST_TEST_INFO(e1);
+    BOOST_CHECK(e1.find("mass_kg") != std::string::npos && e1.find("-1") != std::string::npos &&
+                e1.find("thigh_l") != std::string::npos && e1.find("> 0 kg") != std::string::npos);
+    std::string missing = std::regex_replace(good, std::regex("com_m = \\[0.0, -0.24310125, 0.0\\]\n"), "",
+                                             std::regex_constants::format_first_only);
+    const std::string e2 = loadError(missing);
+    BOOST_TEST_INFO(e2);
+    BOOST_CHECK(e2.find("missing required field 'com_m'") != std::string::npos);
+    const std::string e3 = loadError(good + "\n[[body]]\nname = \"x\"\nparent = \"pelvis\"\njoint = \"weld\"\nwidth = 2\n"
+                                           "location_in_parent_m = [0,0,0]\nmass_kg = 1\ncom_m = [0,0,0]\ninertia_box_m = [1,1,1]\n");
+    BOOST_TEST_INFO(e3);
+    BOOST_CHECK(e3.find("unknown key 'width'") != std::string::npos);
+    BOOST_CHECK(loadError(good).empty());
+}

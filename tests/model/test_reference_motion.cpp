@@ -1,0 +1,52 @@
+// Unit: retargeting keeps the clip's angles where the joint map is one-to-one; the shipped table
+// round-trips.
+#define BOOST_TEST_MODULE reference_motion
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+
+#include "model/reference_motion.h"
+#include "tests/model/test_helpers.h"
+
+using namespace exoguard;
+using namespace exoguard::model;
+
+namespace {
+const std::string kClip = std::string(EXOGUARD_SOURCE_DIR) + "/../shared/reference_sources/deepmimic/humanoid3d_walk.txt";
+}
+
+BOOST_AUTO_TEST_CASE(one_to_one_joints_keep_the_clip_angles) {
+    if (!std::filesystem::exists(kClip)) {
+        BOOST_TEST_MESSAGE("shared reference sources not present: " << kClip);
+        return;
+    }
+    auto sys = test::makeSystem();
+    const ReferenceMotion m = ReferenceMotion::loadDeepMimic(kClip, *sys);
+    BOOST_REQUIRE_EQUAL(m.numFrames(), 38);  // 39 frames, the last closes the loop
+    const int kr = sys->findCoordinate("knee_flexion_r"), kl = sys->findCoordinate("knee_flexion_l");
+    const int er = sys->findCoordinate("elbow_flexion_r"), el = sys->findCoordinate("elbow_flexion_l");
+    for (int f = 0; f < m.numFrames(); ++f) {
+        const ReferencePose p = m.sample(f * m.getFrameInterval());
+        const auto& c = m.getClipHingeAngles()[f];
+        BOOST_CHECK_CLOSE(p.q[kr], -c[0], 1e-9);  // the clip's knee flexion is negative
+        BOOST_CHECK_CLOSE(p.q[er], c[1], 1e-9);
+        BOOST_CHECK_CLOSE(p.q[kl], -c[2], 1e-9);
+        BOOST_CHECK_CLOSE(p.q[el], c[3], 1e-9);
+    }
+    // Walking speed of the clip (README of the sources: 0.978 m/s) survives the 0.998 leg scale.
+    BOOST_CHECK_CLOSE(m.getReport().speed, 0.978 * m.getReport().leg_scale, 0.5);
+    BOOST_CHECK_LT(m.getReport().max_penetration, 0.005);
+}
+
+BOOST_AUTO_TEST_CASE(shipped_table_matches_a_fresh_retarget) {
+    if (!std::filesystem::exists(kClip)) return;
+    auto sys = test::makeSystem();
+    const ReferenceMotion fresh = ReferenceMotion::loadDeepMimic(kClip, *sys);
+    const ReferenceMotion table = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);
+    BOOST_CHECK_CLOSE(table.getPeriod(), fresh.getPeriod(), 1e-6);
+    for (double t : {0.0, 0.31, 0.77, 1.9}) {
+        const ReferencePose a = fresh.sample(t), b = table.sample(t);
+        for (int k = 0; k < 23; ++k) BOOST_CHECK_SMALL(a.q[k] - b.q[k], 1e-7);
+        BOOST_CHECK_SMALL((a.X_GP.p() - b.X_GP.p()).norm(), 1e-7);
+    }
+}
