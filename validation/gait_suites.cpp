@@ -410,12 +410,22 @@ class FootPlacementSuite : public Suite {
     const int n = t.getNumSamples();
     FootPlacementOptions fo = ctx.options.foot_placement;
     fo.events = ctx.options.events;
-    fo.body_point = model.body_point;
     fo.mid_stance_fraction = model.mid_stance_fraction;
-    const Eigen::Matrix3Xd& p = model.body_point == BodyPoint::Com ? t.p_GCom : t.p_GPelvis;
-    const Eigen::Matrix3Xd& v = model.body_point == BodyPoint::Com ? t.v_GCom : t.v_GPelvis;
+    auto hasPoint = [&](BodyPoint b) {
+      return b == BodyPoint::Com ? t.p_GCom.cols() == n && t.v_GCom.cols() == n
+                                 : t.p_GPelvis.cols() == n && t.v_GPelvis.cols() == n;
+    };
+    // The model's body point if recorded, else the other one (the pelvis moves with the COM to first order).
+    fo.body_point = model.body_point;
+    const BodyPoint other = model.body_point == BodyPoint::Com ? BodyPoint::Pelvis : BodyPoint::Com;
+    if (!hasPoint(model.body_point) && hasPoint(other)) {
+      fo.body_point = other;
+      s.paragraphs.push_back(fmt::format("The motion has no {} state: the {} state is used with gains fitted on the {}.",
+                                         getBodyPointName(model.body_point), getBodyPointName(other),
+                                         getBodyPointName(model.body_point)));
+    }
     std::string missing;
-    if (p.cols() != n || v.cols() != n) missing = model.body_point == BodyPoint::Com ? "p_GCom / v_GCom" : "p_GPelvis / v_GPelvis";
+    if (!hasPoint(fo.body_point)) missing = "p_GCom / v_GCom (or p_GPelvis / v_GPelvis)";
     for (Side sd : kSides)
       if (t.getFoot(sd).p_GHeel.cols() != n) missing += std::string(missing.empty() ? "" : ", ") + "p_GHeel_" + getSideSuffix(sd);
     if (!missing.empty()) {

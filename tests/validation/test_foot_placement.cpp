@@ -213,8 +213,15 @@ BOOST_AUTO_TEST_CASE(foot_placement_suite_after_a_push_uses_the_shipped_model) {
   const ev::StanceFit& left = refs->foot_placement.getStance(ev::Side::Left);
   const double expected_wang_cm =
       100 * dz * std::hypot(left.fore_aft.gains(1), left.lateral.gains(1) - 1.0);
-  for (double landing : {dz, dz + 0.05}) {
-    auto trial = std::make_shared<const ev::GaitTrial>(makeSteppingTrial(dz, landing));
+  for (double landing : {dz, dz + 0.05, -1.0}) {
+    // -1: the first case again, with the state recorded for the pelvis instead of the COM.
+    ev::GaitTrial t = makeSteppingTrial(dz, landing < 0 ? dz : landing);
+    if (landing < 0) {
+      std::swap(t.p_GPelvis, t.p_GCom);
+      std::swap(t.v_GPelvis, t.v_GCom);
+      landing = dz;
+    }
+    auto trial = std::make_shared<const ev::GaitTrial>(t);
     ev::ValidateOptions o;
     o.out_dir = exoguard::validation::test::scratchPath("report_push");
     o.make_figures = false;

@@ -237,3 +237,14 @@ BOOST_AUTO_TEST_CASE(a_missing_gnuplot_is_reported_not_fatal) {
   BOOST_TEST(std::filesystem::exists(o.out_dir / "figures/hip_loop.gp"));  // the script stays for redrawing
   BOOST_TEST(!std::filesystem::exists(o.out_dir / "figures/hip_loop.png"));
 }
+
+BOOST_AUTO_TEST_CASE(same_motion_gives_the_same_metrics_bit_for_bit) {
+  const ev::GaitTrial t = ev::test::makeSyntheticWinterTrial(winter(), {7.0, 1.2});
+  const Run a = runSuites(t, "det_a");
+  const Run b = runSuites(t, "det_b");
+  BOOST_TEST(a.exit_code == b.exit_code);
+  nlohmann::json ja = a.metrics_json, jb = b.metrics_json;
+  ja.erase("motion");
+  jb.erase("motion");
+  BOOST_TEST(ja.dump() == jb.dump());
+}
