@@ -35,3 +35,12 @@ add_test(NAME learning_cartpole_2ranks
 set_tests_properties(learning_cartpole_2ranks PROPERTIES LABELS validation TIMEOUT 600)
 
 exoguard_add_test(learning_bench SOURCES test_bench.cpp LABELS unit DEPS ${_learning_deps})
+
+# The deployed inference code builds with Eigen alone (no exoguard::learning, MPI, fmt, Simbody).
+add_executable(test_learning_exported_policy_standalone
+  test_exported_policy_standalone.cpp ${PROJECT_SOURCE_DIR}/learning/exported_policy.cpp)
+target_include_directories(test_learning_exported_policy_standalone PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_learning_exported_policy_standalone PRIVATE Eigen3::Eigen)
+exoguard_target_defaults(test_learning_exported_policy_standalone)
+add_test(NAME learning_exported_policy_standalone COMMAND test_learning_exported_policy_standalone)
+set_tests_properties(learning_exported_policy_standalone PROPERTIES LABELS unit TIMEOUT 60)
