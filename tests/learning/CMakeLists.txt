@@ -8,6 +8,7 @@ exoguard_add_test(learning_gae SOURCES test_gae.cpp LABELS unit DEPS ${_learning
 exoguard_add_test(learning_config SOURCES test_config.cpp LABELS unit DEPS ${_learning_deps})
 exoguard_add_test(learning_checkpoint SOURCES test_checkpoint.cpp LABELS unit DEPS ${_learning_deps})
 exoguard_add_test(learning_rollout SOURCES test_rollout.cpp LABELS unit DEPS ${_learning_deps})
+exoguard_add_test(learning_ppo_update SOURCES test_ppo_update.cpp LABELS unit DEPS ${_learning_deps})
 
 # A training program for the tests that run in a child process or under mpirun.
 add_executable(learning_train_helper train_helper.cpp)

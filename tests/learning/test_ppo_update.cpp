@@ -1,0 +1,109 @@
+// Unit tests of runPpoUpdate: minibatch bookkeeping, the target-KL early stop, determinism for a
+// seeded shuffle, and the property that the update lowers the PPO loss on its own batch.
+#define BOOST_TEST_MODULE learning_ppo_update
+#include <boost/test/unit_test.hpp>
+
+#include "learning/ppo_update.h"
+
+#include <random>
+
+using namespace exoguard::learning;
+
+namespace {
+
+struct Problem {
+  GaussianPolicy<double> policy{4, {16}, 2, -0.5};
+  ValueNetwork<double> value{4, {16}};
+  PpoMinibatch<double> data;
+  PpoConfig config;
+  Problem() {
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> normal;
+    policy.initialize(rng);
+    value.initialize(rng);
+    const int N = 300;
+    data.observations.resize(4, N);
+    for (Eigen::Index i = 0; i < data.observations.size(); ++i) data.observations.data()[i] = normal(rng);
+    data.actions.resize(2, N);
+    data.logProbOld.resize(N);
+    data.advantages.resize(N);
+    data.returns.resize(N);
+    for (int i = 0; i < N; ++i) {
+      const Eigen::VectorXd mean = policy.calcMean(Eigen::VectorXd(data.observations.col(i)));
+      data.actions.col(i) = policy.sampleAction(mean, rng);
+      data.logProbOld(i) = policy.calcLogProb(mean, data.actions.col(i));
+      // A learnable signal: actions with a positive first component are good.
+      data.advantages(i) = data.actions(0, i) - mean(0);
+      data.returns(i) = data.observations(0, i);
+    }
+    config.samplesPerIteration = N;
+    config.epochs = 4;
+    config.minibatchSize = 64;
+    config.normalizeAdvantages = false;
+  }
+  Adam<double> makeAdam() const {
+    return Adam<double>(policy.getParameterCount() + value.getParameterCount(), AdamSettings{});
+  }
+  double loss(const GaussianPolicy<double>& p, const ValueNetwork<double>& v) const {
+    return calcPpoLoss(p, v, data, PpoLossWeights{config.clipRatio, config.valueLossCoef, 0.0},
+                       nullptr, nullptr)
+        .total;
+  }
+};
+
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(update_counts_minibatches_and_lowers_the_loss, Problem) {
+  GaussianPolicy<double> p = policy;
+  ValueNetwork<double> v = value;
+  Adam<double> adam = makeAdam();
+  std::mt19937_64 rng(1);
+  const double before = loss(p, v);
+  const PpoUpdateStats stats = runPpoUpdate(p, v, adam, data, config, 1e-3, rng);
+  BOOST_CHECK_EQUAL(stats.epochsDone, 4);
+  BOOST_CHECK_EQUAL(stats.minibatchSteps, 4 * 5);  // ceil(300 / 64) = 5 per epoch
+  BOOST_CHECK_EQUAL(adam.getStepCount(), 20);
+  const double after = loss(p, v);
+  BOOST_TEST_MESSAGE("loss " << before << " -> " << after);
+  BOOST_CHECK_LT(after, before);
+  BOOST_CHECK(stats.approxKl > 0 && stats.gradNorm > 0);
+}
+
+BOOST_FIXTURE_TEST_CASE(a_seeded_shuffle_gives_identical_updates, Problem) {
+  GaussianPolicy<double> p1 = policy, p2 = policy;
+  ValueNetwork<double> v1 = value, v2 = value;
+  Adam<double> a1 = makeAdam(), a2 = makeAdam();
+  std::mt19937_64 r1(9), r2(9);
+  runPpoUpdate(p1, v1, a1, data, config, 1e-3, r1);
+  runPpoUpdate(p2, v2, a2, data, config, 1e-3, r2);
+  BOOST_CHECK(p1.getParameters() == p2.getParameters());
+  BOOST_CHECK(v1.getParameters() == v2.getParameters());
+}
+
+BOOST_FIXTURE_TEST_CASE(target_kl_stops_the_epochs_early, Problem) {
+  config.targetKl = 1e-9;  // any step exceeds 1.5 × this
+  GaussianPolicy<double> p = policy;
+  ValueNetwork<double> v = value;
+  Adam<double> adam = makeAdam();
+  std::mt19937_64 rng(1);
+  const PpoUpdateStats stats = runPpoUpdate(p, v, adam, data, config, 1e-3, rng);
+  BOOST_CHECK_EQUAL(stats.epochsDone, 1);
+  BOOST_CHECK_EQUAL(stats.minibatchSteps, 5);
+}
+
+BOOST_FIXTURE_TEST_CASE(gradient_clipping_bounds_the_first_step, Problem) {
+  // With ‖g‖ clipped to a tiny bound, Adam's first step is still ±α per coordinate (it
+  // normalises), so check the clip through the reported pre-clip norm and a changed trajectory.
+  config.maxGradNorm = 1e-6;
+  config.epochs = 1;
+  GaussianPolicy<double> p = policy, q = policy;
+  ValueNetwork<double> v = value, w = value;
+  Adam<double> a = makeAdam(), b = makeAdam();
+  std::mt19937_64 r1(1), r2(1);
+  const PpoUpdateStats clipped = runPpoUpdate(p, v, a, data, config, 1e-3, r1);
+  config.maxGradNorm = 1e6;
+  runPpoUpdate(q, w, b, data, config, 1e-3, r2);
+  BOOST_CHECK_GT(clipped.gradNorm, 1e-6);
+  BOOST_CHECK(p.getParameters() != q.getParameters());
+  BOOST_CHECK_LT(a.getSecondMoment().maxCoeff(), 1e-12);  // v accumulates clipped gradients only
+}
