@@ -35,9 +35,11 @@ std::string writeLearningCurveFigure(const std::filesystem::path& csvPath,
   const std::string command = fmt::format("'{}' '{}' 2>'{}.gnuplot.log'", EXOGUARD_GNUPLOT, gp,
                                           outputStem.string());
   const int status = std::system(command.c_str());
+  const std::filesystem::path log = outputStem.string() + ".gnuplot.log";
   if (status != 0)
-    return fmt::format("gnuplot failed (status {}); see '{}.gnuplot.log'", status,
-                       outputStem.string());
+    return fmt::format("gnuplot failed (status {}); see '{}'", status, log.string());
+  std::error_code ec;
+  if (std::filesystem::file_size(log, ec) == 0 && !ec) std::filesystem::remove(log, ec);
   return {};
 }
 

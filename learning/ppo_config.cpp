@@ -142,11 +142,13 @@ const toml::table& sectionOf(const toml::table& root, const char* name, const st
 
 }  // namespace
 
-PpoConfig parsePpoConfig(const toml::table& root, const std::string& source) {
+PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
+                         const std::vector<std::string>& otherSections) {
   const std::vector<std::string> sections{"training", "ppo", "optimizer", "network", "normalizer"};
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
-    if (std::find(sections.begin(), sections.end(), k) == sections.end())
+    if (std::find(sections.begin(), sections.end(), k) == sections.end() &&
+        std::find(otherSections.begin(), otherSections.end(), k) == otherSections.end())
       throw std::runtime_error(fmt::format("config '{}': unknown key '{}'{}; known sections: [{}]",
                                            source, k, lineOf(node), fmt::join(sections, "], [")));
   }
@@ -217,7 +219,8 @@ void validatePpoConfig(const PpoConfig& c, const std::string& source) {
         source, c.minibatchSize, c.samplesPerIteration));
 }
 
-PpoConfig loadPpoConfig(const std::filesystem::path& path) {
+PpoConfig loadPpoConfig(const std::filesystem::path& path,
+                        const std::vector<std::string>& otherSections) {
   toml::table table;
   try {
     table = toml::parse_file(path.string());
@@ -226,7 +229,7 @@ PpoConfig loadPpoConfig(const std::filesystem::path& path) {
                                          path.string(), e.source().begin.line,
                                          e.source().begin.column, e.description()));
   }
-  return parsePpoConfig(table, path.string());
+  return parsePpoConfig(table, path.string(), otherSections);
 }
 
 std::string formatPpoConfig(const PpoConfig& c) {

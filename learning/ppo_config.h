@@ -60,9 +60,13 @@ struct PpoConfig {
   }
 };
 
-/// Reads and parses `path` (TOML). @throws std::runtime_error naming the file on a syntax error
-/// (with line and column) or any error of parsePpoConfig().
-PpoConfig loadPpoConfig(const std::filesystem::path& path);
+/// Reads and parses `path` (TOML) with the sections [training], [ppo], [optimizer], [network],
+/// [normalizer]; `otherSections` are top-level sections that belong to someone else and are
+/// skipped (see parsePpoConfig() in ppo_config_toml.h). Strict: an unknown key, a wrong type or
+/// an out-of-range value throws std::runtime_error naming the file, key, line, value and range;
+/// a syntax error names the line and column.
+PpoConfig loadPpoConfig(const std::filesystem::path& path,
+                        const std::vector<std::string>& otherSections = {});
 
 /// The config as TOML text that loadPpoConfig() reads back to the same struct (written next to
 /// the checkpoints for the record).

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include <string>
+#include <vector>
 
 namespace exoguard::learning {
 
@@ -13,7 +14,10 @@ namespace exoguard::learning {
 /// [network], [normalizer] (all optional; missing keys keep their defaults). Strict: an unknown
 /// section or key, a wrong type or an out-of-range value throws std::runtime_error naming
 /// `sourceName`, the key, the line, the value and the expected range.
-/// The CLI may pass a sub-table of a larger file.
-PpoConfig parsePpoConfig(const toml::table& table, const std::string& sourceName);
+/// A file shared with other components (e.g. the walking env's [env] section) names those
+/// sections in `otherSections`: they are skipped here, for their owner to parse strictly; any
+/// other unknown top-level key is still an error.
+PpoConfig parsePpoConfig(const toml::table& table, const std::string& sourceName,
+                         const std::vector<std::string>& otherSections = {});
 
 }  // namespace exoguard::learning

@@ -93,6 +93,13 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_errors_that_name_key_file_and_line) {
   BOOST_CHECK(contains(e2, "unknown key 'optimiser'"));
 }
 
+BOOST_AUTO_TEST_CASE(sections_of_other_components_are_skipped_only_when_named) {
+  ScratchDir dir("config_shared");
+  const auto path = dir.write("walk.toml", "[env]\nclip = \"deepmimic\"\n[ppo]\nepochs = 2\n");
+  BOOST_CHECK_EQUAL(loadPpoConfig(path, {"env"}).epochs, 2);
+  BOOST_CHECK(contains(errorOf(path), "unknown key 'env'"));
+}
+
 BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   ScratchDir dir("config_range");
   const std::string e = errorOf(dir.write("range.toml", "[ppo]\n\nclip_ratio = 1.5\n"));
