@@ -117,6 +117,9 @@ class GaitCycleSuite : public Suite {
     if (findCurve(ctx.analysis.getLeg(Side::Right), "grf_y") || findCurve(ctx.analysis.getLeg(Side::Left), "grf_y"))
       s.figures.push_back(makeCycleFigure(ctx, "grf_vertical", "Vertical ground reaction force", "grf_y", 1.0,
                                           "vertical GRF (N/kg)", "Winter 1991"));
+    if (findCurve(ctx.analysis.getLeg(Side::Right), "grf_x") || findCurve(ctx.analysis.getLeg(Side::Left), "grf_x"))
+      s.figures.push_back(makeCycleFigure(ctx, "grf_fore_aft", "Fore-aft ground reaction force", "grf_x", 1.0,
+                                          "fore-aft GRF, + forward (N/kg)", "Winter 1991"));
     const Side csv_side = ctx.analysis.getLeg(Side::Right).strides.empty() &&
                                   !ctx.analysis.getLeg(Side::Left).strides.empty()
                               ? Side::Left
