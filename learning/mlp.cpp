@@ -3,8 +3,22 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace exoguard::learning {
+namespace {
+// Eigen 3.4 vectorises tanh for float only; for double, std::tanh per entry cost as much as the
+// layer's matrix product here. 1 − 2/(exp(2z) + 1) vectorises (exp does) and is within 4e-16
+// (absolute) of std::tanh; it saturates correctly (exp overflow → 1, underflow → −1).
+template <class Derived>
+auto tanhOf(const Eigen::ArrayBase<Derived>& z) {
+  using Scalar = typename Derived::Scalar;
+  if constexpr (std::is_same_v<Scalar, double>)
+    return (Scalar(1) - Scalar(2) / ((Scalar(2) * z).exp() + Scalar(1))).eval();
+  else
+    return z.tanh().eval();
+}
+}  // namespace
 
 template <class Scalar>
 Mlp<Scalar>::Mlp(std::vector<int> layerSizes) : m_sizes(std::move(layerSizes)) {
@@ -66,7 +80,7 @@ typename Mlp<Scalar>::Matrix Mlp<Scalar>::calcForward(const Matrix& input, Cache
     Matrix z = getWeights(l) * h;
     z.colwise() += getBias(l);
     if (l + 1 == getLayerCount()) return z;
-    h = z.array().tanh().matrix();
+    h = tanhOf(z.array()).matrix();
     if (cache) cache->hidden.push_back(h);
   }
   return h;  // not reached: getLayerCount() >= 1
@@ -81,7 +95,7 @@ typename Mlp<Scalar>::Vector Mlp<Scalar>::calcForward(const Vector& input) const
   for (int l = 0; l < getLayerCount(); ++l) {
     Vector z = getWeights(l) * h + getBias(l);
     if (l + 1 == getLayerCount()) return z;
-    h = z.array().tanh().matrix();
+    h = tanhOf(z.array()).matrix();
   }
   return h;
 }

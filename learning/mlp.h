@@ -13,7 +13,8 @@ namespace exoguard::learning {
 /// All parameters live in one flat vector θ (getParameters()), layer by layer: W_l (n_l × n_{l-1},
 /// column-major) then b_l (n_l). Optimisers, gradient clipping, MPI broadcast and checkpoints all
 /// work on that vector. Batches are matrices with one sample per column (n_0 × N in, n_L × N out).
-/// Scalar is float or double (explicitly instantiated for both).
+/// Scalar is float or double (explicitly instantiated for both). tanh is Eigen's vectorised one
+/// for float and 1 − 2/(exp(2z)+1) for double (vectorised; within 4e-16 of std::tanh).
 template <class Scalar>
 class Mlp {
  public:
