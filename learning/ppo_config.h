@@ -20,9 +20,9 @@ struct PpoConfig {
   std::uint64_t seed = 1;                 ///< master seed, [0, 2^63 − 1] (TOML integers are signed)
   std::int64_t totalSamples = 1'000'000;  ///< sample budget (env steps, all ranks), [1, 2^50];
                                           ///< rounded up to whole iterations
-  int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8];
-                                          ///< each rank's share should exceed a typical episode
-  int checkpointEvery = 10;               ///< iterations between checkpoints, [1, 1e6]
+  int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8]
+  int checkpointEvery = 10;               ///< iterations between checkpoints, [1, 1e6]; episodes
+                                          ///< restart after each (see PpoTrainer)
 
   // [ppo]
   int epochs = 10;                 ///< passes over each iteration's data, [1, 1000]

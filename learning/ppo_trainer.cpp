@@ -84,6 +84,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
       error = fmt::format("rank {}: {}", m_mpi.getRank(), e.what());
     }
     throwIfAnyRankFailed("building the environment", error);
+    m_worker = std::make_unique<RolloutWorker<Scalar>>(*m_env);
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
     m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
@@ -211,10 +212,15 @@ class TrainerImpl final : public PpoTrainer::Impl {
   // Layout of one rank's message: T, then õ (n×T), a (k×T), log π (T), Â (T), R (T),
   // normaliser statistics of the raw o (count, mean n, M2 n), E, returns (E), lengths (E).
   std::vector<double> collectAndPack(int steps) {
+    // Episodes carry over iterations, except after a checkpoint: a resumed run starts fresh
+    // episodes there, and so does the uninterrupted one.
+    const EpisodeStart start = m_iteration % m_config.checkpointEvery == 0
+                                   ? EpisodeStart::kReset
+                                   : EpisodeStart::kContinue;
     const RolloutBuffer<Scalar> b =
-        collectRollout(*m_env, m_policy, m_value,
-                       m_config.normalizeObservations ? &m_normalizer : nullptr, steps,
-                       m_rolloutRng);
+        m_worker->collect(m_policy, m_value,
+                          m_config.normalizeObservations ? &m_normalizer : nullptr, steps,
+                          m_rolloutRng, start);
     const GaeResult gae =
         calcGae(b.rewards, b.values, b.ends, b.bootstrapValues, m_config.gamma, m_config.gaeLambda);
     RunningNormalizer local(m_normalizer.getSize(), m_config.observationClip);
@@ -440,6 +446,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
   TrainerOptions m_options;
   const MpiContext& m_mpi;
   std::unique_ptr<Environment> m_env;
+  std::unique_ptr<RolloutWorker<Scalar>> m_worker;
   GaussianPolicy<Scalar> m_policy;
   ValueNetwork<Scalar> m_value;
   Adam<Scalar> m_adam;

@@ -52,11 +52,13 @@ struct TrainingSummary {
 /// update (ppo_update.h) and broadcasts the parameters. For a given seed and rank count the
 /// result is bit-identical run to run; without mpirun it is one rank.
 ///
-/// Every episode of an iteration starts from env.reset(seed) with a seed drawn from the rank's
-/// RNG, and the open episode at the end of an iteration is truncated (bootstrapped), so the env
-/// needs no state in the checkpoint: a resumed run continues bit for bit. Hence each rank's
-/// share of samplesPerIteration should be longer than a typical episode, or late-episode states
-/// are never visited.
+/// Episodes start from env.reset(seed) with seeds drawn from the rank's RNG. The episode open at
+/// the end of an iteration is bootstrapped in GAE (kTruncated) and continues in the next
+/// iteration, except after a checkpoint: the iteration after checkpoint k starts new episodes on
+/// every rank, in an uninterrupted run as in one resumed from k. So the env needs no state in
+/// the checkpoint and a resumed run continues bit for bit; episodes can span up to
+/// checkpointEvery iterations (so each rank's checkpointEvery × samplesPerIteration / size steps
+/// should exceed a typical episode).
 ///
 /// Resuming needs the same network sizes, precision and rank count (checked, with an error
 /// naming the checkpoint field). Other config values may change (e.g. a larger total_samples to

@@ -16,11 +16,13 @@ void checkObservation(const Eigen::VectorXd& o, int expected) {
 }  // namespace
 
 template <class Scalar>
-RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scalar>& policy,
-                                     const ValueNetwork<Scalar>& value,
-                                     const RunningNormalizer* normalizer, int steps,
-                                     std::mt19937_64& rng) {
+RolloutBuffer<Scalar> RolloutWorker<Scalar>::collect(const GaussianPolicy<Scalar>& policy,
+                                                     const ValueNetwork<Scalar>& value,
+                                                     const RunningNormalizer* normalizer,
+                                                     int steps, std::mt19937_64& rng,
+                                                     EpisodeStart start) {
   using Vector = typename Mlp<Scalar>::Vector;
+  Environment& env = m_env;
   const int n = env.getObservationSize(), k = env.getActionSize();
   if (n != policy.getObservationSize() || k != policy.getActionSize() ||
       n != value.getObservationSize())
@@ -28,6 +30,9 @@ RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scal
                              std::to_string(k) + ") differ from the policy's (" +
                              std::to_string(policy.getObservationSize()) + ", " +
                              std::to_string(policy.getActionSize()) + ")");
+  if (steps < 1)
+    throw std::runtime_error("collectRollout: steps = " + std::to_string(steps) +
+                             ", expected >= 1");
   RolloutBuffer<Scalar> b;
   b.rawObservations.resize(n, steps);
   b.observations.resize(n, steps);
@@ -41,9 +46,15 @@ RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scal
     return (normalizer ? normalizer->normalize(o) : o).template cast<Scalar>();
   };
 
-  Eigen::VectorXd obs = env.reset(rng());
-  checkObservation(obs, n);
-  double episodeReturn = 0, episodeLength = 0;
+  Eigen::VectorXd obs;
+  if (start == EpisodeStart::kReset || !m_open) {
+    obs = env.reset(rng());
+    checkObservation(obs, n);
+    m_episodeReturn = m_episodeLength = 0;
+  } else {
+    obs = std::move(m_observation);
+  }
+  m_open = false;
   for (int t = 0; t < steps; ++t) {
     const Vector obsN = normalized(obs);
     const Vector mean = policy.calcMean(obsN);
@@ -59,14 +70,15 @@ RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scal
     if (!std::isfinite(result.reward))
       throw std::runtime_error("collectRollout: environment returned a non-finite reward");
     b.rewards[t] = result.reward;
-    episodeReturn += result.reward;
-    episodeLength += 1;
+    m_episodeReturn += result.reward;
+    m_episodeLength += 1;
     StepEnd end = result.end;
     if (end != StepEnd::kContinue) {
-      b.episodeReturns.push_back(episodeReturn);
-      b.episodeLengths.push_back(episodeLength);
+      b.episodeReturns.push_back(m_episodeReturn);
+      b.episodeLengths.push_back(m_episodeLength);
     } else if (t + 1 == steps) {
       end = StepEnd::kTruncated;  // cut by the buffer, not by the env
+      m_open = true;
     }
     b.ends[t] = end;
     if (end == StepEnd::kTruncated)
@@ -74,12 +86,25 @@ RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scal
     if (result.end != StepEnd::kContinue && t + 1 < steps) {
       obs = env.reset(rng());
       checkObservation(obs, n);
-      episodeReturn = episodeLength = 0;
+      m_episodeReturn = m_episodeLength = 0;
     } else {
       obs = std::move(result.observation);
     }
   }
+  if (m_open) m_observation = std::move(obs);
   return b;
+}
+
+template class RolloutWorker<float>;
+template class RolloutWorker<double>;
+
+template <class Scalar>
+RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scalar>& policy,
+                                     const ValueNetwork<Scalar>& value,
+                                     const RunningNormalizer* normalizer, int steps,
+                                     std::mt19937_64& rng) {
+  return RolloutWorker<Scalar>(env).collect(policy, value, normalizer, steps, rng,
+                                            EpisodeStart::kReset);
 }
 
 template RolloutBuffer<float> collectRollout<float>(Environment&, const GaussianPolicy<float>&,

@@ -24,17 +24,49 @@ struct RolloutBuffer {
   std::vector<double> rewards;                  ///< r_t (T)
   std::vector<StepEnd> ends;                    ///< (T); the last is never kContinue
   std::vector<double> bootstrapValues;          ///< V(õ_{t+1}) where ends[t] == kTruncated, else 0
-  std::vector<double> episodeReturns;           ///< Σ r of each episode the env ended (not cut by T)
+  std::vector<double> episodeReturns;           ///< Σ r of each episode the env ended in this buffer
+                                                ///< (including steps of earlier buffers)
   std::vector<double> episodeLengths;           ///< steps of those episodes
 };
 
-/// Runs `steps` steps starting from env.reset(rng()), resetting with a new rng() seed after
-/// every episode end; the open episode at the end of the buffer is marked kTruncated and
-/// bootstrapped. Actions: a = μ + σε with ε drawn from `rng`. The policy, value network and
-/// normaliser are not modified (PPO is on-policy over one iteration).
-/// @param normalizer used to map o → õ; nullptr means õ = o.
-/// @throws std::runtime_error if the env returns a wrong-sized or non-finite observation or a
-/// non-finite reward.
+/// Whether a collection starts new episodes or continues the open ones.
+enum class EpisodeStart {
+  kReset,     ///< every worker starts from env.reset(rng())
+  kContinue,  ///< continue the episode left open by the previous collection (reset if none)
+};
+
+/// One worker's env and its open episode across collections. Each collection runs `steps` env
+/// steps with a frozen policy, value network and normaliser (PPO is on-policy per iteration):
+/// a = μ + σε with ε drawn from `rng`; after every episode end the env is reset with a new
+/// rng() seed; the episode still open at the end of the buffer is marked kTruncated for GAE and
+/// bootstrapped with V(õ_T), and the next kContinue collection carries on from o_T.
+template <class Scalar>
+class RolloutWorker {
+ public:
+  explicit RolloutWorker(Environment& env) : m_env(env) {}
+
+  /// @param normalizer used to map o → õ; nullptr means õ = o.
+  /// @throws std::runtime_error if the env returns a wrong-sized or non-finite observation or a
+  /// non-finite reward, or its sizes differ from the networks'.
+  RolloutBuffer<Scalar> collect(const GaussianPolicy<Scalar>& policy,
+                                const ValueNetwork<Scalar>& value,
+                                const RunningNormalizer* normalizer, int steps,
+                                std::mt19937_64& rng, EpisodeStart start);
+
+  /// True when the last collection ended inside an episode.
+  bool hasOpenEpisode() const { return m_open; }
+
+ private:
+  Environment& m_env;
+  Eigen::VectorXd m_observation;
+  bool m_open = false;
+  double m_episodeReturn = 0, m_episodeLength = 0;
+};
+
+extern template class RolloutWorker<float>;
+extern template class RolloutWorker<double>;
+
+/// One collection from fresh episodes: RolloutWorker(env).collect(…, EpisodeStart::kReset).
 template <class Scalar>
 RolloutBuffer<Scalar> collectRollout(Environment& env, const GaussianPolicy<Scalar>& policy,
                                      const ValueNetwork<Scalar>& value,

@@ -1,6 +1,7 @@
 // Unit tests of rollout collection: episode ends are recorded as the env reports them, the open
 // episode at the end of the buffer becomes a truncation, bootstrap values are V of the final
-// observation, resets draw seeds from the RNG, and the policy's log-probabilities are stored.
+// observation, resets draw seeds from the RNG, the policy's log-probabilities are stored, and a
+// worker continues its open episode into the next collection.
 #define BOOST_TEST_MODULE learning_rollout
 #include <boost/test/unit_test.hpp>
 
@@ -108,4 +109,23 @@ BOOST_FIXTURE_TEST_CASE(wrong_sized_environments_are_rejected, Nets) {
                         [](const std::exception& e) {
                           return std::string(e.what()).find("differ from the policy") != std::string::npos;
                         });
+}
+
+BOOST_FIXTURE_TEST_CASE(a_worker_continues_the_open_episode_into_the_next_buffer, Nets) {
+  FixedLengthEnv env(3, StepEnd::kTruncated);
+  RolloutWorker<double> worker(env);
+  std::mt19937_64 rng(8);
+  const RolloutBuffer<double> first = worker.collect(policy, value, nullptr, 2, rng, EpisodeStart::kReset);
+  BOOST_CHECK(first.ends.back() == StepEnd::kTruncated);  // bootstrapped in GAE…
+  BOOST_CHECK(worker.hasOpenEpisode());                   // …but not over
+  BOOST_CHECK(first.episodeReturns.empty());
+  const RolloutBuffer<double> second = worker.collect(policy, value, nullptr, 2, rng, EpisodeStart::kContinue);
+  BOOST_CHECK_EQUAL(second.rawObservations(0, 0), 2.0);  // step 2 of the same episode
+  BOOST_CHECK_EQUAL(env.seeds.size(), 2u);               // one reset after the episode ended
+  BOOST_CHECK((second.episodeReturns == std::vector<double>{3}));  // counts the earlier steps
+  BOOST_CHECK(second.ends[0] == StepEnd::kTruncated && second.ends[1] == StepEnd::kTruncated);
+  // kReset starts over even with an open episode.
+  const RolloutBuffer<double> third = worker.collect(policy, value, nullptr, 2, rng, EpisodeStart::kReset);
+  BOOST_CHECK_EQUAL(third.rawObservations(0, 0), 0.0);
+  BOOST_CHECK_EQUAL(env.seeds.size(), 3u);
 }
