@@ -5,9 +5,10 @@
 // samples). Run with 1 rank (learning_cartpole) and under mpiexec with 2 (learning_cartpole_2ranks).
 // Thresholds: an untrained policy balances ~20–40 steps; with this budget the stochastic policy's
 // mean return over the last 3 iterations must reach 400, and the deterministic exported policy
-// (mean action) must average ≥ 475 over 5 fresh episodes. Both hold with margin at this seed: the
-// mean return passed 470 after ~14 k samples with 1 rank and with 2 ranks, and was 500 in the
-// last 3 iterations of both; an untrained policy scores 25–30.
+// (mean action) must average ≥ 475 over 5 fresh episodes. Both hold with margin at this seed:
+// with 1 rank the mean return was 500 from iteration 7 (14 k samples) on; with 2 ranks it reached
+// 440–500 at iterations 7–12, dipped to ~300 at 13–16 and was 500 from iteration 24 on (measured
+// 2026-12-13); an untrained policy scores 25–30.
 // What this does not prove: that PPO learns the 53-D walking task or any harder task, or that
 // the thresholds hold for every seed (one seed is tested, for determinism).
 #define BOOST_TEST_MODULE learning_cartpole
