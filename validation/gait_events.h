@@ -69,6 +69,9 @@ Eigen::VectorXd normalizeStride(const Eigen::VectorXd& t, const Eigen::VectorXd&
 struct CycleCurve {
   Eigen::VectorXd mean;  ///< (101)
   Eigen::VectorXd sd;    ///< (101); empty when there is no SD (e.g. Winter's moments)
+  /// (101) 1 where `sd` is not a measured SD but a floor put in by a transcriber (Winter's GRF in
+  /// swing, see reference_data/*.meta.json); empty when every SD is measured.
+  Eigen::VectorXd sd_is_floor;
   int num_strides = 0;
 };
 

@@ -50,8 +50,12 @@ Figure makeCycleFigure(const GaitContext& ctx, const std::string& stem, const st
   f.stem = stem;
   f.title = title;
   const CycleCurve& ref = ctx.refs->winter.getCurve(signal);
-  DataBlock rb{"ref", {"pct", "mean", "sd"}, {pctAxis(), toStd(ref.mean * scale),
-                                               ref.sd.size() ? toStd(ref.sd * std::abs(scale)) : nanVector(kCyclePoints)}};
+  // The band is left out where the SD is a transcriber's floor, not a measured SD.
+  std::vector<double> band = ref.sd.size() ? toStd(ref.sd * std::abs(scale)) : nanVector(kCyclePoints);
+  bool any_floor = false;
+  for (int k = 0; k < static_cast<int>(ref.sd_is_floor.size()); ++k)
+    if (ref.sd_is_floor(k) != 0.0) { band[k] = NAN; any_floor = true; }
+  DataBlock rb{"ref", {"pct", "mean", "sd"}, {pctAxis(), toStd(ref.mean * scale), band}};
   DataBlock sb{"sim", {"pct", "right_mean", "right_sd", "left_mean", "left_sd"}, {pctAxis()}};
   for (Side s : {Side::Right, Side::Left}) {
     const CycleCurve* c = findCurve(ctx.analysis.getLeg(s), signal);
@@ -69,8 +73,9 @@ Figure makeCycleFigure(const GaitContext& ctx, const std::string& stem, const st
           "$ref using 1:2 with lines ls 1 title '" + ref_label + " mean'";
   f.gnuplot = plot;
   f.caption = fmt::format("Mean over strides of each leg, each stride normalised from its heel strike (0 %) to the "
-                          "next (100 %). Strides: right {}, left {}.",
-                          ctx.analysis.getLeg(Side::Right).strides.size(), ctx.analysis.getLeg(Side::Left).strides.size());
+                          "next (100 %). Strides: right {}, left {}.{}",
+                          ctx.analysis.getLeg(Side::Right).strides.size(), ctx.analysis.getLeg(Side::Left).strides.size(),
+                          any_floor ? " No band where the source's SD is a transcription toolbox's variance floor." : "");
   return f;
 }
 

@@ -42,6 +42,7 @@ WinterReference WinterReference::shiftedByHalfCycle() const {
   for (auto& [name, c] : r.curves) {
     c.mean = shiftCycle(c.mean, 50.0);
     if (c.sd.size()) c.sd = shiftCycle(c.sd, 50.0);
+    if (c.sd_is_floor.size()) c.sd_is_floor = shiftCycle(c.sd_is_floor, 50.0);
   }
   r.toe_off_pct = std::fmod(toe_off_pct + 50.0, 100.0);
   return r;
@@ -74,16 +75,16 @@ WinterReference loadWinterReference(const std::filesystem::path& csv_path) {
     if (std::abs(pct[i] - 2.0 * i) > 1e-9)
       throw InputError(fmt::format("{}: column 'pct': row {} is {}, expected {}", file, i + 2, pct[i], 2 * i));
   const double deg = M_PI / 180.0;
-  struct Map { const char* key; const char* col; const char* sd; double scale; };
+  struct Map { const char* key; const char* col; const char* sd; const char* floor; double scale; };
   const Map maps[] = {
-      {"hip_flexion", "hip_flexion_deg", "hip_flexion_sd_deg", deg},
-      {"knee_flexion", "knee_flexion_deg", "knee_flexion_sd_deg", deg},
-      {"ankle_dorsiflexion", "ankle_dorsiflexion_deg", "ankle_dorsiflexion_sd_deg", deg},
-      {"grf_x", "grf_x_N_per_kg", "grf_x_sd_N_per_kg", 1.0},
-      {"grf_y", "grf_y_N_per_kg", "grf_y_sd_N_per_kg", 1.0},
-      {"hip_flexion_moment", "hip_flexion_moment_Nm_per_kg", nullptr, 1.0},
-      {"knee_flexion_moment", "knee_flexion_moment_Nm_per_kg", nullptr, 1.0},
-      {"ankle_dorsiflexion_moment", "ankle_dorsiflexion_moment_Nm_per_kg", nullptr, 1.0},
+      {"hip_flexion", "hip_flexion_deg", "hip_flexion_sd_deg", "hip_flexion_sd_is_floor", deg},
+      {"knee_flexion", "knee_flexion_deg", "knee_flexion_sd_deg", "knee_flexion_sd_is_floor", deg},
+      {"ankle_dorsiflexion", "ankle_dorsiflexion_deg", "ankle_dorsiflexion_sd_deg", "ankle_dorsiflexion_sd_is_floor", deg},
+      {"grf_x", "grf_x_N_per_kg", "grf_x_sd_N_per_kg", "grf_x_sd_is_floor", 1.0},
+      {"grf_y", "grf_y_N_per_kg", "grf_y_sd_N_per_kg", "grf_y_sd_is_floor", 1.0},
+      {"hip_flexion_moment", "hip_flexion_moment_Nm_per_kg", nullptr, nullptr, 1.0},
+      {"knee_flexion_moment", "knee_flexion_moment_Nm_per_kg", nullptr, nullptr, 1.0},
+      {"ankle_dorsiflexion_moment", "ankle_dorsiflexion_moment_Nm_per_kg", nullptr, nullptr, 1.0},
   };
   for (const Map& m : maps) {
     std::vector<double> v = t.getColumn(m.col);
@@ -105,6 +106,14 @@ WinterReference loadWinterReference(const std::filesystem::path& csv_path) {
       for (int i = 0; i < kCyclePoints; ++i)
         if (!(c.sd(i) > 0))
           throw InputError(fmt::format("{}: column '{}': SD {} at {} %, expected > 0", file, m.sd, c.sd(i), i));
+      const auto& fl = t.getColumn(m.floor);
+      for (int i = 0; i < 51; ++i)
+        if (fl[i] != 0.0 && fl[i] != 1.0)
+          throw InputError(fmt::format("{}: column '{}': row {} is {}, expected 0 or 1", file, m.floor, i + 2, fl[i]));
+      // An interpolated point is a floor if either neighbour is.
+      c.sd_is_floor.resize(kCyclePoints);
+      for (int k = 0; k < kCyclePoints; ++k)
+        c.sd_is_floor(k) = (k % 2 == 0) ? fl[k / 2] : std::max(fl[k / 2], fl[k / 2 + 1]);
     }
     c.num_strides = 0;
     r.curves[m.key] = c;
