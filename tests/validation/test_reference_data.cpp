@@ -55,6 +55,13 @@ BOOST_AUTO_TEST_CASE(winter_table_reads_back_with_published_values_and_model_sig
   BOOST_TEST(w.toe_off_pct == 64.0);
   BOOST_TEST(w.stride_duration == 1.1396);
   BOOST_TEST(w.citation.find("Winter DA (1991)") != std::string::npos);
+  // Variance-floor flags: the horizontal GRF SD is a floor at 0 %, the hip SD never is, the ankle SD
+  // at 86 and 88 % is, and so are the interpolated 85, 87 and 89 % next to them.
+  BOOST_TEST(w.getCurve("grf_x").sd_is_floor(0) == 1.0);
+  BOOST_TEST(w.getCurve("hip_flexion").sd_is_floor.sum() == 0.0);
+  BOOST_TEST(w.getCurve("ankle_dorsiflexion").sd_is_floor.sum() == 5.0);
+  BOOST_TEST(w.getCurve("ankle_dorsiflexion").sd_is_floor(87) == 1.0);
+  BOOST_TEST(w.getCurve("hip_flexion_moment").sd_is_floor.size() == 0);
   const ev::WinterReference l = w.shiftedByHalfCycle();
   BOOST_TEST(l.getCurve("hip_flexion").mean(50) == w.getCurve("hip_flexion").mean(0), tt::tolerance(1e-12));
 }
