@@ -7,14 +7,18 @@ namespace exoguard::cli {
 validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const model::ReferenceMotion& clip, int cycles) {
     const double dt = 0.002;
     const int n = static_cast<int>(std::lround(cycles * clip.getPeriod() / dt));
-    std::vector<model::ReferencePose> poses;
-    for (int i = 0; i < n; ++i) poses.push_back(clip.sample(i * dt));
-    // Inverse dynamics over exactly one cycle, repeated (the clip loops).
+    // Inverse dynamics on the smoothed clip (Fourier series, 8 harmonics ~ 6.3 Hz), over exactly
+    // one cycle, repeated: the clip loops.
+    const model::SmoothClip smooth(clip);
     const int perCycle = static_cast<int>(std::lround(clip.getPeriod() / dt));
-    std::vector<model::ReferencePose> cycle;
     const double dtc = clip.getPeriod() / perCycle;
-    for (int i = 0; i < perCycle; ++i) cycle.push_back(clip.sample(i * dtc));
-    const auto id = model::calcClipInverseDynamics(sys, cycle, dtc);
+    std::vector<double> times;
+    for (int i = 0; i < perCycle; ++i) times.push_back(i * dtc);
+    const auto id = model::calcClipInverseDynamics(sys, smooth, times, 0.01);
+    std::vector<model::ReferencePose> poses;
+    // The angles themselves are the clip's (unfiltered); only the moments come from the smoothed
+    // kinematics, as gait labs filter before inverse dynamics but report measured angles.
+    for (int i = 0; i < n; ++i) poses.push_back(clip.sample(i * dtc));
 
     validation::GaitTrial t;
     t.name = "retargeted DeepMimic walking clip, inverse dynamics";
@@ -44,7 +48,7 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
     for (int i = 0; i < n; ++i) {
         model::applyReferencePose(sys, poses[i], s);
         const auto& d = id[i % perCycle];
-        t.time(i) = i * dt;
+        t.time(i) = i * dtc;
         for (int k = 0; k < model::HumanExoSystem::kNumActuated; ++k) {
             t.q[coords[k].name](i) = poses[i].q[k];
             t.tau[coords[k].name](i) = d.tau[k];

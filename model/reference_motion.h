@@ -58,6 +58,10 @@ public:
     double getFrameInterval() const { return m_dt; }
     /// Raw clip angles of a 1-DoF joint (knee, elbow) per frame, for tests: [rad].
     const std::vector<std::array<double, 4>>& getClipHingeAngles() const { return m_clipHinges; }
+    /// The frames of one cycle (at getFrameInterval() spacing, without the closing frame).
+    const std::vector<ReferencePose>& getFrames() const { return m_frames; }
+    /// Pelvis advance per cycle, in G.
+    SimTK::Vec3 getCycleAdvance() const { return m_cycleAdvance; }
 
 private:
     /// Velocities, penetration and slide from the frames (one cycle plus the closing frame).
