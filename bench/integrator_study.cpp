@@ -1,0 +1,199 @@
+// ExoGuard's fast path: which exo anchor and which integrator, measured on the human with the
+// sagittal exo. Accuracy: 2 s of standing (PdHoldController) with a 100 N, 0.2 s forward push,
+// against RK-Merson at accuracy 1e-8 (constraint tolerance 1e-10) with the same anchor.
+// Stability: 10 s of the peer benchmark's squat. Speed: steps/s of both, median of the rounds.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench/engines.h"
+#include "bench/integrator_study.h"
+#include "controllers/pd_hold_controller.h"
+#include "model/simulation.h"
+
+namespace exoguard::bench {
+
+namespace {
+
+struct Trajectory {
+    std::vector<SimTK::Vec3> p_GP;      // pelvis origin each control step
+    std::vector<Array23> q;             // coordinates each control step
+    double wall = 0;
+    long long steps = 0;
+    bool ok = true;
+    double max_constraint_violation = 0;
+    std::string message;
+};
+
+Trajectory runPushTrial(const BenchSetup& setup, const model::ModelConfig& cfg, double duration) {
+    model::HumanExoSystem sys(setup.human, cfg);
+    const SimTK::State s0 = sys.makeDefaultState();
+    std::array<double, controllers::kNumActuated> pose;
+    sys.getCoordinateValues(s0, pose.data());
+    controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+    model::Simulation sim(sys);
+    sim.initialize(s0);
+    model::Push push;
+    push.magnitude = 100;
+    push.direction = 0;
+    push.start = 0.5;
+    push.duration = 0.2;
+    sim.setPushes({push});
+    ctrl.reset(sys, sim.getState());
+    Trajectory tr;
+    std::vector<model::JointCommand> commands;
+    const long long n = std::llround(duration / cfg.integrator.control_interval);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long long k = 0; k < n; ++k) {
+        ctrl.compute(sys, sim.getState(), commands);
+        sys.setJointCommands(sim.updCommandState(), commands);
+        if (sim.step() != model::StepStatus::Ok) {
+            tr.ok = false;
+            tr.message = sim.getDivergenceMessage();
+            break;
+        }
+        const SimTK::State& s = sim.getState();
+        tr.p_GP.push_back(sys.getPelvis().getBodyOriginLocation(s));
+        Array23 q;
+        sys.getCoordinateValues(s, q.data());
+        tr.q.push_back(q);
+        ++tr.steps;
+    }
+    tr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Constraint violation at the recorded end state (cheap; sampled outside the timing).
+    if (tr.ok) tr.max_constraint_violation = sys.calcConstraintViolation(sim.getState());
+    return tr;
+}
+
+struct Variant {
+    std::string name;
+    model::IntegratorConfig integrator;
+};
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? NAN : v[v.size() / 2];
+}
+
+}  // namespace
+
+int runIntegratorStudy(bool json, int rounds) {
+    MotionSpec motion;
+    const BenchSetup setup = makeBenchSetup(motion);
+    auto fixed = [](double h) {
+        model::IntegratorConfig c;
+        c.kind = model::IntegratorKind::SemiExplicitEuler;
+        c.substep = h;
+        return c;
+    };
+    auto adaptive = [](model::IntegratorKind k, double acc) {
+        model::IntegratorConfig c;
+        c.kind = k;
+        c.accuracy = acc;
+        return c;
+    };
+    const std::vector<Variant> variants = {
+        {"semi_explicit_euler_0.5ms", fixed(0.0005)},
+        {"semi_explicit_euler_1ms", fixed(0.001)},
+        {"runge_kutta_merson_1e-3", adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-3)},
+        {"runge_kutta_merson_1e-4", adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-4)},
+        {"cpodes_1e-3", adaptive(model::IntegratorKind::CPodes, 1e-3)},
+        {"cpodes_1e-4", adaptive(model::IntegratorKind::CPodes, 1e-4)},
+    };
+    const std::pair<const char*, model::PelvisAnchor> anchors[] = {
+        {"weld_constraint", model::PelvisAnchor::WeldConstraint}, {"rigid_mount", model::PelvisAnchor::RigidMount}};
+    const double trialSeconds = 2.0;
+    nlohmann::json out;
+    out["task_accuracy"] = "2 s standing, PdHoldController, push 100 N forward at 0.5 s for 0.2 s; human + sagittal exo";
+    out["task_stability"] = fmt::format("{} s of the peer benchmark squat (knee amplitude {} rad, {} Hz)",
+                                        motion.duration, motion.knee_amplitude, motion.squat_frequency);
+    out["reference"] = "runge_kutta_merson accuracy 1e-8, constraint tolerance 1e-10, same anchor";
+    std::vector<Trajectory> refs;
+    for (const auto& [aname, anchor] : anchors) {
+        model::ModelConfig cfg;
+        cfg.exo = setup.exo;
+        cfg.exo.variant = model::ExoVariant::Sagittal;
+        cfg.exo.anchor = anchor;
+        cfg.integrator = adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-8);
+        cfg.integrator.constraint_tolerance = 1e-10;
+        refs.push_back(runPushTrial(setup, cfg, trialSeconds));
+        const Trajectory& ref = refs.back();
+        out[aname]["reference_wall_s"] = ref.wall;
+        out[aname]["reference_ok"] = ref.ok;
+        out[aname]["reference_final_pelvis_m"] = {ref.p_GP.back()[0], ref.p_GP.back()[1], ref.p_GP.back()[2]};
+        if (!json)
+            fmt::print(stderr, "reference {}: {:.1f} s wall, {}, final pelvis ({:.4f}, {:.4f}, {:.4f})\n", aname, ref.wall,
+                       ref.ok ? "ok" : ref.message, ref.p_GP.back()[0], ref.p_GP.back()[1], ref.p_GP.back()[2]);
+    }
+    {   // The two anchors are the same mechanics: their references should agree.
+        double dp = 0;
+        for (std::size_t k = 0; k < std::min(refs[0].p_GP.size(), refs[1].p_GP.size()); ++k)
+            dp = std::max(dp, (refs[0].p_GP[k] - refs[1].p_GP[k]).norm());
+        out["reference_weld_vs_rigid_max_pelvis_diff_m"] = dp;
+    }
+    for (std::size_t ai = 0; ai < 2; ++ai) {
+        const auto& [aname, anchor] = anchors[ai];
+        const Trajectory& ref = refs[ai];
+        for (const Variant& v : variants) {
+            model::ModelConfig cfg;
+            cfg.exo = setup.exo;
+            cfg.exo.variant = model::ExoVariant::Sagittal;
+            cfg.exo.anchor = anchor;
+            cfg.integrator = v.integrator;
+            std::vector<double> pushRates, squatRates;
+            double errP = 0, errQ = 0, cviol = 0;
+            bool pushOk = true, squatOk = true;
+            double squatPelvis = NAN;
+            std::string msg;
+            SimbodyOptions so;
+            so.variant = model::ExoVariant::Sagittal;
+            so.anchor = anchor;
+            so.integrator = v.integrator;
+            auto squat = makeSimbodyEngine(setup, so);
+            for (int r = 0; r < rounds; ++r) {
+                const Trajectory tr = runPushTrial(setup, cfg, trialSeconds);
+                pushRates.push_back(tr.steps / tr.wall);
+                pushOk = pushOk && tr.ok;
+                if (!tr.ok) msg = tr.message;
+                cviol = std::max(cviol, tr.max_constraint_violation);
+                for (std::size_t k = 0; k < std::min(tr.p_GP.size(), ref.p_GP.size()); ++k) {
+                    errP = std::max(errP, (tr.p_GP[k] - ref.p_GP[k]).norm());
+                    for (int i = 0; i < kNumActuated; ++i) errQ = std::max(errQ, std::abs(tr.q[k][i] - ref.q[k][i]));
+                }
+                squat->reset();
+                const long long n = std::llround(motion.duration / motion.control_interval);
+                long long done = 0;
+                const auto t0 = std::chrono::steady_clock::now();
+                for (; done < n; ++done)
+                    if (!squat->step()) break;
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                squatRates.push_back(done / wall);
+                squatOk = squatOk && done == n && squat->pelvisHeight() > 0.6;
+                squatPelvis = squat->pelvisHeight();
+            }
+            nlohmann::json& j = out[aname][v.name];
+            j["push_trial_ok"] = pushOk;
+            if (!msg.empty()) j["push_trial_message"] = msg;
+            j["max_pelvis_error_m"] = errP;
+            j["max_joint_error_rad"] = errQ;
+            j["final_constraint_violation"] = cviol;
+            j["push_trial_steps_per_s"] = median(pushRates);
+            j["squat_10s_standing"] = squatOk;
+            j["squat_10s_pelvis_height_m"] = squatPelvis;
+            j["squat_steps_per_s"] = median(squatRates);
+            if (!json)
+                fmt::print("{:<16} {:<28} push {:<4} pelvis err {:9.2e} m  joint err {:9.2e} rad  {:7.0f} steps/s | "
+                           "squat {:<4} pelvis {:.3f} m {:7.0f} steps/s\n",
+                           aname, v.name, pushOk ? "ok" : "FAIL", errP, errQ, median(pushRates), squatOk ? "ok" : "FAIL",
+                           squatPelvis, median(squatRates));
+        }
+    }
+    if (json) std::cout << out.dump(2) << "\n";
+    return 0;
+}
+
+}  // namespace exoguard::bench

@@ -1,0 +1,74 @@
+// Simbody: ExoGuard's own HumanExoSystem and Simulation, commands as JointCommands (the servo
+// force evaluates them at every integrator stage), exactly as the rest of ExoGuard runs.
+#include <fmt/format.h>
+
+#include "bench/engines.h"
+#include "model/simulation.h"
+
+namespace exoguard::bench {
+
+namespace {
+
+class SimbodyEngine : public Engine {
+public:
+    SimbodyEngine(const BenchSetup& setup, const SimbodyOptions& opt) : m_setup(setup), m_opt(opt) {
+        model::ModelConfig cfg;
+        cfg.exo = setup.exo;
+        cfg.exo.variant = opt.variant;
+        cfg.exo.anchor = opt.anchor;
+        cfg.integrator = opt.integrator;
+        m_sys = std::make_unique<model::HumanExoSystem>(setup.human, cfg);
+        m_s0 = m_sys->makeDefaultState();
+        m_sim = std::make_unique<model::Simulation>(*m_sys);
+        m_commands.resize(kNumActuated);
+        reset();
+    }
+    std::string name() const override { return "exoguard"; }
+    void reset() override {
+        m_sim->initialize(m_s0);
+        const SimTK::State& s = m_sim->getState();
+        calcTilt(m_sys->getPelvis().getBodyRotation(s).y(), m_pitch0, m_roll0);
+        m_ok = true;
+    }
+    bool step() override {
+        if (!m_ok) return false;
+        const SimTK::State& s = m_sim->getState();
+        Array23 q, u, ff{};
+        calcTargets(m_setup, s.getTime(), q, u);
+        const SimTK::MobilizedBody& pelvis = m_sys->getPelvis();
+        addBalance(m_setup, pelvis.getBodyRotation(s).y(), pelvis.getBodyAngularVelocity(s), m_pitch0, m_roll0, ff);
+        const auto& g = m_setup.gains;
+        for (int i = 0; i < kNumActuated; ++i) m_commands[i] = {q[i], u[i], g.kp[i], g.kd[i], ff[i], g.tau_max[i]};
+        m_sys->setJointCommands(m_sim->updCommandState(), m_commands);
+        m_ok = m_sim->step() == model::StepStatus::Ok;
+        return m_ok;
+    }
+    double pelvisHeight() const override { return m_sys->getPelvis().getBodyOriginLocation(m_sim->getState())[1]; }
+    double time() const override { return m_sim->getTime(); }
+    std::string describe() const override {
+        const auto& ic = m_opt.integrator;
+        return fmt::format("Simbody 3.7 (Debian), exo {} ({}), {} sub-step {} ms, {} constraint equations",
+                           model::toString(m_opt.variant),
+                           m_opt.anchor == model::PelvisAnchor::WeldConstraint ? "weld_constraint" : "rigid_mount",
+                           model::toString(ic.kind), ic.substep * 1e3, m_sys->numConstraintEquations());
+    }
+    const model::HumanExoSystem& system() const { return *m_sys; }
+
+private:
+    const BenchSetup& m_setup;
+    SimbodyOptions m_opt;
+    std::unique_ptr<model::HumanExoSystem> m_sys;
+    std::unique_ptr<model::Simulation> m_sim;
+    SimTK::State m_s0;
+    std::vector<model::JointCommand> m_commands;
+    double m_pitch0 = 0, m_roll0 = 0;
+    bool m_ok = true;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> makeSimbodyEngine(const BenchSetup& setup, const SimbodyOptions& options) {
+    return std::make_unique<SimbodyEngine>(setup, options);
+}
+
+}  // namespace exoguard::bench
