@@ -7,6 +7,7 @@ add_executable(exoguard
   cmd_bench.cpp
   cmd_validate.cpp
   cmd_reference.cpp
+  cmd_train.cpp
   clip_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace exoguard::cli {
 
@@ -14,5 +15,6 @@ Runner addSimulateCommand(CLI::App& app);
 Runner addBenchCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addReferenceCommand(CLI::App& app);
+Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
 
 }  // namespace exoguard::cli

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
     add(exoguard::cli::addBenchCommand(app));
     add(exoguard::cli::addValidateCommand(app));
     add(exoguard::cli::addReferenceCommand(app));
+    std::string commandLine;
+    for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
+    add(exoguard::cli::addTrainCommand(app, commandLine));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

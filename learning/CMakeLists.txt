@@ -25,7 +25,9 @@ exoguard_library(learning
     running_normalizer.cpp
     training_log.cpp
     value_network.cpp
+    walk_task.cpp
   DEPS
+    exoguard::controllers
     Eigen3::Eigen
     MPI::MPI_CXX
     nlohmann_json::nlohmann_json

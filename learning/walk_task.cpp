@@ -1,0 +1,232 @@
+#include "learning/walk_task.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "model/fall_detector.h"
+#include "model/input_error.h"
+#include "model/sensors.h"
+#include "model/strict_toml.h"
+
+namespace exoguard::learning {
+
+void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
+    c.policy_interval_steps = static_cast<int>(t.getInteger("policy_interval_steps", c.policy_interval_steps, 1, 500));
+    c.episode_seconds = t.getDoubleIn("episode_seconds", c.episode_seconds, 0.1, 3600, "s");
+    c.observation_delay = t.getDoubleIn("observation_delay", c.observation_delay, 0, 1, "s");
+    c.action_limit = t.getDoubleIn("action_limit", c.action_limit, 0.01, 3.2, "rad");
+    c.w_q = t.getDoubleIn("w_q", c.w_q, 0, 100, "");
+    c.w_c = t.getDoubleIn("w_c", c.w_c, 0, 100, "");
+    c.w_e = t.getDoubleIn("w_e", c.w_e, 0, 100, "");
+    c.w_tau = t.getDoubleIn("w_tau", c.w_tau, 0, 100, "");
+    c.k_q = t.getDoubleIn("k_q", c.k_q, 0, 1e4, "1/rad^2");
+    c.k_c = t.getDoubleIn("k_c", c.k_c, 0, 1e4, "1/m^2");
+    c.k_e = t.getDoubleIn("k_e", c.k_e, 0, 1e4, "1/m^2");
+    c.torque_scale = t.getDoubleIn("torque_scale", c.torque_scale, 1e-3, 1e4, "N m");
+    c.reward_scale = t.getDoubleIn("reward_scale", c.reward_scale, 1e-6, 1e6, "");
+    c.push_max = t.getDoubleIn("push_max", c.push_max, 0, 1e4, "N");
+    c.push_direction_max = t.getDoubleIn("push_direction_max", c.push_direction_max, 0, 180, "deg");
+    c.push_duration = t.getDoubleIn("push_duration", c.push_duration, 1e-3, 10, "s");
+    c.first_push_min = t.getDoubleIn("first_push_min", c.first_push_min, 0, 3600, "s");
+    c.first_push_max = t.getDoubleIn("first_push_max", c.first_push_max, c.first_push_min, 3600, "s");
+    c.push_interval_min = t.getDoubleIn("push_interval_min", c.push_interval_min, 0.1, 3600, "s");
+    c.push_interval_max = t.getDoubleIn("push_interval_max", c.push_interval_max, c.push_interval_min, 3600, "s");
+    c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
+    c.exo = t.getString("exo", c.exo);
+    model::parseExoVariant(c.exo, t.where("exo"));
+    t.finish();
+}
+
+WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
+    WalkTaskConfig c;
+    if (path.empty()) return c;
+    toml::table root = parseTomlFile(path);
+    if (const toml::table* env = root["env"].as_table()) {
+        StrictTable t(*env, path, "[env]");
+        readWalkTaskConfig(t, c);
+    }
+    return c;
+}
+
+namespace {
+
+// End effectors: the feet's COMs and the hands (twice the forearm COM offset from the elbow).
+struct EndEffector {
+    const char* body;
+    bool hand;
+};
+constexpr EndEffector kEndEffectors[4] = {{"foot_l", false}, {"foot_r", false}, {"forearm_l", true}, {"forearm_r", true}};
+
+}  // namespace
+
+WalkTask::WalkTask(const model::HumanExoSystem& system, const model::ReferenceMotion& reference, WalkTaskConfig config)
+    : m_system(system), m_reference(reference), m_config(std::move(config)), m_gains(controllers::defaultPdGains()),
+      m_delay(model::delayInSteps(m_config.observation_delay, system.getConfig().integrator.control_interval,
+                                  "[env] observation_delay")) {
+    m_scratch = system.makeDefaultState();
+}
+
+WalkTask::Targets WalkTask::targetsOf(const SimTK::State& s) const {
+    Targets t;
+    t.com = m_system.calcHumanComPosition(s);
+    for (int k = 0; k < 4; ++k) {
+        const SimTK::MobilizedBody& b = m_system.getBody(kEndEffectors[k].body);
+        const SimTK::Vec3 station = kEndEffectors[k].hand ? 2.0 * b.getBodyMassCenterStation(s) : b.getBodyMassCenterStation(s);
+        t.ee[k] = b.findStationLocationInGround(s, station) - t.com;
+    }
+    return t;
+}
+
+void WalkTask::reset(const SimTK::State& s, double offset) {
+    m_offset = offset;
+    m_delay.reset(model::calcHumanObservation(m_system, s));
+}
+
+void WalkTask::record(const SimTK::State& s) { m_delay.push(model::calcHumanObservation(m_system, s)); }
+
+Eigen::VectorXd WalkTask::observe(const SimTK::State& s) const {
+    Eigen::VectorXd o(kWalkObservationSize);
+    const auto& d = m_delay.delayed();
+    for (int k = 0; k < 52; ++k) o[k] = d[k];
+    o[52] = m_reference.phaseAt(clipTime(s));
+    return o;
+}
+
+void WalkTask::commands(const SimTK::State& s, const Eigen::VectorXd& a, std::vector<model::JointCommand>& out) const {
+    const model::ReferencePose ref = m_reference.sample(clipTime(s));
+    out.resize(kWalkActionSize);
+    const double lim = m_config.action_limit;
+    for (int i = 0; i < kWalkActionSize; ++i) {
+        const double offset = std::isfinite(a[i]) ? std::clamp(a[i], -lim, lim) : 0.0;
+        out[i] = {ref.q[i] + offset, ref.u[i], m_gains.kp[i], m_gains.kd[i], 0.0, m_gains.tau_max[i]};
+    }
+}
+
+double WalkTask::reward(const SimTK::State& s) const {
+    const model::ReferencePose ref = m_reference.sample(clipTime(s));
+    double q[23], tau[23];
+    m_system.getCoordinateValues(s, q);
+    m_system.calcJointTorques(s, tau);
+    double eq = 0, etau = 0;
+    for (int i = 0; i < 23; ++i) {
+        eq += (q[i] - ref.q[i]) * (q[i] - ref.q[i]);
+        etau += (tau[i] / m_config.torque_scale) * (tau[i] / m_config.torque_scale);
+    }
+    model::applyReferencePose(m_system, ref, m_scratch);
+    const Targets want = targetsOf(m_scratch), have = targetsOf(s);
+    const double ec = (have.com - want.com).normSqr();
+    double ee = 0;
+    for (int k = 0; k < 4; ++k) ee += (have.ee[k] - want.ee[k]).normSqr();
+    const auto& c = m_config;
+    return c.reward_scale *
+           (c.w_q * std::exp(-c.k_q * eq) + c.w_c * std::exp(-c.k_c * ec) + c.w_e * std::exp(-c.k_e * ee) - c.w_tau * etau);
+}
+
+double WalkTask::comDeviation(const SimTK::State& s) const {
+    model::applyReferencePose(m_system, m_reference.sample(clipTime(s)), m_scratch);
+    SimTK::Vec3 d = m_system.calcHumanComPosition(s) - m_system.calcHumanComPosition(m_scratch);
+    d[1] = 0;
+    return d.norm();
+}
+
+WalkEnv::WalkEnv(const WalkTaskConfig& config) : m_config(config) {
+    model::ModelConfig mc;
+    mc.exo.variant = model::parseExoVariant(config.exo, "[env] exo");
+    m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    m_reference = std::make_unique<model::ReferenceMotion>(
+        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
+    m_task = std::make_unique<WalkTask>(*m_system, *m_reference, config);
+    m_sim = std::make_unique<model::Simulation>(*m_system);
+    m_initial = m_system->makeDefaultState();
+}
+
+void WalkEnv::schedulePushes() {
+    const auto& c = m_config;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    std::vector<model::Push> pushes;
+    double t = m_startTime + c.first_push_min + (c.first_push_max - c.first_push_min) * u01(m_rng);
+    const double end = m_startTime + c.episode_seconds;
+    while (t < end) {
+        model::Push p;
+        p.magnitude = c.push_max * u01(m_rng);
+        p.direction = (2 * u01(m_rng) - 1) * c.push_direction_max * SimTK::Pi / 180.0;
+        p.start = t;
+        p.duration = c.push_duration;
+        pushes.push_back(p);
+        t += c.push_interval_min + (c.push_interval_max - c.push_interval_min) * u01(m_rng);
+    }
+    m_sim->setPushes(std::move(pushes));
+}
+
+Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
+    m_rng.seed(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    // Start at a random phase of the clip, in its pose and velocity (Reference State Init).
+    const double clipStart = u01(m_rng) * m_reference->getPeriod();
+    SimTK::State s = m_initial;
+    s.setTime(0.0);
+    model::applyReferencePose(*m_system, m_reference->sample(clipStart), s);
+    m_startTime = 0.0;
+    m_sim->initialize(s);
+    m_task->reset(m_sim->getState(), clipStart);
+    schedulePushes();
+    return m_task->observe(m_sim->getState());
+}
+
+StepResult WalkEnv::step(const Eigen::VectorXd& action) {
+    StepResult r;
+    for (int k = 0; k < m_config.policy_interval_steps; ++k) {
+        m_task->commands(m_sim->getState(), action, m_commands);
+        m_system->setJointCommands(m_sim->updCommandState(), m_commands);
+        if (m_sim->step() != model::StepStatus::Ok) {
+            // A diverging simulation ends the episode as a failure; it is reported, not fatal.
+            r.end = StepEnd::kTerminated;
+            r.observation = m_task->observe(m_sim->getState());
+            r.reward = 0.0;
+            return r;
+        }
+        m_task->record(m_sim->getState());
+        if (model::checkFall(*m_system, m_sim->getState()).fell) {
+            r.end = StepEnd::kTerminated;
+            break;
+        }
+    }
+    const SimTK::State& s = m_sim->getState();
+    r.observation = m_task->observe(s);
+    r.reward = m_task->reward(s);
+    if (r.end == StepEnd::kContinue && m_task->comDeviation(s) > m_config.max_com_deviation) r.end = StepEnd::kTerminated;
+    if (r.end == StepEnd::kContinue && s.getTime() >= m_startTime + m_config.episode_seconds - 1e-9)
+        r.end = StepEnd::kTruncated;
+    return r;
+}
+
+WalkPolicyController::WalkPolicyController(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
+                                           const ExportedPolicy& policy, WalkTaskConfig config, double offset)
+    : m_task(system, reference, std::move(config)), m_policy(policy), m_offset(offset),
+      m_action(Eigen::VectorXd::Zero(kWalkActionSize)) {
+    if (policy.getObservationSize() != kWalkObservationSize || policy.getActionSize() != kWalkActionSize)
+        throw InputError(fmt::format("walking policy has {} inputs and {} outputs: expected {} and {}",
+                                     policy.getObservationSize(), policy.getActionSize(), kWalkObservationSize,
+                                     kWalkActionSize));
+}
+
+void WalkPolicyController::reset(const model::HumanExoSystem&, const SimTK::State& state) {
+    m_task.reset(state, m_offset);
+    m_step = 0;
+}
+
+void WalkPolicyController::compute(const model::HumanExoSystem&, const SimTK::State& state,
+                                   std::vector<model::JointCommand>& commands) {
+    if (m_step > 0) m_task.record(state);
+    if (m_step % m_task.getConfig().policy_interval_steps == 0) {
+        const Eigen::VectorXf o = m_task.observe(state).cast<float>();
+        Eigen::VectorXf a(kWalkActionSize);
+        m_policy.calcAction(o.data(), a.data());
+        m_action = a.cast<double>();
+    }
+    m_task.commands(state, m_action, commands);
+    ++m_step;
+}
+
+}  // namespace exoguard::learning

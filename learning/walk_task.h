@@ -1,0 +1,138 @@
+// The human walking task (Kumar et al. 2020, Sec. III-A; DeepMimic [Peng 2018]): imitate the
+// retargeted walking clip under random pushes. Shared by the training environment and the
+// controller that runs a trained policy, so both see exactly the same observation and action.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "controllers/human_controller.h"
+#include "controllers/pd_gains.h"
+#include "learning/environment.h"
+#include "learning/exported_policy.h"
+#include "model/delay_line.h"
+#include "model/push.h"
+#include "model/reference_motion.h"
+#include "model/simulation.h"
+
+namespace exoguard {
+class StrictTable;
+}
+
+namespace exoguard::learning {
+
+/// Everything that defines the walking task. TOML section [env]; units in names.
+struct WalkTaskConfig {
+    int policy_interval_steps = 16;   ///< control steps (2 ms) per action: 32 ms, ~31 Hz as DeepMimic's 30 Hz
+    double episode_seconds = 10.0;    ///< time limit (truncation) [s]
+    double observation_delay = 0.040; ///< the human's sensing latency [s] (the paper's 40 ms)
+    double action_limit = 1.0;        ///< |PD target offset| clip [rad]
+    // Reward r = w_q exp(-k_q sum (q-q^)^2) + w_c exp(-k_c |c-c^|^2) + w_e exp(-k_e sum |e-e^|^2)
+    //          - w_tau sum (tau / torque_scale)^2      (the paper's 5, 2, 0.5, 0.005)
+    double w_q = 5.0, w_c = 2.0, w_e = 0.5, w_tau = 0.005;
+    double k_q = 2.0;                 ///< [1/rad^2], DeepMimic's pose scale
+    double k_c = 10.0;                ///< [1/m^2]
+    double k_e = 40.0;                ///< [1/m^2], DeepMimic's end-effector scale
+    double torque_scale = 100.0;      ///< [N m]: torques enter the penalty in units of 100 N m
+    /// The whole reward is multiplied by this (1/7.5: at most 1 a step, as DeepMimic's). A positive
+    /// scale changes no optimum and, with normalised advantages, no policy step: it keeps returns
+    /// in the value network's comfortable range.
+    double reward_scale = 1.0 / 7.5;
+    // Pushes (the paper's training distribution): uniform magnitude and direction, 50 ms.
+    double push_max = 800.0;          ///< [N]
+    double push_direction_max = 90.0; ///< [deg], directions uniform in [-max, max]
+    double push_duration = 0.050;     ///< [s]
+    double first_push_min = 1.0, first_push_max = 3.0;  ///< first push time after the start [s]
+    double push_interval_min = 2.0, push_interval_max = 4.0;  ///< between pushes [s]
+    double max_com_deviation = 1.0;   ///< horizontal COM distance from the reference ending the episode [m]
+    std::string exo = "none";         ///< the walking policy learns without a device
+};
+
+/// Reads [env] strictly (unknown keys are errors naming them).
+void readWalkTaskConfig(StrictTable& table, WalkTaskConfig& config);
+/// Reads [env] from a config file; a file without it gives the defaults.
+WalkTaskConfig loadWalkTaskConfig(const std::string& path);
+
+constexpr int kWalkObservationSize = 53;
+constexpr int kWalkActionSize = 23;
+
+/// The task's sensing and actuation around a running simulation.
+class WalkTask {
+public:
+    WalkTask(const model::HumanExoSystem& system, const model::ReferenceMotion& reference, WalkTaskConfig config);
+    /// Resets the latency line to the current state and sets the clip time offset (the start phase).
+    void reset(const SimTK::State& state, double clip_time_offset);
+    /// Records the state at the end of a control step into the latency line.
+    void record(const SimTK::State& state);
+    /// 53-D: the 52 physical values of `observation_delay` ago, then the current phase.
+    Eigen::VectorXd observe(const SimTK::State& state) const;
+    /// PD commands for the current control step: reference pose plus the (clipped) offsets.
+    void commands(const SimTK::State& state, const Eigen::VectorXd& action, std::vector<model::JointCommand>& out) const;
+    /// Reward of the state (after a policy step).
+    double reward(const SimTK::State& state) const;
+    /// Horizontal distance of the COM from the reference COM [m].
+    double comDeviation(const SimTK::State& state) const;
+    double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
+    const WalkTaskConfig& getConfig() const { return m_config; }
+
+private:
+    const model::HumanExoSystem& m_system;
+    const model::ReferenceMotion& m_reference;
+    WalkTaskConfig m_config;
+    controllers::PdGains m_gains;
+    model::DelayLine<std::array<double, 52>> m_delay;
+    double m_offset = 0;
+    mutable SimTK::State m_scratch;  // FK of the reference pose
+    struct Targets {
+        SimTK::Vec3 com;
+        std::array<SimTK::Vec3, 4> ee;  // feet and hands, from the COM
+    };
+    Targets targetsOf(const SimTK::State& s) const;
+};
+
+/// The training environment: one HumanExoSystem, random start phases and random pushes.
+class WalkEnv : public Environment {
+public:
+    explicit WalkEnv(const WalkTaskConfig& config);
+    int getObservationSize() const override { return kWalkObservationSize; }
+    int getActionSize() const override { return kWalkActionSize; }
+    Eigen::VectorXd reset(std::uint64_t seed) override;
+    StepResult step(const Eigen::VectorXd& action) override;
+    const model::HumanExoSystem& getSystem() const { return *m_system; }
+
+private:
+    void schedulePushes();
+    WalkTaskConfig m_config;
+    std::unique_ptr<model::HumanExoSystem> m_system;
+    std::unique_ptr<model::ReferenceMotion> m_reference;
+    std::unique_ptr<WalkTask> m_task;
+    std::unique_ptr<model::Simulation> m_sim;
+    SimTK::State m_initial;
+    std::mt19937_64 m_rng;
+    double m_startTime = 0;
+    std::vector<model::JointCommand> m_commands;
+};
+
+/// A trained walking policy driving the person: the HumanController of `simulate --policy`.
+class WalkPolicyController : public controllers::HumanController {
+public:
+    WalkPolicyController(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
+                         const ExportedPolicy& policy, WalkTaskConfig config, double clip_time_offset = 0);
+    void reset(const model::HumanExoSystem& system, const SimTK::State& state) override;
+    void compute(const model::HumanExoSystem& system, const SimTK::State& state,
+                 std::vector<model::JointCommand>& commands) override;
+
+private:
+    WalkTask m_task;
+    const ExportedPolicy& m_policy;
+    double m_offset;
+    long long m_step = 0;
+    Eigen::VectorXd m_action;
+};
+
+}  // namespace exoguard::learning
