@@ -9,6 +9,8 @@
 #include "cli/commands.h"
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
+#include "learning/bench.h"
+#include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "model/simulation.h"
 
@@ -48,6 +50,32 @@ std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int 
     return rates;
 }
 
+// Control steps per second of the walking environment with observation, reward and policy-sized
+// work included (zero actions: the cost does not depend on them).
+std::vector<double> benchWalkEnv(double seconds, int runs) {
+    learning::WalkTaskConfig cfg;
+    cfg.episode_seconds = seconds;
+    learning::WalkEnv env(cfg);
+    std::vector<double> rates;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(learning::kWalkActionSize);
+    for (int r = 0; r < runs; ++r) {
+        env.reset(1234 + r);
+        long long steps = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        while (true) {
+            const auto res = env.step(zero);
+            steps += cfg.policy_interval_steps;
+            if (res.end != learning::StepEnd::kContinue) {
+                if (steps * 0.002 >= seconds) break;
+                env.reset(99 + steps);
+            }
+            if (steps * 0.002 >= seconds) break;
+        }
+        rates.push_back(steps / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return rates;
+}
+
 }  // namespace
 
 Runner addBenchCommand(CLI::App& app) {
@@ -79,6 +107,17 @@ Runner addBenchCommand(CLI::App& app) {
             if (!*json)
                 fmt::print("{:<24} {:>8.0f} steps/s (min {:.0f}, max {:.0f}), {:.1f}x real time\n", key, st.median,
                            st.min, st.max, st.median * 0.002);
+        }
+        {
+            const Stats st = stats(benchWalkEnv(*seconds, *runs));
+            j["walk_env_control_steps_per_s"] = st.median;
+            j["walk_env_control_steps_per_s_min"] = st.min;
+            j["walk_env_control_steps_per_s_max"] = st.max;
+            if (!*json) fmt::print("{:<24} {:>8.0f} control steps/s (min {:.0f}, max {:.0f})\n", "walk_env", st.median, st.min, st.max);
+        }
+        for (const learning::BenchResult& b : {learning::benchMlpInference(), learning::benchPpoUpdate()}) {
+            j[b.name] = b.value;
+            if (!*json) fmt::print("{:<24} {:>8.3g} {} ({})\n", b.name, b.value, b.unit, b.description);
         }
         j["sagittal_cost_ratio"] = j["human_steps_per_s"].get<double>() / j["human_sagittal_steps_per_s"].get<double>();
         if (*json) std::cout << j.dump(2) << "\n";

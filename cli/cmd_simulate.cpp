@@ -11,6 +11,8 @@
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
 #include "controllers/trajectory_files.h"
+#include "learning/exported_policy.h"
+#include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "model/reference_motion.h"
 
@@ -24,6 +26,7 @@ struct SimulateFlags {
     std::vector<std::string> pushes;
     std::string out;
     std::string controller = "clip";
+    std::string policy;
     bool json = false;
 };
 
@@ -38,6 +41,7 @@ Runner addSimulateCommand(CLI::App& app) {
     cmd->add_option("--controller", f->controller,
                     "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
                     "the standing pose with ankle balance")->capture_default_str();
+    cmd->add_option("--policy", f->policy, "A trained walking policy directory (policy.exgp, train_config.toml)");
     cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
     return [f]() {
@@ -54,7 +58,20 @@ Runner addSimulateCommand(CLI::App& app) {
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
         std::unique_ptr<model::ReferenceMotion> ref;
-        if (f->controller == "clip") {
+        std::unique_ptr<learning::ExportedPolicy> policy;
+        if (!f->policy.empty()) {
+            const std::string file = f->policy + "/policy.exgp";
+            try {
+                policy = std::make_unique<learning::ExportedPolicy>(learning::ExportedPolicy::load(file));
+            } catch (const std::runtime_error& e) {
+                throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
+            }
+            const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
+                model::ReferenceMotion::defaultTablePath(), *sys));
+            model::applyReferencePose(*sys, ref->sample(0.0), s);
+            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, *policy, task);
+        } else if (f->controller == "clip") {
             ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
                 model::ReferenceMotion::defaultTablePath(), *sys));
             model::applyReferencePose(*sys, ref->sample(0.0), s);
@@ -84,7 +101,7 @@ Runner addSimulateCommand(CLI::App& app) {
         j["sim_seconds"] = r.sim_seconds;
         j["wall_seconds"] = r.wall_seconds;
         j["exo"] = f->model.exo;
-        j["controller"] = f->controller;
+        j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;
             const auto& b = r.steps.back().p_GP;

@@ -65,6 +65,12 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         opt.start = f->resume ? learning::StartMode::kResume : learning::StartMode::kFresh;
         opt.title = "exoguard train walk";
         learning::PpoTrainer trainer([env](int) { return std::make_unique<learning::WalkEnv>(env); }, ppo, opt);
+        if (learning::MpiContext::get().getRank() == 0) {
+            // The whole config, [env] included, travels with the policy (simulate --policy reads it).
+            std::filesystem::create_directories(f->out);
+            std::filesystem::copy_file(f->config, f->out + "/train_config.toml",
+                                       std::filesystem::copy_options::overwrite_existing);
+        }
         const learning::TrainingSummary summary = trainer.run();
         if (learning::MpiContext::get().getRank() == 0) {
             nlohmann::json meta;
