@@ -45,3 +45,6 @@ target_link_libraries(test_learning_exported_policy_standalone PRIVATE Eigen3::E
 exoguard_target_defaults(test_learning_exported_policy_standalone)
 add_test(NAME learning_exported_policy_standalone COMMAND test_learning_exported_policy_standalone)
 set_tests_properties(learning_exported_policy_standalone PROPERTIES LABELS unit TIMEOUT 60)
+
+# The walking task (issue 5).
+exoguard_add_test(learning_walk_task SOURCES test_walk_task.cpp LABELS unit DEPS exoguard::learning)
