@@ -11,6 +11,7 @@ using SimTK::Transform;
 using SimTK::Vec3;
 using SimTK::Vector;
 using SimTK::Vector_;
+using exoguard::model::JointCommand;
 
 namespace exoguard::model {
 
@@ -123,6 +124,25 @@ void SmoothClip::calcUDot(const HumanExoSystem& sys, double t, State& s, Vector&
     applyReferencePose(sys, pose(t - h), s);
     const Vector um = s.getU();
     udot = (up - um) / (2 * h);
+}
+
+std::array<double, HumanExoSystem::kNumActuated> calcJointMomentsOfSimulatedState(const HumanExoSystem& sys,
+                                                                                  const State& state,
+                                                                                  const Vector& udot) {
+    // Silence the servos in a copy, then take every other force the system applies.
+    State s = state;
+    std::vector<JointCommand> off(HumanExoSystem::kNumActuated);
+    sys.setJointCommands(s, off);
+    const auto& mbs = sys.getSystem();
+    mbs.realize(s, Stage::Dynamics);
+    Vector res;
+    sys.getMatter().calcResidualForceIgnoringConstraints(s, mbs.getMobilityForces(s, Stage::Dynamics),
+                                                         mbs.getRigidBodyForces(s, Stage::Dynamics), udot, res);
+    std::array<double, HumanExoSystem::kNumActuated> tau{};
+    const auto& coords = sys.getCoordinates();
+    for (int k = 0; k < HumanExoSystem::kNumActuated; ++k)
+        tau[k] = sys.getMatter().getMobilizedBody(coords[k].mobod).getOneFromUPartition(s, coords[k].which, res);
+    return tau;
 }
 
 std::vector<InverseDynamicsSample> calcClipInverseDynamics(const HumanExoSystem& sys, const SmoothClip& clip,

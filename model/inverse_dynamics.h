@@ -55,6 +55,15 @@ private:
 ///  3. inverse dynamics again with those foot forces: the joint moments, and the moment left at
 ///     the pelvis (reported; it is what the GRF estimate could not explain).
 /// `system` must have no exo; its contact, limits and damping are ignored (net moments).
+/// Inverse dynamics of one simulated state: the generalized forces the 23 joints must supply for
+/// the accelerations `udot`, beyond every force the model itself applies at `state` (gravity,
+/// contact, damping, limits, exo torques, pushes) except the joint servos. For a motion produced
+/// by the model this gives back the servo torques that drove it. The exo's constraints are not
+/// included: use a model without an exo. @returns 23 values [N m].
+std::array<double, HumanExoSystem::kNumActuated> calcJointMomentsOfSimulatedState(const HumanExoSystem& system,
+                                                                                  const SimTK::State& state,
+                                                                                  const SimTK::Vector& udot);
+
 /// Samples at times `times` (within one or more cycles).
 std::vector<InverseDynamicsSample> calcClipInverseDynamics(const HumanExoSystem& system, const SmoothClip& clip,
                                                            const std::vector<double>& times,
