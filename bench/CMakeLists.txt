@@ -1,6 +1,12 @@
 # bench/: the optional peer benchmark (issue 6). ExoGuard (Simbody) against DART 6.12 and
 # MuJoCo 2.2 on the same human; needs Debian's libdart-dev and libmujoco-dev. When either is
-# missing this folder adds nothing: the main build never fails because of it.
+# missing this folder adds nothing: the main build never fails because of it. The target is not
+# part of `all` (compiling against DART's headers takes minutes): build it by name,
+#   cmake --build build --target exoguard_peer_bench
+option(EXOGUARD_PEER_BENCH "Add the exoguard_peer_bench target when DART and MuJoCo are installed" ON)
+if(NOT EXOGUARD_PEER_BENCH)
+  return()
+endif()
 find_package(DART 6.12 CONFIG QUIET)
 # Debian's mujocoConfig.cmake names /usr/include/libqhull_r/ (from libqhull-dev, which the
 # headers do not need) as an include directory, and CMake refuses an imported target with a
@@ -14,8 +20,13 @@ if(EXOGUARD_MUJOCO_INCLUDE_DIR)
 endif()
 if(NOT DART_FOUND OR NOT TARGET dart OR NOT EXOGUARD_MUJOCO_INCLUDE_DIR OR NOT EXOGUARD_MUJOCO_LIBRARY
    OR NOT _exoguard_mujoco_version MATCHES "^22[0-9]$")
+  if(DART_FOUND)
+    set(_dart_state "${DART_VERSION}")
+  else()
+    set(_dart_state "not found")
+  endif()
   message(STATUS "ExoGuard: peer benchmark (bench/) skipped: needs DART 6.12 and MuJoCo 2.2 "
-                 "(apt-get install libdart-dev libmujoco-dev); DART found: ${DART_FOUND}, MuJoCo header "
+                 "(apt-get install libdart-dev libmujoco-dev); DART: ${_dart_state}, MuJoCo header "
                  "version: '${_exoguard_mujoco_version}'")
   return()
 endif()
@@ -26,7 +37,7 @@ if(NOT TARGET exoguard_mujoco)
 endif()
 message(STATUS "ExoGuard: peer benchmark exoguard_peer_bench (DART ${DART_VERSION}, MuJoCo ${_exoguard_mujoco_version})")
 
-add_executable(exoguard_peer_bench
+add_executable(exoguard_peer_bench EXCLUDE_FROM_ALL
   peer_bench_main.cpp
   common.cpp
   simbody_engine.cpp

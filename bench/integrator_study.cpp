@@ -97,6 +97,7 @@ int runIntegratorStudy(bool json, int rounds) {
         return c;
     };
     const std::vector<Variant> variants = {
+        {"semi_explicit_euler_0.25ms", fixed(0.00025)},
         {"semi_explicit_euler_0.5ms", fixed(0.0005)},
         {"semi_explicit_euler_1ms", fixed(0.001)},
         {"runge_kutta_merson_1e-3", adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-3)},
@@ -145,7 +146,7 @@ int runIntegratorStudy(bool json, int rounds) {
             cfg.exo.anchor = anchor;
             cfg.integrator = v.integrator;
             std::vector<double> pushRates, squatRates;
-            double errP = 0, errQ = 0, cviol = 0;
+            double errP = 0, errQ = 0, cviol = 0, errPEnd = NAN;
             bool pushOk = true, squatOk = true;
             double squatPelvis = NAN;
             std::string msg;
@@ -164,6 +165,8 @@ int runIntegratorStudy(bool json, int rounds) {
                     errP = std::max(errP, (tr.p_GP[k] - ref.p_GP[k]).norm());
                     for (int i = 0; i < kNumActuated; ++i) errQ = std::max(errQ, std::abs(tr.q[k][i] - ref.q[k][i]));
                 }
+                if (tr.ok && tr.p_GP.size() == ref.p_GP.size()) errPEnd = (tr.p_GP.back() - ref.p_GP.back()).norm();
+                if (r > 0) continue;  // the 10 s squat once: it is deterministic, and slow for CPodes 1e-4
                 squat->reset();
                 const long long n = std::llround(motion.duration / motion.control_interval);
                 long long done = 0;
@@ -180,15 +183,16 @@ int runIntegratorStudy(bool json, int rounds) {
             if (!msg.empty()) j["push_trial_message"] = msg;
             j["max_pelvis_error_m"] = errP;
             j["max_joint_error_rad"] = errQ;
+            j["final_pelvis_error_m"] = errPEnd;
             j["final_constraint_violation"] = cviol;
             j["push_trial_steps_per_s"] = median(pushRates);
             j["squat_10s_standing"] = squatOk;
             j["squat_10s_pelvis_height_m"] = squatPelvis;
             j["squat_steps_per_s"] = median(squatRates);
             if (!json)
-                fmt::print("{:<16} {:<28} push {:<4} pelvis err {:9.2e} m  joint err {:9.2e} rad  {:7.0f} steps/s | "
+                fmt::print("{:<16} {:<27} push {:<4} pelvis err {:9.2e} m (end {:9.2e})  joint err {:9.2e} rad  {:7.0f} steps/s | "
                            "squat {:<4} pelvis {:.3f} m {:7.0f} steps/s\n",
-                           aname, v.name, pushOk ? "ok" : "FAIL", errP, errQ, median(pushRates), squatOk ? "ok" : "FAIL",
+                           aname, v.name, pushOk ? "ok" : "FAIL", errP, errPEnd, errQ, median(pushRates), squatOk ? "ok" : "FAIL",
                            squatPelvis, median(squatRates));
         }
     }
