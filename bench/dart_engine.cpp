@@ -115,6 +115,15 @@ public:
     }
     double pelvisHeight() const override { return m_pelvis->getWorldTransform().translation()[1]; }
     double time() const override { return m_world->getTime(); }
+    double exoConstraintError() const override {
+        if (!m_exo) return 0.0;
+        // Weld: the frame's origin coincides with the pelvis origin; cuffs: the two cuff points.
+        double e = (m_pelvis->getWorldTransform().translation() - m_exoFrame->getWorldTransform().translation()).norm();
+        const Vector3d p_TCuff(0, -m_setup.exo.cuff_distance, 0);
+        for (int side = 0; side < 2; ++side)
+            e = std::max(e, (m_thighs[side]->getWorldTransform() * p_TCuff - m_exoLinks[side]->getWorldTransform() * p_TCuff).norm());
+        return e;
+    }
     std::string describe() const override {
         return fmt::format("DART 6.12 (Debian), {} collision, BoxedLcpConstraintSolver (Dantzig, PGS fallback), "
                            "semi-implicit Euler {} ms, hard joint limits (LCP), PD rate gain in the implicit joint damping{}",

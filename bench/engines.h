@@ -71,6 +71,8 @@ public:
     virtual bool step() = 0;
     virtual double pelvisHeight() const = 0;  ///< pelvis origin height above the ground [m]
     virtual double time() const = 0;
+    /// Largest error of the exo attachment constraints now [m]; 0 without an exo.
+    virtual double exoConstraintError() const = 0;
     /// Engine-specific description of the model and integration (for the README/json).
     virtual std::string describe() const = 0;
 };

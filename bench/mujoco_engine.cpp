@@ -2,6 +2,7 @@
 // coordinate, in the listed order, which MuJoCo composes body-fixed as Simbody's Gimbal and
 // Universal do), loaded with mj_loadXML from a temporary file.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -162,6 +163,12 @@ public:
     }
     double pelvisHeight() const override { return m_d->xpos[3 * m_pelvis + 1]; }
     double time() const override { return m_d->time; }
+    double exoConstraintError() const override {
+        double e = 0;  // equality constraint rows of the last step
+        for (int r = 0; r < m_d->nefc; ++r)
+            if (m_d->efc_type[r] == mjCNSTR_EQUALITY) e = std::max(e, std::abs(m_d->efc_pos[r]));
+        return e;
+    }
     std::string describe() const override {
         return fmt::format("MuJoCo {} (Debian), Euler {} ms, Newton solver, pyramidal cone, soft limits, PD rate gain in the implicit joint damping{}",
                            mj_versionString(), m_m->opt.timestep * 1e3,

@@ -25,6 +25,7 @@ struct RunResult {
     double pelvis_height = 0;
     double sim_time = 0;
     bool completed = false;
+    double exo_constraint_error = 0;
 };
 
 RunResult timeRun(Engine& e, const MotionSpec& m) {
@@ -35,7 +36,7 @@ RunResult timeRun(Engine& e, const MotionSpec& m) {
     for (; done < n; ++done)
         if (!e.step()) break;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return {done / wall, e.pelvisHeight(), e.time(), done == n};
+    return {done / wall, e.pelvisHeight(), e.time(), done == n, e.exoConstraintError()};
 }
 
 struct Stats {
@@ -70,8 +71,9 @@ int runPeers(const MotionSpec& motion, int rounds, model::PelvisAnchor anchor, b
                 rates[key].push_back(res.steps_per_s);
                 last[key] = res;
                 if (!json)
-                    fmt::print(stderr, "round {} {:<20} {:>9.0f} steps/s  pelvis {:.3f} m{}\n", r + 1, key,
-                               res.steps_per_s, res.pelvis_height, res.completed ? "" : "  (STOPPED EARLY)");
+                    fmt::print(stderr, "round {} {:<20} {:>9.0f} steps/s  pelvis {:.3f} m  exo constraint error {:.1e}{}\n",
+                               r + 1, key, res.steps_per_s, res.pelvis_height, res.exo_constraint_error,
+                               res.completed ? "" : "  (STOPPED EARLY)");
             }
     nlohmann::json j;
     bool allStanding = true;

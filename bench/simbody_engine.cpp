@@ -45,6 +45,7 @@ public:
     }
     double pelvisHeight() const override { return m_sys->getPelvis().getBodyOriginLocation(m_sim->getState())[1]; }
     double time() const override { return m_sim->getTime(); }
+    double exoConstraintError() const override { return m_sys->calcConstraintViolation(m_sim->getState()); }
     std::string describe() const override {
         const auto& ic = m_opt.integrator;
         return fmt::format("Simbody 3.7 (Debian), exo {} ({}), {} sub-step {} ms, {} constraint equations",
