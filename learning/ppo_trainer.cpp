@@ -172,7 +172,13 @@ class TrainerImpl final : public PpoTrainer::Impl {
       if (std::isfinite(row.meanReturn)) summary.lastMeanReturn = row.meanReturn;
       if (m_iteration % m_config.checkpointEvery == 0 || m_iteration == totalIterations) {
         saveCheckpoint();
-        onRoot([&] { writeFigure(); });
+        onRoot([&] {
+          writeFigure();
+          // The deployable policy of every checkpoint, so a long run can be evaluated (and shipped)
+          // while it goes on.
+          writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
+                              PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+        });
       }
       if (m_options.onIterationEnd) m_options.onIterationEnd(row);
     }
