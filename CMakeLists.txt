@@ -26,6 +26,9 @@ add_subdirectory(controllers)
 add_subdirectory(learning)
 add_subdirectory(validation)
 add_subdirectory(cli)
+# Optional peer benchmark (DART 6.12 + MuJoCo 2.2); adds nothing when they are missing, and its
+# target is outside `all` (build it with --target exoguard_peer_bench).
+add_subdirectory(bench)
 
 if(EXOGUARD_BUILD_TESTS)
   enable_testing()
