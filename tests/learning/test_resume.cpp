@@ -114,7 +114,11 @@ BOOST_AUTO_TEST_CASE(killed_and_resumed_run_ends_with_the_same_weights) {
   BOOST_REQUIRE(std::filesystem::exists(killed / "checkpoint.bin"));
   BOOST_CHECK_EQUAL(readCheckpoint(killed / "checkpoint.bin").iteration, 2);
   BOOST_CHECK_EQUAL(countLogRows(killed / "log.csv"), 3);  // iteration 3 was logged, not saved
-  BOOST_CHECK(!std::filesystem::exists(killed / "policy.exgp"));
+  // Every checkpoint exports the deployable policy: the killed run has that of iteration 2.
+  BOOST_CHECK(std::filesystem::exists(killed / "policy.exgp"));
+  std::ifstream early(killed / "policy.exgp", std::ios::binary), final(straight / "policy.exgp", std::ios::binary);
+  const std::string e2((std::istreambuf_iterator<char>(early)), {}), e6((std::istreambuf_iterator<char>(final)), {});
+  BOOST_CHECK(!e2.empty() && e2 != e6);
 
   // A kill in the middle of a checkpoint write leaves a partial temp file; it must not matter.
   dir.write("killed/checkpoint.bin.tmp", "EXGCKPT\n partial");
