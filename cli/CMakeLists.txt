@@ -8,6 +8,7 @@ add_executable(exoguard
   cmd_validate.cpp
   cmd_reference.cpp
   cmd_train.cpp
+  cmd_evaluate.cpp
   clip_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})

@@ -16,5 +16,6 @@ Runner addBenchCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addReferenceCommand(CLI::App& app);
 Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
+Runner addEvaluateCommand(CLI::App& app);
 
 }  // namespace exoguard::cli

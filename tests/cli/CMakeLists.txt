@@ -6,3 +6,6 @@ add_test(NAME cli_model_json COMMAND sh -c "\"$0\" model --exo sagittal --json |
 add_test(NAME cli_simulate_writes_motion
   COMMAND sh -c "rm -rf cli_sim_out; \"$0\" simulate --duration 0.5 --out cli_sim_out --json > sim.json && grep -q endheader cli_sim_out/motion.mot && head -1 cli_sim_out/trajectory.csv | grep -q hip_flexion_l_rad && grep -q '\"fell\"' sim.json" ${EXO})
 set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion PROPERTIES LABELS unit)
+add_test(NAME cli_evaluate_missing_policy_exits_2
+  COMMAND sh -c "\"$0\" evaluate walk --policy /nonexistent/policy --pushes 3 2>err2.txt; rc=$?; grep -q '/nonexistent/policy' err2.txt && test $rc -eq 2" ${EXO})
+set_tests_properties(cli_evaluate_missing_policy_exits_2 PROPERTIES LABELS unit)
