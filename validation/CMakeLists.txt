@@ -12,6 +12,7 @@ exoguard_library(validation
     thresholds.cpp
     report.cpp
     gait_suites.cpp
+    stability_region.cpp
   DEPS
     Eigen3::Eigen
     fmt::fmt

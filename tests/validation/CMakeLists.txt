@@ -28,3 +28,5 @@ exoguard_add_test(validation_reference_data
   SOURCES test_reference_data.cpp
   LABELS validation
   DEPS exoguard::validation)
+
+exoguard_add_test(validation_stability_region SOURCES test_stability_region.cpp LABELS unit DEPS exoguard::validation)
