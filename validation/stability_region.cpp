@@ -309,13 +309,18 @@ Figure makeStabilityRegionFigure(const std::vector<NamedRegion>& regions, const 
     plot += fmt::format("{}${} using 1:2 with linespoints ls {} title {} noenhanced", k ? ", " : "", b.name,
                         static_cast<int>(k % 6) + 1, gnuplotString(regions[k].name));
   }
-  // Four circles at a round step, the outermost (the polar border) just beyond the largest radius.
-  const double want = r_max > 0 ? 1.02 * r_max / 4 : 0.25;
-  const double decade = std::pow(10.0, std::floor(std::log10(want)));
-  double step = 10 * decade;
-  for (double m : {1.0, 2.0, 2.5, 5.0})
-    if (m * decade >= want) { step = m * decade; break; }
-  const double r_top = 4 * step;
+  // 3 to 5 circles at a round step (1, 2, 2.5, 5 x 10^k); the outermost (the polar border) is the
+  // smallest such radius beyond the largest one drawn.
+  const double want = r_max > 0 ? 1.02 * r_max : 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(want / 5)));
+  double step = 0, r_top = std::numeric_limits<double>::infinity();
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0, 20.0})
+    for (int circles = 3; circles <= 5; ++circles)
+      if (circles * m * decade >= want && circles * m * decade < r_top) {
+        r_top = circles * m * decade;
+        step = m * decade;
+      }
+  EXOGUARD_VALIDATION_DEMAND(step > 0 && std::isfinite(r_top));
   f.gnuplot =
       "set style line 1 lw 2 pt 7 ps 0.6 lc rgb '#1f4e9c'\n"
       "set style line 2 lw 2 pt 5 ps 0.6 lc rgb '#c0392b'\n"
@@ -327,7 +332,7 @@ Figure makeStabilityRegionFigure(const std::vector<NamedRegion>& regions, const 
       "set theta top counterclockwise\n"  // 0 deg (forward) up, +90 deg (left) on the left
       "set border 0 polar\nunset xtics\nunset ytics\nset size square\n"
       "unset grid\nset grid polar 30 lt 1 lc rgb '#cccccc'\n" +
-      fmt::format("set rrange [0:{0:.6g}]\nset rtics 0,{1:.6g},{0:.6g} format '%g N'\n", r_top, step) +
+      fmt::format("set rrange [0:{0:.6g}]\nset rtics 0,{1:.6g},{0:.6g} format '%g'\nset rlabel 'N'\n", r_top, step) +
       "set ttics ('0 fwd' 0, '30' 30, '60' 60, '+90 left' 90, '120' 120, '150' 150, '180 back' 180, "
       "'-150' 210, '-120' 240, '-90 right' 270, '-60' 300, '-30' 330)\n" +
       plot;

@@ -323,6 +323,14 @@ BOOST_AUTO_TEST_CASE(polar_figure_of_several_regions) {
   for (const char* want : {"set polar", "set angles degrees", "set theta top counterclockwise", "$region_0 << EOD",
                            "$region_1 << EOD", "title 'no exo'", "title 'it''s the exo'", "set rrange [0:"})
     BOOST_TEST(gp.find(want) != std::string::npos, "script lacks " << want);
+  // The outer circle encloses the largest radius (480 N) without much to spare.
+  const auto at = gp.find("set rrange [0:");
+  BOOST_REQUIRE(at != std::string::npos);
+  const double r_top = std::stod(gp.substr(at + 14));
+  double r_max = 0;
+  for (const auto* r : {&a, &b}) r_max = std::max(r_max, *std::max_element(r->max_survived_N.begin(), r->max_survived_N.end()));
+  BOOST_TEST(r_top > r_max);
+  BOOST_TEST(r_top < 1.25 * r_max);
   // Each polygon is closed: 36 directions + the first again.
   const ev::Figure f = ev::makeStabilityRegionFigure({{"no exo", a}}, "s", "t");
   BOOST_TEST(f.data.at(0).values.at(0).size() == 37u);
