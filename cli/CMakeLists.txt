@@ -10,6 +10,7 @@ add_executable(exoguard
   cmd_train.cpp
   cmd_evaluate.cpp
   clip_trial.cpp
+  rollout_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(exoguard PRIVATE exoguard::validation exoguard::learning exoguard::controllers

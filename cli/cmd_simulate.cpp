@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/model_setup.h"
+#include "cli/rollout_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
@@ -102,6 +103,7 @@ Runner addSimulateCommand(CLI::App& app) {
         j["wall_seconds"] = r.wall_seconds;
         j["exo"] = f->model.exo;
         j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;
+        j["gait"] = calcGaitStatistics(makeRolloutGaitTrial(*sys, r, opt.pushes, "simulate"));
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;
             const auto& b = r.steps.back().p_GP;

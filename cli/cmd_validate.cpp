@@ -5,6 +5,10 @@
 
 #include "cli/clip_trial.h"
 #include "cli/commands.h"
+#include "cli/rollout_trial.h"
+#include "controllers/rollout.h"
+#include "learning/exported_policy.h"
+#include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "validation/gait_suites.h"
 
@@ -35,9 +39,32 @@ Runner addValidateCommand(CLI::App& app) {
             opt.motion = f->motion;
             return validation::validateMotionFile(f->motion, opt, std::cout, std::cerr);
         }
-        if (!f->policy.empty())
-            throw InputError(fmt::format("--policy {}: no walking policy can be loaded yet (issue 5); validate "
-                                         "the reference clip (no arguments) or a --motion file", f->policy));
+        if (!f->policy.empty()) {
+            // 20 s of the policy walking from the clip's first frame, unpushed.
+            learning::ExportedPolicy policy;
+            try {
+                policy = learning::ExportedPolicy::load(f->policy + "/policy.exgp");
+            } catch (const std::runtime_error& e) {
+                throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
+            }
+            const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+            model::ModelConfig mc;
+            mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+            model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+            const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+            SimTK::State s = sys.makeDefaultState();
+            model::applyReferencePose(sys, ref.sample(0.0), s);
+            learning::WalkPolicyController ctrl(sys, ref, policy, task);
+            model::Simulation sim(sys);
+            sim.initialize(s);
+            controllers::RolloutOptions ro;
+            ro.duration = 20.0;
+            const auto r = controllers::runRollout(sim, ctrl, nullptr, ro);
+            if (r.fell) std::cerr << fmt::format("note: the policy fell at {:.2f} s ({}); validating what it walked\n",
+                                                 r.fall_time, r.fall_reason);
+            opt.motion = "walking policy " + f->policy + " (20 s from the clip's first frame)";
+            return validation::validateGaitTrial(makeRolloutGaitTrial(sys, r, {}, opt.motion), opt, std::cout, std::cerr);
+        }
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
         model::ModelConfig cfg;
         cfg.contact.enabled = false;

@@ -1,0 +1,22 @@
+// A recorded rollout as a GaitTrial (simulated ground forces, servo torques as joint moments),
+// and the gait statistics `simulate` reports.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "controllers/rollout.h"
+#include "validation/gait_trial.h"
+
+namespace exoguard::cli {
+
+validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& system, const controllers::RolloutResult& rollout,
+                                           const std::vector<model::Push>& pushes, const std::string& name);
+
+/// Speed [m/s], cadence [steps/min], step length [m] per side, and symmetry (left/right step-time
+/// and step-length ratios) from the heel strikes of the simulated feet. Null fields without steps.
+nlohmann::json calcGaitStatistics(const validation::GaitTrial& trial);
+
+}  // namespace exoguard::cli
