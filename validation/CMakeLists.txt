@@ -1,5 +1,7 @@
 # exoguard::validation — gait analysis against the literature and the `exoguard validate` report.
-# Depends only on Eigen, fmt, nlohmann_json and tomlplusplus (not on model/: it takes a GaitTrial).
+# Depends on Eigen, fmt, nlohmann_json and tomlplusplus, and for the solver cores of `exoguard tune`
+# (bounded_optimizer, fixed_point) on Ipopt, SUNDIALS KINSOL and SimTKmath's CMA-ES. Not on model/ (it takes
+# a GaitTrial); only model/input_error.h, header-only, through the project root on the include path.
 exoguard_library(validation
   SOURCES
     csv_table.cpp
@@ -13,11 +15,19 @@ exoguard_library(validation
     report.cpp
     gait_suites.cpp
     stability_region.cpp
+    bounded_optimizer.cpp
+    fixed_point.cpp
   DEPS
     Eigen3::Eigen
     fmt::fmt
     nlohmann_json::nlohmann_json
     tomlplusplus::tomlplusplus
+    PkgConfig::IPOPT
+    SUNDIALS::kinsol_shared
+    SUNDIALS::nvecserial_shared
+    SUNDIALS::sunlinsoldense_shared
+    SUNDIALS::sunmatrixdense_shared
+    SimTKmath
 )
 
 if(GNUPLOT_EXECUTABLE)

@@ -30,3 +30,4 @@ exoguard_add_test(validation_reference_data
   DEPS exoguard::validation)
 
 exoguard_add_test(validation_stability_region SOURCES test_stability_region.cpp LABELS unit DEPS exoguard::validation)
+exoguard_add_test(validation_tuning_solvers SOURCES test_tuning_solvers.cpp LABELS unit DEPS exoguard::validation)
