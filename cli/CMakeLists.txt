@@ -9,6 +9,7 @@ add_executable(exoguard
   cmd_reference.cpp
   cmd_train.cpp
   cmd_evaluate.cpp
+  cmd_stability.cpp
   clip_trial.cpp
   rollout_trial.cpp
 )

@@ -17,5 +17,6 @@ Runner addValidateCommand(CLI::App& app);
 Runner addReferenceCommand(CLI::App& app);
 Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
 Runner addEvaluateCommand(CLI::App& app);
+Runner addStabilityCommand(CLI::App& app);
 
 }  // namespace exoguard::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
     add(exoguard::cli::addTrainCommand(app, commandLine));
     add(exoguard::cli::addEvaluateCommand(app));
+    add(exoguard::cli::addStabilityCommand(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

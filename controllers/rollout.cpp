@@ -47,10 +47,10 @@ RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoCont
     const model::HumanExoSystem& sys = sim.getModel();
     RolloutResult res;
     sim.setPushes(opt.pushes);
-    human.reset(sys, sim.getState());
+    if (opt.reset_controllers) human.reset(sys, sim.getState());
     model::DeviceSensors sensors(sys, opt.sensors, sim.getControlInterval());
     sensors.reset(sim.getState());
-    if (exo) exo->reset();
+    if (exo && opt.reset_controllers) exo->reset();
     std::vector<model::JointCommand> commands;
     std::vector<double> exoTorques(sys.numExoActuators(), 0.0);
     std::vector<SimTK::Vec3> vStart(opt.pushes.size(), SimTK::Vec3(NAN));

@@ -22,6 +22,9 @@ struct RolloutOptions {
     bool stop_on_fall = true;
     bool record = true;                ///< keep every step (costs foot-force evaluations)
     model::SensorConfig sensors;
+    /// false: keep the controllers' internal state (delay lines) when branching from a snapshot
+    /// taken with the same controllers mid-run.
+    bool reset_controllers = true;
 };
 
 /// What the recorder keeps of one control step (after it), in G and SI.

@@ -123,6 +123,11 @@ class WalkPolicyController : public controllers::HumanController {
 public:
     WalkPolicyController(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
                          const ExportedPolicy& policy, WalkTaskConfig config, double clip_time_offset = 0);
+    /// A copy of `other` mid-run (same latency line and action) that runs `policy`: branches
+    /// running in parallel each need their own policy object (inference uses work buffers).
+    WalkPolicyController(const WalkPolicyController& other, const ExportedPolicy& policy)
+        : m_task(other.m_task), m_policy(policy), m_offset(other.m_offset), m_step(other.m_step),
+          m_action(other.m_action) {}
     void reset(const model::HumanExoSystem& system, const SimTK::State& state) override;
     void compute(const model::HumanExoSystem& system, const SimTK::State& state,
                  std::vector<model::JointCommand>& commands) override;
