@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/input_error.h"
+
 namespace exoguard::validation {
 
 /// Bad input: a file, a field or a value that the caller supplied. The message names the file
 /// (and line or column where there is one), the field, the value received and what was expected.
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
-};
+/// The project's one bad-input type, so that every command maps it to exit 2.
+using InputError = exoguard::InputError;
 
 /// Thrown by EXOGUARD_VALIDATION_DEMAND: a bug in ExoGuard, not in the input.
 class InternalError : public std::logic_error {
