@@ -2,6 +2,7 @@
 add_executable(exoguard
   main.cpp
   model_setup.cpp
+  policy_setup.cpp
   cmd_model.cpp
   cmd_simulate.cpp
   cmd_bench.cpp

@@ -43,7 +43,6 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
         t.tau[c.name].resize(n);
     }
     SimTK::State s = sys.makeDefaultState();
-    const auto& spheres = sys.getHuman().contact_spheres;
     auto put = [](Eigen::Matrix3Xd& m, int i, const SimTK::Vec3& v) { m.col(i) << v[0], v[1], v[2]; };
     for (int i = 0; i < n; ++i) {
         model::applyReferencePose(sys, poses[i], s);
@@ -54,16 +53,10 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
             t.tau[coords[k].name](i) = d.tau[k];
         }
         for (int side = 0; side < 2; ++side) {
-            SimTK::Vec3 heel(0), toe(0);
-            int nh = 0, nt = 0;
-            for (const auto& sp : spheres) {
-                if (sp.body != (side == 0 ? "foot_l" : "foot_r")) continue;
-                const SimTK::Vec3 p = sys.getFoot(side).findStationLocationInGround(s, SimTK::Vec3(sp.p_BS[0], sp.p_BS[1], sp.p_BS[2]));
-                if (sp.p_BS[0] < 0.05) { heel += p; ++nh; } else { toe += p; ++nt; }
-            }
+            const auto ht = sys.calcHeelAndToe(s, side);
             auto& f = t.feet[side];
-            put(f.p_GHeel, i, heel / std::max(nh, 1));
-            put(f.p_GToe, i, toe / std::max(nt, 1));
+            put(f.p_GHeel, i, ht[0]);
+            put(f.p_GToe, i, ht[1]);
             put(f.F_GFoot, i, d.F_GFoot[side]);
             f.contact(i) = d.contact[side] ? 1.0 : 0.0;
         }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
 #include "learning/walk_task.h"
@@ -38,13 +39,9 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
-        learning::ExportedPolicy policy;
-        try {
-            policy = learning::ExportedPolicy::load(f->policy + "/policy.exgp");
-        } catch (const std::runtime_error& e) {
-            throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
-        }
-        const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+        const WalkingPolicy walker = loadWalkingPolicy(f->policy);
+        const learning::ExportedPolicy& policy = walker.policy;
+        const learning::WalkTaskConfig& task = walker.task;
         model::ModelConfig mc;
         mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
         model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/model_setup.h"
+#include "cli/policy_setup.h"
 #include "cli/rollout_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/pd_hold_controller.h"
@@ -59,19 +60,15 @@ Runner addSimulateCommand(CLI::App& app) {
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
         std::unique_ptr<model::ReferenceMotion> ref;
-        std::unique_ptr<learning::ExportedPolicy> policy;
+        std::unique_ptr<WalkingPolicy> walker;
         if (!f->policy.empty()) {
-            const std::string file = f->policy + "/policy.exgp";
-            try {
-                policy = std::make_unique<learning::ExportedPolicy>(learning::ExportedPolicy::load(file));
-            } catch (const std::runtime_error& e) {
-                throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
-            }
-            const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+            const learning::ExportedPolicy& policy = walker->policy;
+            const learning::WalkTaskConfig& task = walker->task;
             ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
                 model::ReferenceMotion::defaultTablePath(), *sys));
             model::applyReferencePose(*sys, ref->sample(0.0), s);
-            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, *policy, task);
+            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, policy, task);
         } else if (f->controller == "clip") {
             ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
                 model::ReferenceMotion::defaultTablePath(), *sys));

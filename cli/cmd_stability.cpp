@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
 #include "learning/walk_task.h"
@@ -60,13 +61,9 @@ Runner addStabilityCommand(CLI::App& app) {
         if (f->directions < 3 || f->directions > 3600)
             throw InputError(fmt::format("--directions = {}: expected 3..3600", f->directions));
         if (f->threads < 1 || f->threads > 64) throw InputError(fmt::format("--threads = {}: expected 1..64", f->threads));
-        learning::ExportedPolicy policy;
-        try {
-            policy = learning::ExportedPolicy::load(f->policy + "/policy.exgp");
-        } catch (const std::runtime_error& e) {
-            throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
-        }
-        const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+        const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
+        const learning::ExportedPolicy& policy = loaded.policy;
+        const learning::WalkTaskConfig& task = loaded.task;
         model::ModelConfig mc;
         model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);

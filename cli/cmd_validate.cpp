@@ -5,6 +5,7 @@
 
 #include "cli/clip_trial.h"
 #include "cli/commands.h"
+#include "cli/policy_setup.h"
 #include "cli/rollout_trial.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
@@ -41,13 +42,9 @@ Runner addValidateCommand(CLI::App& app) {
         }
         if (!f->policy.empty()) {
             // 20 s of the policy walking from the clip's first frame, unpushed.
-            learning::ExportedPolicy policy;
-            try {
-                policy = learning::ExportedPolicy::load(f->policy + "/policy.exgp");
-            } catch (const std::runtime_error& e) {
-                throw InputError(fmt::format("--policy {}: {}", f->policy, e.what()));
-            }
-            const learning::WalkTaskConfig task = learning::loadWalkTaskConfig(f->policy + "/train_config.toml");
+            const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
+            const learning::ExportedPolicy& policy = loaded.policy;
+            const learning::WalkTaskConfig& task = loaded.task;
             model::ModelConfig mc;
             mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
             model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);

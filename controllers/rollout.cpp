@@ -22,18 +22,10 @@ RecordedStep record(const model::HumanExoSystem& sys, const SimTK::State& s) {
     r.p_GCom = sys.calcHumanComPosition(s);
     r.v_GCom = sys.calcHumanComVelocity(s);
     r.F_foot = sys.calcFootGroundForces(s);
-    const auto& spheres = sys.getHuman().contact_spheres;
     for (int side = 0; side < 2; ++side) {
-        // Heel and toe: the mean of the foot's rear and front sphere centres.
-        SimTK::Vec3 heel(0), toe(0);
-        int nh = 0, nt = 0;
-        for (const auto& sp : spheres) {
-            if (sp.body != (side == 0 ? "foot_l" : "foot_r")) continue;
-            const SimTK::Vec3 p = sys.getFoot(side).findStationLocationInGround(s, SimTK::Vec3(sp.p_BS[0], sp.p_BS[1], sp.p_BS[2]));
-            if (sp.p_BS[0] < 0.05) { heel += p; ++nh; } else { toe += p; ++nt; }
-        }
-        r.p_heel[side] = nh ? heel / nh : heel;
-        r.p_toe[side] = nt ? toe / nt : toe;
+        const auto ht = sys.calcHeelAndToe(s, side);
+        r.p_heel[side] = ht[0];
+        r.p_toe[side] = ht[1];
     }
     r.constraint_violation = sys.calcConstraintViolation(s);
     return r;

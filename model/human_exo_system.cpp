@@ -49,6 +49,8 @@ Rotation mobilizerFrame(const BodyDescription& b) {
 }
 
 constexpr int kCommandFields = 6;  // q_target, u_target, kp, kd, tau_ff, tau_max
+// Without an exo the "encoders" read the human hips, in the exo actuators' order.
+constexpr const char* kHumanHipAxes[4] = {"hip_flexion_l", "hip_flexion_r", "hip_adduction_l", "hip_adduction_r"};
 
 }  // namespace
 
@@ -412,8 +414,7 @@ void HumanExoSystem::setPelvisForce(State& s, const Vec3& F_G) const {
 
 double HumanExoSystem::getExoJointAngle(const State& s, int a) const {
     if (!hasExo()) {
-        const char* names[4] = {"hip_flexion_l", "hip_flexion_r", "hip_adduction_l", "hip_adduction_r"};
-        const auto& h = m_coords[findCoordinate(names[a])];
+        const auto& h = m_coords[findCoordinate(kHumanHipAxes[a])];
         return m_matter.getMobilizedBody(h.mobod).getOneQ(s, h.which);
     }
     return m_exoLinks[a % 2].getOneQ(s, a / 2);
@@ -421,8 +422,7 @@ double HumanExoSystem::getExoJointAngle(const State& s, int a) const {
 
 double HumanExoSystem::getExoJointRate(const State& s, int a) const {
     if (!hasExo()) {
-        const char* names[4] = {"hip_flexion_l", "hip_flexion_r", "hip_adduction_l", "hip_adduction_r"};
-        const auto& h = m_coords[findCoordinate(names[a])];
+        const auto& h = m_coords[findCoordinate(kHumanHipAxes[a])];
         return m_matter.getMobilizedBody(h.mobod).getOneU(s, h.which);
     }
     return m_exoLinks[a % 2].getOneU(s, a / 2);
@@ -486,6 +486,18 @@ Vec3 HumanExoSystem::calcFootCop(const State& s, int foot) const {
         total += fy;
     }
     return total > 0 ? weighted / total : Vec3(NaN);
+}
+
+std::array<Vec3, 2> HumanExoSystem::calcHeelAndToe(const State& s, int foot) const {
+    Vec3 heel(0), toe(0);
+    int nh = 0, nt = 0;
+    for (const auto& sp : m_spheres) {
+        if (sp.foot != foot) continue;
+        const Vec3 p = m_matter.getMobilizedBody(sp.body).findStationLocationInGround(s, sp.p_BS);
+        // Rear spheres sit behind the foot's mid-length (the ankle is 5 cm behind it).
+        if (sp.p_BS[0] < 0.05) { heel += p; ++nh; } else { toe += p; ++nt; }
+    }
+    return {nh ? heel / nh : heel, nt ? toe / nt : toe};
 }
 
 double HumanExoSystem::calcLowestNonFootHeight(const State& s) const {

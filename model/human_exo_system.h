@@ -107,6 +107,9 @@ public:
     std::array<SimTK::Vec3, 2> calcFootGroundForces(const SimTK::State& s) const;
     /// Centre of pressure of one foot on the ground (G), valid when its normal force > 0.
     SimTK::Vec3 calcFootCop(const SimTK::State& s, int foot) const;
+    /// Heel and toe points of a foot in G (Stage::Position): the mean of its rear, and of its
+    /// front, contact-sphere centres.
+    std::array<SimTK::Vec3, 2> calcHeelAndToe(const SimTK::State& s, int foot) const;
     /// Lowest point of any non-foot body above the ground [m] (for fall detection).
     double calcLowestNonFootHeight(const SimTK::State& s) const;
     const SimTK::MobilizedBody& getFoot(int side) const { return side == 0 ? m_footL : m_footR; }
