@@ -1,5 +1,6 @@
 #include "cli/clip_trial.h"
 
+#include "cli/rollout_trial.h"
 #include "model/inverse_dynamics.h"
 
 namespace exoguard::cli {
@@ -20,28 +21,12 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
     // kinematics, as gait labs filter before inverse dynamics but report measured angles.
     for (int i = 0; i < n; ++i) poses.push_back(clip.sample(i * dtc));
 
-    validation::GaitTrial t;
-    t.name = "retargeted DeepMimic walking clip, inverse dynamics";
-    t.body_mass = sys.getHumanMass();
-    t.time.resize(n);
-    for (auto& f : t.feet) {
-        f.p_GHeel.resize(3, n);
-        f.p_GToe.resize(3, n);
-        f.F_GFoot.resize(3, n);
-        f.contact.resize(n);
-    }
-    t.p_GPelvis.resize(3, n);
-    t.v_GPelvis.resize(3, n);
-    t.p_GCom.resize(3, n);
-    t.v_GCom.resize(3, n);
+    validation::GaitTrial t = makeSizedGaitTrial(sys, n, "retargeted DeepMimic walking clip, inverse dynamics");
+    for (auto& f : t.feet) f.contact.resize(n);
     t.F_GPelvisResidual.resize(3, n);
     t.M_GPelvisResidual.resize(3, n);
-    t.F_GPush = Eigen::Matrix3Xd::Zero(3, n);
+    t.F_GPush.setZero();
     const auto& coords = sys.getCoordinates();
-    for (const auto& c : coords) {
-        t.q[c.name].resize(n);
-        t.tau[c.name].resize(n);
-    }
     SimTK::State s = sys.makeDefaultState();
     auto put = [](Eigen::Matrix3Xd& m, int i, const SimTK::Vec3& v) { m.col(i) << v[0], v[1], v[2]; };
     for (int i = 0; i < n; ++i) {

@@ -6,9 +6,7 @@
 
 namespace exoguard::cli {
 
-validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, const controllers::RolloutResult& r,
-                                           const std::vector<model::Push>& pushes, const std::string& name) {
-    const int n = static_cast<int>(r.steps.size());
+validation::GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& sys, int n, const std::string& name) {
     validation::GaitTrial t;
     t.name = name;
     t.body_mass = sys.getHumanMass();
@@ -23,11 +21,18 @@ validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, con
     t.p_GCom.resize(3, n);
     t.v_GCom.resize(3, n);
     t.F_GPush.resize(3, n);
-    const auto& coords = sys.getCoordinates();
-    for (const auto& c : coords) {
+    for (const auto& c : sys.getCoordinates()) {
         t.q[c.name].resize(n);
         t.tau[c.name].resize(n);
     }
+    return t;
+}
+
+validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, const controllers::RolloutResult& r,
+                                           const std::vector<model::Push>& pushes, const std::string& name) {
+    const int n = static_cast<int>(r.steps.size());
+    validation::GaitTrial t = makeSizedGaitTrial(sys, n, name);
+    const auto& coords = sys.getCoordinates();
     auto put = [](Eigen::Matrix3Xd& m, int i, const SimTK::Vec3& v) { m.col(i) << v[0], v[1], v[2]; };
     for (int i = 0; i < n; ++i) {
         const auto& s = r.steps[i];

@@ -12,6 +12,10 @@
 
 namespace exoguard::cli {
 
+/// A GaitTrial of n samples for the model's human: time, feet (heel, toe, force), pelvis and COM
+/// position and velocity, push force and the 23 coordinates' angles and moments sized (unset).
+validation::GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& system, int n, const std::string& name);
+
 validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& system, const controllers::RolloutResult& rollout,
                                            const std::vector<model::Push>& pushes, const std::string& name);
 
