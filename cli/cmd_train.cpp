@@ -15,6 +15,7 @@
 #include "learning/walk_task.h"
 #include "model/data_paths.h"
 #include "model/input_error.h"
+#include "model/model_config.h"
 
 namespace exoguard::cli {
 
@@ -54,7 +55,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
     return [f]() {
         learning::PpoConfig ppo;
         try {
-            ppo = learning::loadPpoConfig(f->config, {"env"});
+            ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});
         } catch (const std::runtime_error& e) {
             throw InputError(e.what());
         }
@@ -64,7 +65,41 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         opt.outputDir = f->out;
         opt.start = f->resume ? learning::StartMode::kResume : learning::StartMode::kFresh;
         opt.title = "exoguard train walk";
-        learning::PpoTrainer trainer([env](int) { return std::make_unique<learning::WalkEnv>(env); }, ppo, opt);
+        const learning::WalkCurriculumConfig curriculum = learning::loadWalkCurriculumConfig(f->config);
+        auto level = std::make_shared<learning::WalkCurriculumLevel>();
+        if (curriculum.enabled) *level = {curriculum.initial_assist, curriculum.initial_push_scale};
+        const learning::CurriculumHistory history(std::filesystem::path(f->out) / "curriculum.csv");
+        const double stepSeconds = env.policy_interval_steps * model::ModelConfig{}.integrator.control_interval;
+        const auto& mpi = learning::MpiContext::get();
+        if (curriculum.enabled) {
+            // Every rank's envs read the level; rank 0 decides it from the complete log row.
+            opt.onIterationEnd = [&, level](const learning::IterationLog& row) {
+                std::vector<double> v{level->assist, level->push_scale};
+                if (mpi.isRoot()) {
+                    const learning::WalkCurriculumLevel next =
+                        learning::advanceCurriculum(curriculum, *level, row, env.episode_seconds, stepSeconds);
+                    v = {next.assist, next.push_scale};
+                    history.append(row.iteration, next);
+                }
+                mpi.broadcastFromRoot(v);
+                *level = {v[0], v[1]};
+            };
+        }
+        learning::PpoTrainer trainer(
+            [env, curriculum, level](int) { return std::make_unique<learning::WalkEnv>(env, curriculum, level); }, ppo,
+            opt);
+        if (curriculum.enabled) {
+            std::vector<double> v{level->assist, level->push_scale};
+            if (mpi.isRoot()) {
+                const learning::WalkCurriculumLevel at = history.levelAt(trainer.getIteration(), *level);
+                v = {at.assist, at.push_scale};
+            }
+            mpi.broadcastFromRoot(v);
+            *level = {v[0], v[1]};
+            if (mpi.isRoot())
+                fmt::print("curriculum at iteration {}: assist {:.3f}, push scale {:.3f} ({})\n", trainer.getIteration(),
+                           level->assist, level->push_scale, (std::filesystem::path(f->out) / "curriculum.csv").string());
+        }
         if (learning::MpiContext::get().getRank() == 0) {
             // The whole config, [env] included, travels with the policy (simulate --policy reads it).
             std::filesystem::create_directories(f->out);
@@ -82,6 +117,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
             meta["samples"] = summary.samples;
             meta["iterations"] = summary.iterations;
             meta["last_mean_return"] = summary.lastMeanReturn;
+            if (curriculum.enabled) meta["curriculum_level"] = {{"assist", level->assist}, {"push_scale", level->push_scale}};
             meta["session_wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const std::string path = f->out + "/metadata.json";
             std::ofstream(path + ".tmp") << meta.dump(2) << "\n";

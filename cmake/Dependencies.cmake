@@ -10,6 +10,19 @@ find_package(SUNDIALS REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Debian's ipopt.pc lists its private dependencies in Libs, among them -ldmumps_seq, the
+# sequential MUMPS with a stub MPI (MPI_Init & co. that do nothing). Linked directly, that stub
+# precedes Open MPI in the executable's load order, so MPI_Init resolves to it and every mpirun
+# aborts with "MPI_Comm_size() called before MPI_INIT". Link libipopt alone: its own DT_NEEDED
+# entries bring MUMPS in behind Open MPI, where its private calls still bind within it.
+find_library(IPOPT_LIBRARY ipopt HINTS ${IPOPT_LIBRARY_DIRS} REQUIRED)
+if(NOT TARGET exoguard_ipopt)
+  add_library(exoguard_ipopt INTERFACE)
+  target_include_directories(exoguard_ipopt INTERFACE ${IPOPT_INCLUDE_DIRS})
+  target_compile_options(exoguard_ipopt INTERFACE ${IPOPT_CFLAGS_OTHER})
+  target_link_libraries(exoguard_ipopt INTERFACE ${IPOPT_LIBRARY})
+  add_library(exoguard::ipopt ALIAS exoguard_ipopt)
+endif()
 
 # libsvm ships no CMake or pkg-config files.
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)

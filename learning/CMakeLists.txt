@@ -26,6 +26,7 @@ exoguard_library(learning
     training_log.cpp
     value_network.cpp
     walk_task.cpp
+    walk_curriculum.cpp
   DEPS
     exoguard::controllers
     Eigen3::Eigen

@@ -141,6 +141,13 @@ WalkEnv::WalkEnv(const WalkTaskConfig& config) : m_config(config) {
     m_initial = m_system->makeDefaultState();
 }
 
+WalkEnv::WalkEnv(const WalkTaskConfig& config, WalkCurriculumConfig curriculum,
+                 std::shared_ptr<const WalkCurriculumLevel> level)
+    : WalkEnv(config) {
+    m_curriculum = std::move(curriculum);
+    m_level = std::move(level);
+}
+
 void WalkEnv::schedulePushes() {
     const auto& c = m_config;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -149,7 +156,8 @@ void WalkEnv::schedulePushes() {
     const double end = m_startTime + c.episode_seconds;
     while (t < end) {
         model::Push p;
-        p.magnitude = c.push_max * u01(m_rng);
+        const double scale = m_level ? m_level->push_scale : 1.0;
+        p.magnitude = c.push_max * scale * u01(m_rng);
         p.direction = (2 * u01(m_rng) - 1) * c.push_direction_max * SimTK::Pi / 180.0;
         p.start = t;
         p.duration = c.push_duration;
@@ -176,7 +184,13 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
 
 StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     StepResult r;
+    const double assist = m_level && m_curriculum.enabled ? m_level->assist : 0.0;
     for (int k = 0; k < m_config.policy_interval_steps; ++k) {
+        if (assist > 0) {
+            const SimTK::State& now = m_sim->getState();
+            m_sim->setPelvisAssist(calcAssistWrench(m_curriculum, assist, *m_system, now,
+                                                    m_reference->sample(m_task->clipTime(now))));
+        }
         m_task->commands(m_sim->getState(), action, m_commands);
         m_system->setJointCommands(m_sim->updCommandState(), m_commands);
         if (m_sim->step() != model::StepStatus::Ok) {

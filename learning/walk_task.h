@@ -14,6 +14,7 @@
 #include "controllers/human_controller.h"
 #include "controllers/pd_gains.h"
 #include "learning/environment.h"
+#include "learning/walk_curriculum.h"
 #include "learning/exported_policy.h"
 #include "model/delay_line.h"
 #include "model/push.h"
@@ -99,6 +100,10 @@ private:
 class WalkEnv : public Environment {
 public:
     explicit WalkEnv(const WalkTaskConfig& config);
+    /// With a training curriculum: `level` is read at every reset (push scale) and step (assist),
+    /// and is updated between iterations by the trainer's hook.
+    WalkEnv(const WalkTaskConfig& config, WalkCurriculumConfig curriculum,
+            std::shared_ptr<const WalkCurriculumLevel> level);
     int getObservationSize() const override { return kWalkObservationSize; }
     int getActionSize() const override { return kWalkActionSize; }
     Eigen::VectorXd reset(std::uint64_t seed) override;
@@ -116,6 +121,8 @@ private:
     std::mt19937_64 m_rng;
     double m_startTime = 0;
     std::vector<model::JointCommand> m_commands;
+    WalkCurriculumConfig m_curriculum;
+    std::shared_ptr<const WalkCurriculumLevel> m_level;
 };
 
 /// A trained walking policy driving the person: the HumanController of `simulate --policy`.

@@ -412,6 +412,10 @@ void HumanExoSystem::setPelvisForce(State& s, const Vec3& F_G) const {
     m_discrete.setOneBodyForce(s, getPelvis(), SpatialVec(Vec3(0), F_G));
 }
 
+void HumanExoSystem::setPelvisWrench(State& s, const SpatialVec& wrench_G) const {
+    m_discrete.setOneBodyForce(s, getPelvis(), wrench_G);
+}
+
 double HumanExoSystem::getExoJointAngle(const State& s, int a) const {
     if (!hasExo()) {
         const auto& h = m_coords[findCoordinate(kHumanHipAxes[a])];

@@ -88,6 +88,8 @@ public:
     int numExoActuators() const { return exoActuatorCount(m_config.exo.variant); }
     /// A force on the pelvis COM, in G [N], held until changed.
     void setPelvisForce(SimTK::State& s, const SimTK::Vec3& F_G) const;
+    /// A wrench on the pelvis, (torque, force at the pelvis origin) in G [N m, N], held until changed.
+    void setPelvisWrench(SimTK::State& s, const SimTK::SpatialVec& wrench_G) const;
 
     // ---- Exo ------------------------------------------------------------------------------
     bool hasExo() const { return m_config.exo.variant != ExoVariant::None; }

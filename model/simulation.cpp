@@ -66,7 +66,7 @@ StepStatus Simulation::step() {
     if (!m_divergence.empty()) return StepStatus::Diverged;
     const double t0 = m_integrator->getTime(), t1 = t0 + m_dt;
     State& s = m_integrator->updAdvancedState();
-    m_model.setPelvisForce(s, calcAveragePushForce(m_pushes, t0, t1));
+    m_model.setPelvisWrench(s, m_assist + SpatialVec(Vec3(0), calcAveragePushForce(m_pushes, t0, t1)));
     try {
         // Step until exactly t1 (report time); events are not used.
         while (m_integrator->getTime() < t1 - 1e-12) {

@@ -44,6 +44,9 @@ public:
 
     void setPushes(std::vector<Push> pushes) { m_pushes = std::move(pushes); }
     const std::vector<Push>& getPushes() const { return m_pushes; }
+    /// An extra pelvis wrench (torque, force) in G added to the pushes, held until changed: the
+    /// fading "virtual assistant" of a training curriculum. Zero unless set.
+    void setPelvisAssist(const SimTK::SpatialVec& wrench_G) { m_assist = wrench_G; }
 
     Snapshot saveSnapshot() const;
     void restoreSnapshot(const Snapshot& snapshot);
@@ -55,6 +58,7 @@ private:
     const HumanExoSystem& m_model;
     std::unique_ptr<SimTK::Integrator> m_integrator;
     std::vector<Push> m_pushes;
+    SimTK::SpatialVec m_assist{SimTK::Vec3(0), SimTK::Vec3(0)};
     double m_dt;
     long long m_steps = 0;
     std::string m_divergence;

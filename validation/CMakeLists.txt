@@ -22,7 +22,7 @@ exoguard_library(validation
     fmt::fmt
     nlohmann_json::nlohmann_json
     tomlplusplus::tomlplusplus
-    PkgConfig::IPOPT
+    exoguard::ipopt
     SUNDIALS::kinsol_shared
     SUNDIALS::nvecserial_shared
     SUNDIALS::sunlinsoldense_shared

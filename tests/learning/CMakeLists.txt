@@ -48,3 +48,4 @@ set_tests_properties(learning_exported_policy_standalone PROPERTIES LABELS unit 
 
 # The walking task (issue 5).
 exoguard_add_test(learning_walk_task SOURCES test_walk_task.cpp LABELS unit DEPS exoguard::learning)
+exoguard_add_test(learning_walk_curriculum SOURCES test_walk_curriculum.cpp LABELS unit DEPS exoguard::learning)
