@@ -11,10 +11,13 @@ add_executable(exoguard
   cmd_train.cpp
   cmd_evaluate.cpp
   cmd_stability.cpp
+  cmd_tune.cpp
+  cmd_scale.cpp
+  cmd_analyze.cpp
   clip_trial.cpp
   rollout_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(exoguard PRIVATE exoguard::validation exoguard::learning exoguard::controllers
+target_link_libraries(exoguard PRIVATE exoguard::validation_model exoguard::validation exoguard::learning exoguard::controllers
   exoguard::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 exoguard_target_defaults(exoguard)

@@ -18,5 +18,8 @@ Runner addReferenceCommand(CLI::App& app);
 Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
 Runner addEvaluateCommand(CLI::App& app);
 Runner addStabilityCommand(CLI::App& app);
+Runner addTuneCommand(CLI::App& app);
+Runner addScaleCommand(CLI::App& app);
+Runner addAnalyzeCommand(CLI::App& app);
 
 }  // namespace exoguard::cli

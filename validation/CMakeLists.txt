@@ -38,3 +38,17 @@ endif()
 add_executable(exoguard_fit_foot_placement fit_foot_placement_main.cpp)
 target_link_libraries(exoguard_fit_foot_placement PRIVATE exoguard::validation)
 exoguard_target_defaults(exoguard_fit_foot_placement)
+
+# exoguard::validation_model — the parts of issue 10 that need the Simbody model: `exoguard tune`
+# (tuning), subject scaling and marker inverse kinematics (`exoguard scale`), and the Simbody
+# stride maps of `exoguard analyze floquet`. Kept apart so exoguard::validation stays model-free.
+exoguard_library(validation_model
+  SOURCES
+    tuning.cpp
+    subject_scaling.cpp
+    marker_ik.cpp
+    floquet.cpp
+  DEPS
+    exoguard::validation
+    exoguard::model
+)

@@ -31,3 +31,6 @@ exoguard_add_test(validation_reference_data
 
 exoguard_add_test(validation_stability_region SOURCES test_stability_region.cpp LABELS unit DEPS exoguard::validation)
 exoguard_add_test(validation_tuning_solvers SOURCES test_tuning_solvers.cpp LABELS unit DEPS exoguard::validation)
+exoguard_add_test(validation_tune SOURCES test_tune.cpp LABELS unit DEPS exoguard::validation_model)
+exoguard_add_test(validation_ik SOURCES test_ik.cpp LABELS unit DEPS exoguard::validation_model)
+exoguard_add_test(validation_floquet SOURCES test_floquet.cpp LABELS unit DEPS exoguard::validation_model)

@@ -1,0 +1,224 @@
+// exoguard analyze floquet: orbital stability of a walking controller — the fixed point of the
+// stride-to-stride (Poincaré) map by KINSOL and its Floquet multipliers (validation/floquet.h).
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "cli/policy_setup.h"
+#include "controllers/clip_tracking_controller.h"
+#include "learning/walk_task.h"
+#include "model/fall_detector.h"
+#include "model/input_error.h"
+#include "model/reference_motion.h"
+#include "model/simulation.h"
+#include "validation/floquet.h"
+
+namespace exoguard::cli {
+
+namespace {
+
+struct FloquetFlags {
+    std::string policy, system = "human";
+    bool json = false;
+    int max_iterations = 10, jacobian_update_interval = 1;
+    double residual_tolerance = 1e-4, max_stride_time = 3.0;
+};
+
+/// The human's stride map: Poincaré section at right heel strike (right vertical GRF rising through
+/// 5 % of body weight after a swing below 3 %). State (58): pelvis body-fixed X-Y-Z angles (3),
+/// pelvis height and lateral position (2), the 23 coordinates, pelvis angular and linear velocity in
+/// G (6), the 23 speeds, and the controller's clip phase (s, its time modulo the clip period; the
+/// controllers are time-indexed). The forward position is left out (it grows stride by stride).
+/// The state at the crossing is interpolated linearly between the two control steps around it.
+/// Controllers are reset at the start of each evaluation (the policy's latency line starts full of
+/// the start state): the map is that of the controller restarted at the section.
+class HumanStrideMap {
+public:
+    HumanStrideMap(const model::HumanExoSystem& sys, const model::ReferenceMotion& ref,
+                   std::function<std::unique_ptr<controllers::HumanController>()> make, double max_time)
+        : m_sys(sys), m_ref(ref), m_make(std::move(make)), m_maxTime(max_time) {}
+
+    static constexpr int kN = 5 + 23 + 6 + 23 + 1;
+
+    std::vector<double> encode(const SimTK::State& s) const {
+        std::vector<double> x;
+        const SimTK::Transform X_GP = m_sys.getPelvis().getBodyTransform(s);
+        const SimTK::Vec3 a = X_GP.R().convertRotationToBodyFixedXYZ();
+        x.insert(x.end(), {a[0], a[1], a[2], X_GP.p()[1], X_GP.p()[2]});
+        std::array<double, 23> q{}, u{};
+        m_sys.getCoordinateValues(s, q.data());
+        m_sys.getCoordinateSpeeds(s, u.data());
+        x.insert(x.end(), q.begin(), q.end());
+        const SimTK::SpatialVec V = m_sys.getPelvis().getBodyVelocity(s);
+        x.insert(x.end(), {V[0][0], V[0][1], V[0][2], V[1][0], V[1][1], V[1][2]});
+        x.insert(x.end(), u.begin(), u.end());
+        x.push_back(std::fmod(s.getTime(), m_ref.getPeriod()));
+        return x;
+    }
+
+    SimTK::State decode(const std::vector<double>& x) const {
+        SimTK::State s = m_sys.makeDefaultState();
+        const SimTK::Rotation R(SimTK::BodyRotationSequence, x[0], SimTK::XAxis, x[1], SimTK::YAxis, x[2], SimTK::ZAxis);
+        const SimTK::Transform X_GP(R, SimTK::Vec3(0, x[3], x[4]));
+        const SimTK::SpatialVec V(SimTK::Vec3(x[28], x[29], x[30]), SimTK::Vec3(x[31], x[32], x[33]));
+        m_sys.setHumanState(s, X_GP, V, &x[5], &x[34]);
+        s.setTime(x[57]);
+        m_sys.getSystem().realize(s, SimTK::Stage::Velocity);
+        return s;
+    }
+
+    /// Simulates from @p s until the next right heel strike; writes the state there into y.
+    /// @throws StrideFailure for a fall, a divergence or no heel strike within max_time.
+    void run(const SimTK::State& start, std::vector<double>& y, double* t_cross = nullptr) const {
+        auto human = m_make();
+        model::Simulation sim(m_sys);
+        sim.initialize(start);
+        human->reset(m_sys, sim.getState());
+        const double weight = m_sys.getHumanMass() * 9.81;
+        std::vector<model::JointCommand> cmds;
+        bool swung = false;
+        std::vector<double> prev = encode(sim.getState());
+        double fPrev = m_sys.calcFootGroundForces(sim.getState())[1][1];
+        const double t0 = start.getTime();
+        while (sim.getTime() - t0 < m_maxTime) {
+            human->compute(m_sys, sim.getState(), cmds);
+            m_sys.setJointCommands(sim.updCommandState(), cmds);
+            if (sim.step() != model::StepStatus::Ok)
+                throw validation::StrideFailure(fmt::format("the simulation diverged at t = {:.3f} s: {}", sim.getTime(),
+                                                            sim.getDivergenceMessage()));
+            const SimTK::State& s = sim.getState();
+            const auto fall = model::checkFall(m_sys, s);
+            if (fall.fell)
+                throw validation::StrideFailure(fmt::format("the walker fell at t = {:.3f} s ({} s after the section): {}",
+                                                            s.getTime(), s.getTime() - t0, fall.reason));
+            const double f = m_sys.calcFootGroundForces(s)[1][1];
+            std::vector<double> cur = encode(s);
+            if (f < 0.03 * weight) swung = true;
+            if (swung && fPrev < 0.05 * weight && f >= 0.05 * weight) {
+                const double a = (0.05 * weight - fPrev) / (f - fPrev);
+                y.resize(kN);
+                for (int i = 0; i < kN - 1; ++i) y[i] = prev[i] + a * (cur[i] - prev[i]);
+                const double tc = s.getTime() - (1 - a) * sim.getControlInterval();
+                // Phase: the start's plus the elapsed time, wrapped to the start's neighbourhood.
+                y[kN - 1] = start.getTime() + std::remainder(tc - t0, m_ref.getPeriod());
+                if (t_cross) *t_cross = tc;
+                return;
+            }
+            prev = std::move(cur);
+            fPrev = f;
+        }
+        throw validation::StrideFailure(fmt::format("no right heel strike within {} s of the section", m_maxTime));
+    }
+
+    validation::StrideMap getMap() const {
+        return [this](const std::vector<double>& x, std::vector<double>& y) { run(decode(x), y); };
+    }
+
+    static std::vector<std::string> names(const model::HumanExoSystem& sys) {
+        std::vector<std::string> n{"pelvis_angle_x", "pelvis_angle_y", "pelvis_angle_z", "pelvis_y", "pelvis_z"};
+        for (const auto& c : sys.getCoordinates()) n.push_back(c.name);
+        for (const char* v : {"pelvis_wx", "pelvis_wy", "pelvis_wz", "pelvis_vx", "pelvis_vy", "pelvis_vz"}) n.push_back(v);
+        for (const auto& c : sys.getCoordinates()) n.push_back(c.name + "_speed");
+        n.push_back("clip_phase");
+        return n;
+    }
+
+private:
+    const model::HumanExoSystem& m_sys;
+    const model::ReferenceMotion& m_ref;
+    std::function<std::unique_ptr<controllers::HumanController>()> m_make;
+    double m_maxTime;
+};
+
+void print(const validation::OrbitAnalysis& a, const std::string& what, bool json) {
+    nlohmann::json j = validation::toJson(a);
+    j["system"] = what;
+    if (json) {
+        std::cout << j.dump(2) << "\n";
+        return;
+    }
+    std::cout << what << ": " << a.message << "\n";
+    if (a.found) {
+        std::cout << fmt::format("max |Floquet multiplier| = {:.6g} ({})\n", a.fixed_point.max_multiplier_magnitude,
+                                 a.fixed_point.max_multiplier_magnitude < 1 ? "orbitally stable" : "unstable");
+        for (const auto& m : a.fixed_point.multipliers)
+            std::cout << fmt::format("  {:+.6f} {:+.6f}i  |{:.6f}|\n", m.real(), m.imag(), std::abs(m));
+    }
+}
+
+}  // namespace
+
+Runner addAnalyzeCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("analyze", "Analyses of a walking controller");
+    cmd->require_subcommand(1);
+    auto* fl = cmd->add_subcommand("floquet", "Periodic gait (KINSOL fixed point of the stride map) and Floquet multipliers");
+    auto f = std::make_shared<FloquetFlags>();
+    fl->add_option("--policy", f->policy, "A trained walking policy directory; default: PD tracking of the clip");
+    fl->add_option("--system", f->system, "human, or rimless_wheel (a Simbody passive walker with a closed-form answer)")
+        ->capture_default_str();
+    fl->add_option("--max-iterations", f->max_iterations, "Newton iterations")->capture_default_str();
+    fl->add_option("--jacobian-update-interval", f->jacobian_update_interval,
+                   "Newton iterations between Jacobian updates")->capture_default_str();
+    fl->add_option("--residual-tolerance", f->residual_tolerance, "max |P(x) - x| to accept (units of x)")->capture_default_str();
+    fl->add_option("--max-stride-time", f->max_stride_time, "Longest stride allowed [s]")->capture_default_str();
+    fl->add_flag("--json", f->json, "JSON output");
+    return [f]() {
+        validation::FixedPointOptions opt;
+        opt.max_iterations = f->max_iterations;
+        opt.jacobian_update_interval = f->jacobian_update_interval;
+        opt.residual_tolerance = f->residual_tolerance;
+        if (f->system == "rimless_wheel") {
+            const validation::RimlessWheel wheel;
+            opt.residual_tolerance = std::min(opt.residual_tolerance, 1e-9);
+            opt.jacobian_relative_step = 1e-4;
+            validation::OrbitAnalysis a = validation::analyzePeriodicOrbit(wheel.getMap(), {1.0}, opt);
+            a.state_names = {"omega_after_impact"};
+            print(a, fmt::format("rimless wheel (l 1 m, alpha 0.3, slope 0.08; closed form: omega* {:.9g}, multiplier {:.9g})",
+                                 wheel.getFixedPointClosedForm(), wheel.getMultiplierClosedForm()), f->json);
+            return a.found ? 0 : 1;
+        }
+        if (f->system != "human")
+            throw InputError(fmt::format("--system '{}': expected human or rimless_wheel", f->system));
+        std::unique_ptr<WalkingPolicy> walker;
+        model::ModelConfig mc;
+        if (!f->policy.empty()) {
+            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+            mc.exo.variant = model::parseExoVariant(walker->task.exo, "[env] exo");
+        }
+        model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+        const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+        std::function<std::unique_ptr<controllers::HumanController>()> make;
+        if (walker)
+            make = [&]() -> std::unique_ptr<controllers::HumanController> {
+                return std::make_unique<learning::WalkPolicyController>(sys, ref, walker->policy, walker->task);
+            };
+        else
+            make = [&]() -> std::unique_ptr<controllers::HumanController> {
+                return std::make_unique<controllers::ClipTrackingController>(ref, controllers::defaultPdGains());
+            };
+        const std::string what = walker ? "walking policy " + f->policy : "PD tracking of the reference clip";
+        HumanStrideMap map(sys, ref, make, f->max_stride_time);
+        // The first section crossing from the clip's first frame is the start of the search.
+        SimTK::State s = sys.makeDefaultState();
+        model::applyReferencePose(sys, ref.sample(0.0), s);
+        std::vector<double> x0;
+        validation::OrbitAnalysis a;
+        try {
+            map.run(s, x0);
+        } catch (const validation::StrideFailure& e) {
+            a.message = std::string("no periodic orbit: the controller does not reach a first right heel strike "
+                                    "from the clip's first frame: ") + e.what();
+            print(a, what, f->json);
+            return 1;
+        }
+        opt.jacobian_relative_step = 1e-4;
+        a = validation::analyzePeriodicOrbit(map.getMap(), x0, opt);
+        a.state_names = HumanStrideMap::names(sys);
+        print(a, what, f->json);
+        return a.found ? 0 : 1;
+    };
+}
+
+}  // namespace exoguard::cli
