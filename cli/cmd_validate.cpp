@@ -41,7 +41,9 @@ Runner addValidateCommand(CLI::App& app) {
             return validation::validateMotionFile(f->motion, opt, std::cout, std::cerr);
         }
         if (!f->policy.empty()) {
-            // 20 s of the policy walking from the clip's first frame, unpushed.
+            // 20 s of the policy walking from the clip's first frame, with four sagittal pushes of
+            // different magnitudes, alternately forward and backward, 4 s apart: the foot-placement
+            // suite compares the steps after each with the reference model (issue 5).
             const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
             const learning::ExportedPolicy& policy = loaded.policy;
             const learning::WalkTaskConfig& task = loaded.task;
@@ -56,11 +58,20 @@ Runner addValidateCommand(CLI::App& app) {
             sim.initialize(s);
             controllers::RolloutOptions ro;
             ro.duration = 20.0;
+            const double kMagnitudes[4] = {75.0, 150.0, 225.0, 300.0};
+            for (int k = 0; k < 4; ++k) {
+                model::Push p;
+                p.magnitude = kMagnitudes[k];
+                p.direction = k % 2 == 0 ? 0.0 : SimTK::Pi;
+                p.start = 4.0 + 4.0 * k;
+                p.duration = 0.050;
+                ro.pushes.push_back(p);
+            }
             const auto r = controllers::runRollout(sim, ctrl, nullptr, ro);
             if (r.fell) std::cerr << fmt::format("note: the policy fell at {:.2f} s ({}); validating what it walked\n",
                                                  r.fall_time, r.fall_reason);
-            opt.motion = "walking policy " + f->policy + " (20 s from the clip's first frame)";
-            return validation::validateGaitTrial(makeRolloutGaitTrial(sys, r, {}, opt.motion), opt, std::cout, std::cerr);
+            opt.motion = "walking policy " + f->policy + " (20 s from the clip's first frame; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N forward at 12 s, 300 N backward at 16 s, 50 ms each)";
+            return validation::validateGaitTrial(makeRolloutGaitTrial(sys, r, ro.pushes, opt.motion), opt, std::cout, std::cerr);
         }
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
         model::ModelConfig cfg;
