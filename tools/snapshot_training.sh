@@ -5,7 +5,7 @@
 set -euo pipefail
 run=$1; dest=$2; cmd=$3
 mkdir -p "$dest"
-for f in checkpoint.bin config.toml train_config.toml log.csv learning_curve.png learning_curve.svg policy.exgp summary.json; do
+for f in checkpoint.bin config.toml train_config.toml log.csv learning_curve.png learning_curve.svg policy.exgp summary.json curriculum.csv; do
   [ -f "$run/$f" ] && cp "$run/$f" "$dest/$f.tmp" && mv "$dest/$f.tmp" "$dest/$f"
 done
 last=$(tail -1 "$run/log.csv")
