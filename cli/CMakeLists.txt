@@ -9,6 +9,7 @@ add_executable(exoguard
   cmd_validate.cpp
   cmd_reference.cpp
   cmd_train.cpp
+  cmd_recovery.cpp
   cmd_evaluate.cpp
   cmd_stability.cpp
   cmd_tune.cpp

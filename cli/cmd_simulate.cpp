@@ -14,6 +14,8 @@
 #include "controllers/rollout.h"
 #include "controllers/trajectory_files.h"
 #include "learning/exported_policy.h"
+#include "learning/recovery_controller.h"
+#include "learning/recovery_device.h"
 #include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "model/reference_motion.h"
@@ -29,6 +31,7 @@ struct SimulateFlags {
     std::string out;
     std::string controller = "clip";
     std::string policy;
+    std::string device;
     bool json = false;
 };
 
@@ -44,9 +47,13 @@ Runner addSimulateCommand(CLI::App& app) {
                     "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
                     "the standing pose with ankle balance")->capture_default_str();
     cmd->add_option("--policy", f->policy, "A trained walking policy directory (policy.exgp, train_config.toml)");
+    cmd->add_option("--device", f->device,
+                    "A trained recovery device directory (policy.exgp, device.toml): the exo runs it; "
+                    "--exo defaults to its actuation");
+    auto* exoOption = cmd->get_option("--exo");
     cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
-    return [f]() {
+    return [f, exoOption]() {
         // Check all input before building or writing anything.
         if (!(f->duration > 0 && f->duration <= 3600))
             throw InputError(fmt::format("--duration = {} s: expected a value in (0, 3600] s", f->duration));
@@ -55,6 +62,15 @@ Runner addSimulateCommand(CLI::App& app) {
         controllers::RolloutOptions opt;
         opt.duration = f->duration;
         for (const auto& p : f->pushes) opt.pushes.push_back(model::parsePush(p));
+        std::unique_ptr<learning::RecoveryDevice> device;
+        if (!f->device.empty()) {
+            device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
+            if (exoOption->count() == 0) f->model.exo = device->config.actuation;
+            else if (f->model.exo != device->config.actuation)
+                throw InputError(fmt::format("--exo {} disagrees with --device {}, trained for actuation {}",
+                                             f->model.exo, f->device, device->config.actuation));
+            opt.sensors.delay = device->config.sensor_delay;
+        }
         auto sys = f->model.build();
         model::Simulation sim(*sys);
         SimTK::State s = sys->makeDefaultState();
@@ -81,7 +97,12 @@ Runner addSimulateCommand(CLI::App& app) {
         }
         sim.initialize(s);
         opt.record = true;
-        const controllers::RolloutResult r = controllers::runRollout(sim, *human, nullptr, opt);
+        std::unique_ptr<learning::RecoveryController> exo;
+        if (device)
+            exo = std::make_unique<learning::RecoveryController>(device->policy, device->config, device->predictor,
+                                                                 sim.getControlInterval());
+        const double t0 = sim.getTime();
+        const controllers::RolloutResult r = controllers::runRollout(sim, *human, exo.get(), opt);
         if (!f->out.empty()) {
             std::filesystem::create_directories(f->out);
             controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
@@ -100,6 +121,16 @@ Runner addSimulateCommand(CLI::App& app) {
         j["wall_seconds"] = r.wall_seconds;
         j["exo"] = f->model.exo;
         j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;
+        if (exo) {
+            // [on, off] in simulated time [s]; off is null for an interval still open at the end.
+            nlohmann::json intervals = nlohmann::json::array();
+            for (const auto& iv : exo->getGate().getIntervals())
+                intervals.push_back({t0 + iv.on, iv.off < 0 ? nlohmann::json(nullptr) : nlohmann::json(t0 + iv.off)});
+            j["device"] = f->device;
+            j["device_gate"] = learning::toString(device->config.gate);
+            j["device_active_intervals"] = intervals;
+            j["device_switch_ons"] = exo->getGate().getSwitchOnCount();
+        }
         j["gait"] = calcGaitStatistics(makeRolloutGaitTrial(*sys, r, opt.pushes, "simulate"));
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;
@@ -118,6 +149,10 @@ Runner addSimulateCommand(CLI::App& app) {
                 fmt::print("push {}: COM velocity change {:.3f} m/s\n", k + 1, r.com_velocity_change[k]);
             fmt::print("max constraint violation {:.2e} m, max exo torque {:.2f} N m\n", r.max_constraint_violation,
                        r.max_exo_torque);
+            if (exo)
+                for (const auto& iv : exo->getGate().getIntervals())
+                    fmt::print("device on from {:.3f} s to {}\n", t0 + iv.on,
+                               iv.off < 0 ? std::string("the end") : fmt::format("{:.3f} s", t0 + iv.off));
         }
         return r.diverged ? 3 : 0;
     };

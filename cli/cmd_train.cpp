@@ -52,7 +52,9 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         ->capture_default_str();
     walk->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy)")->required();
     walk->add_flag("--resume", f->resume, "Continue from DIR's checkpoint");
-    return [f]() {
+    const Runner recovery = addTrainRecoveryCommand(*cmd, commandLine);
+    return [f, walk, recovery]() {
+        if (!walk->parsed()) return recovery();
         learning::PpoConfig ppo;
         try {
             ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});

@@ -16,6 +16,8 @@ Runner addBenchCommand(CLI::App& app);
 Runner addValidateCommand(CLI::App& app);
 Runner addReferenceCommand(CLI::App& app);
 Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
+/// `train recovery` under the `train` command (cli/cmd_recovery.cpp).
+Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine);
 Runner addEvaluateCommand(CLI::App& app);
 Runner addStabilityCommand(CLI::App& app);
 Runner addTuneCommand(CLI::App& app);

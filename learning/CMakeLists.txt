@@ -26,6 +26,9 @@ exoguard_library(learning
     training_log.cpp
     value_network.cpp
     walk_task.cpp
+    recovery_task.cpp
+    recovery_controller.cpp
+    recovery_device.cpp
     walk_curriculum.cpp
   DEPS
     exoguard::controllers

@@ -49,3 +49,6 @@ set_tests_properties(learning_exported_policy_standalone PROPERTIES LABELS unit 
 # The walking task (issue 5).
 exoguard_add_test(learning_walk_task SOURCES test_walk_task.cpp LABELS unit DEPS exoguard::learning)
 exoguard_add_test(learning_walk_curriculum SOURCES test_walk_curriculum.cpp LABELS unit DEPS exoguard::learning)
+
+# The recovery device (issue 8): torque clamp, gate, zero policy, determinism, config.
+exoguard_add_test(learning_recovery SOURCES test_recovery.cpp LABELS unit DEPS exoguard::learning)

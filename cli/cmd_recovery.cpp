@@ -1,0 +1,186 @@
+// exoguard train recovery: PPO training of the exoskeleton's recovery policy (issue 8), with the
+// person walking by a trained walking policy and the gate switching the device on and off.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/policy_setup.h"
+#include "learning/mpi_context.h"
+#include "learning/ppo_config.h"
+#include "learning/ppo_trainer.h"
+#include "learning/recovery_device.h"
+#include "learning/recovery_task.h"
+#include "model/data_paths.h"
+#include "model/input_error.h"
+#include "model/strict_toml.h"
+
+namespace exoguard::cli {
+
+namespace {
+
+std::string headCommit() {
+    std::string out;
+    if (FILE* p = popen(("git -C '" + dataRoot() + "' rev-parse HEAD 2>/dev/null").c_str(), "r")) {
+        char buf[128];
+        while (fgets(buf, sizeof buf, p)) out += buf;
+        pclose(p);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+    return out.empty() ? "unknown" : out;
+}
+
+struct RecoveryFlags {
+    std::string config = dataPath("learning/configs/recovery.toml");
+    std::string sensors;
+    std::string actuation;
+    std::string walk = dataPath("trained/walk");
+    std::string out;
+    bool resume = false;
+    std::string commandLine;
+};
+
+/// The device settings come from the flags; a config that sets one of them must agree.
+void checkDeviceKey(const std::string& file, const std::string& key, const std::string& flag, const std::string& given) {
+    const toml::table root = parseTomlFile(file);
+    if (const toml::table* env = root["env"].as_table()) {
+        if (const auto* v = env->get(key)) {
+            const auto s = v->value<std::string>();
+            if (!s || *s != given)
+                throw InputError(fmt::format("{}: [env] {} = {} disagrees with {} {}: remove the key (the command line "
+                                             "sets it)",
+                                             file, key, s ? "'" + *s + "'" : "(not a string)", flag, given));
+        }
+    }
+}
+
+nlohmann::json statsJson(const learning::RecoveryEpisodeStats& s) {
+    return {{"episodes_started", s.resets},          {"start_attempts", s.start_attempts},
+            {"missed_starts", s.missed_starts},      {"fell_before_gate", s.fell_before_gate},
+            {"ended_recovered", s.recovered},        {"ended_fell", s.fell},
+            {"ended_time_limit", s.time_limits},     {"control_steps_policy_off", s.reset_control_steps},
+            {"control_steps_policy_on", s.active_control_steps}};
+}
+
+}  // namespace
+
+Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) {
+    auto* cmd = train.add_subcommand("recovery", "The exoskeleton's recovery policy (hip torques from its sensors)");
+    auto f = std::make_shared<RecoveryFlags>();
+    f->commandLine = commandLine;
+    cmd->add_option("--sensors", f->sensors, "The device's sensors: imu, encoder or imu+encoder")->required();
+    cmd->add_option("--actuation", f->actuation, "Hip actuators: sagittal (2) or sagittal+frontal (4)")->required();
+    cmd->add_option("--walk", f->walk, "The walking policy directory (policy.exgp, train_config.toml)")
+        ->capture_default_str();
+    cmd->add_option("--config", f->config, "TOML config: [training] [ppo] [optimizer] [network] [normalizer] [env]")
+        ->capture_default_str();
+    cmd->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy.exgp, device.toml)")
+        ->required();
+    cmd->add_flag("--resume", f->resume, "Continue from DIR's checkpoint");
+    return [f]() {
+        // Check all input before training or writing anything.
+        model::parseSensorSet(f->sensors, "--sensors");
+        if (f->actuation != "sagittal" && f->actuation != "sagittal+frontal")
+            throw InputError(fmt::format("--actuation = '{}': expected sagittal or sagittal+frontal", f->actuation));
+        if (!std::filesystem::exists(f->config))
+            throw InputError(fmt::format("--config {}: no such file", f->config));
+        learning::PpoConfig ppo;
+        try {
+            ppo = learning::loadPpoConfig(f->config, {"env"});
+        } catch (const std::runtime_error& e) {
+            throw InputError(e.what());
+        }
+        checkDeviceKey(f->config, "sensors", "--sensors", f->sensors);
+        checkDeviceKey(f->config, "actuation", "--actuation", f->actuation);
+        checkDeviceKey(f->config, "gate", "the gate (no --predictor: always)", "always");
+        learning::RecoveryTaskConfig env = learning::loadRecoveryTaskConfig(f->config);
+        env.sensors = f->sensors;
+        env.actuation = f->actuation;
+        // The fall predictor (issue 7) is not in this build yet: the device is always on.
+        env.gate = learning::GateMode::kAlways;
+        if (!std::filesystem::is_directory(f->walk))
+            throw InputError(fmt::format("--walk {}: not a directory (a trained walking policy: policy.exgp, "
+                                         "train_config.toml; e.g. trained/walk-training)",
+                                         f->walk));
+        const WalkingPolicy walker = loadWalkingPolicy(f->walk);
+        const std::string devicePath = learning::recoveryDeviceConfigPath(f->out);
+        if (f->resume && std::filesystem::exists(devicePath)) {
+            const learning::RecoveryTaskConfig was = learning::loadRecoveryTaskConfig(devicePath);
+            if (was.sensors != env.sensors || was.actuation != env.actuation || was.gate != env.gate)
+                throw InputError(fmt::format("--resume {}: trained with sensors {}, actuation {}, gate {}; now {}, {}, {}",
+                                             f->out, was.sensors, was.actuation, learning::toString(was.gate),
+                                             env.sensors, env.actuation, learning::toString(env.gate)));
+        }
+        const auto& mpi = learning::MpiContext::get();
+        const auto t0 = std::chrono::steady_clock::now();
+        learning::TrainerOptions opt;
+        opt.outputDir = f->out;
+        opt.start = f->resume ? learning::StartMode::kResume : learning::StartMode::kFresh;
+        opt.title = fmt::format("exoguard train recovery ({}, {})", env.sensors, env.actuation);
+        double rolloutSeconds = 0;
+        std::int64_t sessionIterations = 0;
+        opt.onIterationEnd = [&](const learning::IterationLog& row) {
+            rolloutSeconds += row.rolloutTime_s;
+            ++sessionIterations;
+        };
+        auto stats = std::make_shared<learning::RecoveryEpisodeStats>();
+        const learning::ExportedPolicy walkPolicy = walker.policy;
+        const learning::WalkTaskConfig walkTask = walker.task;
+        learning::PpoTrainer trainer(
+            [env, walkPolicy, walkTask, stats](int) {
+                return std::make_unique<learning::RecoveryEnv>(env, walkPolicy, walkTask, nullptr, stats);
+            },
+            ppo, opt);
+        if (mpi.isRoot()) {
+            // The whole config travels with the policy; device.toml is what simulate --device reads.
+            std::filesystem::create_directories(f->out);
+            std::filesystem::copy_file(f->config, f->out + "/train_config.toml",
+                                       std::filesystem::copy_options::overwrite_existing);
+            std::ofstream(devicePath + ".tmp") << "# The recovery device as trained (exoguard train recovery); read by "
+                                                  "exoguard simulate --device.\n"
+                                               << learning::formatRecoveryTaskConfig(env);
+            std::filesystem::rename(devicePath + ".tmp", devicePath);
+            fmt::print("train recovery: sensors {}, actuation {}, gate {}, walking policy {}\n", env.sensors,
+                       env.actuation, learning::toString(env.gate), f->walk);
+        }
+        const learning::TrainingSummary summary = trainer.run();
+        if (mpi.isRoot()) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double sessionSamples = static_cast<double>(sessionIterations) * ppo.samplesPerIteration;
+            nlohmann::json meta;
+            meta["command"] = f->commandLine;
+            meta["config_file"] = f->config;
+            meta["sensors"] = env.sensors;
+            meta["actuation"] = env.actuation;
+            meta["gate"] = learning::toString(env.gate);
+            meta["walking_policy"] = f->walk;
+            meta["seed"] = ppo.seed;
+            meta["commit"] = headCommit();
+            meta["ranks"] = mpi.getSize();
+            meta["samples"] = summary.samples;
+            meta["iterations"] = summary.iterations;
+            meta["last_mean_return"] = summary.lastMeanReturn;
+            meta["session_wall_seconds"] = wall;
+            meta["session_samples_per_second"] = sessionSamples / std::max(wall, 1e-9);
+            meta["session_rollout_samples_per_second"] = sessionSamples / std::max(rolloutSeconds, 1e-9);
+            meta["episode_stats_rank0_session"] = statsJson(*stats);
+            const std::string path = f->out + "/metadata.json";
+            std::ofstream(path + ".tmp") << meta.dump(2) << "\n";
+            std::filesystem::rename(path + ".tmp", path);
+            fmt::print("trained {} samples in {} iterations; mean return {:.3f}; {:.0f} samples/s ({:.0f} in rollouts); "
+                       "{}\n",
+                       summary.samples, summary.iterations, summary.lastMeanReturn,
+                       meta["session_samples_per_second"].get<double>(),
+                       meta["session_rollout_samples_per_second"].get<double>(), path);
+            fmt::print("rank 0 episodes: {}\n", statsJson(*stats).dump());
+        }
+        return 0;
+    };
+}
+
+}  // namespace exoguard::cli

@@ -1,0 +1,313 @@
+#include "learning/recovery_task.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/fall_detector.h"
+#include "model/input_error.h"
+#include "model/strict_toml.h"
+
+namespace exoguard::learning {
+
+const char* toString(GateMode mode) { return mode == GateMode::kPredictor ? "predictor" : "always"; }
+
+GateMode parseGateMode(const std::string& text, const std::string& what) {
+    if (text == "predictor") return GateMode::kPredictor;
+    if (text == "always") return GateMode::kAlways;
+    throw InputError(fmt::format("{} = '{}': expected predictor or always", what, text));
+}
+
+// ---- Gate -------------------------------------------------------------------------------------
+
+RecoveryGate::RecoveryGate(GateMode mode, RecoveryGateConfig config) : m_mode(mode), m_config(config) {}
+
+void RecoveryGate::reset(double t) {
+    m_resetTime = t;
+    m_on = false;
+    m_calmSince = -1;
+    m_intervals.clear();
+    if (m_mode == GateMode::kAlways) {
+        m_on = true;
+        m_intervals.push_back({t, -1});
+    }
+}
+
+RecoveryGate::Event RecoveryGate::update(double t, double p) {
+    constexpr double eps = 1e-9;  // decision times are sums of 2 ms steps
+    if (m_mode == GateMode::kAlways) return Event::kNone;
+    if (t < m_resetTime + m_config.start_delay_seconds - eps) return Event::kNone;
+    if (!m_on) {
+        if (p > m_config.on_probability) {
+            m_on = true;
+            m_calmSince = -1;
+            m_intervals.push_back({t, -1});
+            return Event::kSwitchedOn;
+        }
+        return Event::kNone;
+    }
+    if (p < m_config.off_probability) {
+        if (m_calmSince < 0) m_calmSince = t;
+        if (t - m_calmSince >= m_config.steady_hold_seconds - eps &&
+            t - m_intervals.back().on >= m_config.min_active_seconds - eps) {
+            m_on = false;
+            m_calmSince = -1;
+            m_intervals.back().off = t;
+            return Event::kSwitchedOff;
+        }
+    } else {
+        m_calmSince = -1;
+    }
+    return Event::kNone;
+}
+
+// ---- Config -----------------------------------------------------------------------------------
+
+model::SensorSet RecoveryTaskConfig::getSensorSet() const { return model::parseSensorSet(sensors, "sensors"); }
+
+model::ExoVariant RecoveryTaskConfig::getExoVariant() const {
+    if (actuation == "sagittal") return model::ExoVariant::Sagittal;
+    if (actuation == "sagittal+frontal") return model::ExoVariant::SagittalFrontal;
+    throw InputError(fmt::format("actuation = '{}': expected sagittal or sagittal+frontal", actuation));
+}
+
+int RecoveryTaskConfig::getObservationSize() const { return model::sensorFeatureCount(getSensorSet()); }
+int RecoveryTaskConfig::getActionSize() const { return model::exoActuatorCount(getExoVariant()); }
+
+void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
+    c.sensors = t.getString("sensors", c.sensors);
+    model::parseSensorSet(c.sensors, t.where("sensors"));
+    c.actuation = t.getString("actuation", c.actuation);
+    if (c.actuation != "sagittal" && c.actuation != "sagittal+frontal")
+        throw InputError(fmt::format("{} = '{}': expected sagittal or sagittal+frontal", t.where("actuation"), c.actuation));
+    c.gate = parseGateMode(t.getString("gate", toString(c.gate)), t.where("gate"));
+    c.device_interval_steps = static_cast<int>(t.getInteger("device_interval_steps", c.device_interval_steps, 1, 500));
+    c.sensor_delay = t.getDoubleIn("sensor_delay", c.sensor_delay, 0, 1, "s");
+    c.torque_limit = t.getDoubleIn("torque_limit", c.torque_limit, 0, 1000, "N m");
+    auto& g = c.gate_config;
+    g.on_probability = t.getDoubleIn("on_probability", g.on_probability, 1e-6, 1 - 1e-6, "");
+    g.off_probability = t.getDoubleIn("off_probability", g.off_probability, 0, g.on_probability, "");
+    g.steady_hold_seconds = t.getDoubleIn("steady_hold_seconds", g.steady_hold_seconds, 0, 60, "s");
+    g.min_active_seconds = t.getDoubleIn("min_active_seconds", g.min_active_seconds, 0, 60, "s");
+    g.start_delay_seconds = t.getDoubleIn("start_delay_seconds", g.start_delay_seconds, 0, 60, "s");
+    c.w_v = t.getDoubleIn("w_v", c.w_v, 0, 100, "s/m");
+    c.w_w = t.getDoubleIn("w_w", c.w_w, 0, 100, "s/rad");
+    c.w_a = t.getDoubleIn("w_a", c.w_a, 0, 100, "");
+    c.push_min = t.getDoubleIn("push_min", c.push_min, 0, 1e4, "N");
+    c.push_max = t.getDoubleIn("push_max", c.push_max, c.push_min, 1e4, "N");
+    c.push_direction_max = t.getDoubleIn("push_direction_max", c.push_direction_max, 0, 180, "deg");
+    c.push_duration = t.getDoubleIn("push_duration", c.push_duration, 1e-3, 10, "s");
+    c.push_time_min = t.getDoubleIn("push_time_min", c.push_time_min, 0, 3600, "s");
+    c.push_time_max = t.getDoubleIn("push_time_max", c.push_time_max, c.push_time_min, 3600, "s");
+    c.detection_window = t.getDoubleIn("detection_window", c.detection_window, 0.002, 60, "s");
+    c.max_active_seconds = t.getDoubleIn("max_active_seconds", c.max_active_seconds, 0.002, 3600, "s");
+    c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
+    c.max_reset_attempts = static_cast<int>(t.getInteger("max_reset_attempts", c.max_reset_attempts, 1, 1000000));
+    t.finish();
+}
+
+RecoveryTaskConfig loadRecoveryTaskConfig(const std::string& path) {
+    RecoveryTaskConfig c;
+    if (path.empty()) return c;
+    toml::table root = parseTomlFile(path);
+    if (const toml::table* env = root["env"].as_table()) {
+        StrictTable t(*env, path, "[env]");
+        readRecoveryTaskConfig(t, c);
+    }
+    return c;
+}
+
+std::string formatRecoveryTaskConfig(const RecoveryTaskConfig& c) {
+    const auto& g = c.gate_config;
+    // {:.17g} round-trips doubles exactly.
+    std::ostringstream o;
+    o << "[env]\n";
+    o << fmt::format("sensors = \"{}\"\nactuation = \"{}\"\ngate = \"{}\"\n", c.sensors, c.actuation, toString(c.gate));
+    o << fmt::format("device_interval_steps = {}\nsensor_delay = {:.17g}\ntorque_limit = {:.17g}\n",
+                     c.device_interval_steps, c.sensor_delay, c.torque_limit);
+    o << fmt::format("on_probability = {:.17g}\noff_probability = {:.17g}\nsteady_hold_seconds = {:.17g}\n"
+                     "min_active_seconds = {:.17g}\nstart_delay_seconds = {:.17g}\n",
+                     g.on_probability, g.off_probability, g.steady_hold_seconds, g.min_active_seconds,
+                     g.start_delay_seconds);
+    o << fmt::format("w_v = {:.17g}\nw_w = {:.17g}\nw_a = {:.17g}\n", c.w_v, c.w_w, c.w_a);
+    o << fmt::format("push_min = {:.17g}\npush_max = {:.17g}\npush_direction_max = {:.17g}\npush_duration = {:.17g}\n"
+                     "push_time_min = {:.17g}\npush_time_max = {:.17g}\n",
+                     c.push_min, c.push_max, c.push_direction_max, c.push_duration, c.push_time_min, c.push_time_max);
+    o << fmt::format("detection_window = {:.17g}\nmax_active_seconds = {:.17g}\nmax_com_deviation = {:.17g}\n"
+                     "max_reset_attempts = {}\n",
+                     c.detection_window, c.max_active_seconds, c.max_com_deviation, c.max_reset_attempts);
+    return o.str();
+}
+
+std::vector<double> clampDeviceTorques(const float* a, int n, double limit) {
+    std::vector<double> tau(n);
+    for (int i = 0; i < n; ++i) tau[i] = std::isfinite(a[i]) ? std::clamp(static_cast<double>(a[i]), -limit, limit) : 0.0;
+    return tau;
+}
+
+// ---- Reward -----------------------------------------------------------------------------------
+
+namespace {
+WalkTaskConfig withoutTorqueTerm(WalkTaskConfig c) {
+    c.w_tau = 0;
+    return c;
+}
+}  // namespace
+
+RecoveryReward::RecoveryReward(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
+                               const WalkTaskConfig& walk, const RecoveryTaskConfig& config)
+    : m_system(system), m_reference(reference), m_walk(system, reference, withoutTorqueTerm(walk)), m_config(config),
+      m_scratch(system.makeDefaultState()) {}
+
+void RecoveryReward::reset(const SimTK::State& state, double offset) { m_walk.reset(state, offset); }
+
+SimTK::Vec3 RecoveryReward::calcReferenceComVelocity(const SimTK::State& s) const {
+    model::applyReferencePose(m_system, m_reference.sample(m_walk.clipTime(s)), m_scratch);
+    return m_system.calcHumanComVelocity(m_scratch);
+}
+
+double RecoveryReward::calcReward(const SimTK::State& s, const std::vector<double>& torques) const {
+    const double dv = (m_system.calcHumanComVelocity(s) - calcReferenceComVelocity(s)).norm();
+    const double w = m_system.calcHumanComAngularVelocity(s).norm();
+    double a2 = 0;
+    for (double t : torques) a2 += t * t;
+    const double a = m_config.torque_limit > 0 ? std::sqrt(a2) / m_config.torque_limit : 0.0;
+    return calcWalkReward(s) - m_config.w_v * dv - m_config.w_w * w - m_config.w_a * a;
+}
+
+// ---- Environment ------------------------------------------------------------------------------
+
+RecoveryEnv::RecoveryEnv(const RecoveryTaskConfig& config, const ExportedPolicy& walker, const WalkTaskConfig& walkTask,
+                         FallProbabilityFunction predictor, std::shared_ptr<RecoveryEpisodeStats> stats)
+    : m_config(config), m_walkTask(walkTask), m_walkerPolicy(walker), m_predictor(std::move(predictor)),
+      m_stats(stats ? std::move(stats) : std::make_shared<RecoveryEpisodeStats>()),
+      m_gate(config.gate, config.gate_config) {
+    if (m_config.gate == GateMode::kPredictor && !m_predictor)
+        throw std::invalid_argument("RecoveryEnv: gate = predictor needs a fall predictor");
+    model::ModelConfig mc;
+    mc.exo.variant = m_config.getExoVariant();
+    if (m_config.torque_limit > mc.exo.torque_limit)
+        throw InputError(fmt::format("[env] torque_limit = {} N m: expected at most the exo's limit {} N m",
+                                     m_config.torque_limit, mc.exo.torque_limit));
+    m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    m_reference = std::make_unique<model::ReferenceMotion>(
+        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
+    m_sim = std::make_unique<model::Simulation>(*m_system);
+    model::SensorConfig sc;
+    sc.delay = m_config.sensor_delay;
+    m_sensors = std::make_unique<model::DeviceSensors>(*m_system, sc, m_sim->getControlInterval());
+    m_reward = std::make_unique<RecoveryReward>(*m_system, *m_reference, m_walkTask, m_config);
+    m_initial = m_system->makeDefaultState();
+    m_applied.assign(getActionSize(), 0.0);
+}
+
+RecoveryEnv::~RecoveryEnv() = default;
+
+std::vector<double> RecoveryEnv::features() const {
+    return model::sensorFeatures(m_sensors->getDelayed(), m_config.getSensorSet());
+}
+
+RecoveryGate::Event RecoveryEnv::decide() {
+    const double p = m_config.gate == GateMode::kPredictor ? m_predictor(features()) : 0.0;
+    return m_gate.update(m_sim->getTime(), p);
+}
+
+RecoveryEnv::Advance RecoveryEnv::advance(const std::vector<double>& torques) {
+    long long& counter = m_gate.isOn() ? m_stats->active_control_steps : m_stats->reset_control_steps;
+    for (int k = 0; k < m_config.device_interval_steps; ++k) {
+        const SimTK::State& s = m_sim->getState();
+        m_walker->compute(*m_system, s, m_commands);
+        SimTK::State& cs = m_sim->updCommandState();
+        m_system->setJointCommands(cs, m_commands);
+        m_applied = m_system->setExoTorques(cs, torques);
+        ++counter;
+        if (m_sim->step() != model::StepStatus::Ok) return Advance::kDiverged;
+        m_sensors->update(m_sim->getState());
+        if (model::checkFall(*m_system, m_sim->getState()).fell) return Advance::kFell;
+    }
+    return Advance::kOk;
+}
+
+Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
+    m_rng.seed(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const auto& c = m_config;
+    const std::vector<double> zero(getActionSize(), 0.0);
+    ++m_stats->resets;
+    for (int attempt = 0; attempt < c.max_reset_attempts; ++attempt) {
+        ++m_stats->start_attempts;
+        // Steady walking: the walker from the reference pose and velocity at a random phase.
+        const double clipStart = u01(m_rng) * m_reference->getPeriod();
+        m_push.magnitude = c.push_min + (c.push_max - c.push_min) * u01(m_rng);
+        m_push.direction = (2 * u01(m_rng) - 1) * c.push_direction_max * SimTK::Pi / 180.0;
+        m_push.start = c.push_time_min + (c.push_time_max - c.push_time_min) * u01(m_rng);
+        m_push.duration = c.push_duration;
+        SimTK::State s = m_initial;
+        s.setTime(0.0);
+        model::applyReferencePose(*m_system, m_reference->sample(clipStart), s);
+        m_sim->initialize(s);
+        m_sim->setPushes({m_push});
+        m_walker = std::make_unique<WalkPolicyController>(*m_system, *m_reference, m_walkerPolicy, m_walkTask, clipStart);
+        m_walker->reset(*m_system, m_sim->getState());
+        m_sensors->reset(m_sim->getState());
+        m_reward->reset(m_sim->getState(), clipStart);
+        m_gate.reset(m_sim->getTime());
+        m_applied = zero;
+        if (m_gate.isOn()) {
+            const std::vector<double> f = features();
+            return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+        }
+        // The device off (zero torque) until the gate switches on.
+        bool fell = false;
+        while (m_sim->getTime() < m_push.start + c.detection_window) {
+            if (advance(zero) != Advance::kOk) {
+                fell = true;
+                break;
+            }
+            if (decide() == RecoveryGate::Event::kSwitchedOn) {
+                const std::vector<double> f = features();
+                return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+            }
+        }
+        ++(fell ? m_stats->fell_before_gate : m_stats->missed_starts);
+    }
+    throw std::runtime_error(fmt::format(
+        "RecoveryEnv: the gate did not switch on in {} starts (on_probability {}, pushes {}-{} N): is the predictor "
+        "for these sensors, and does the walking policy walk?",
+        c.max_reset_attempts, c.gate_config.on_probability, c.push_min, c.push_max));
+}
+
+StepResult RecoveryEnv::step(const Eigen::VectorXd& action) {
+    StepResult r;
+    const Eigen::VectorXf a = action.cast<float>();
+    const std::vector<double> torques = clampDeviceTorques(a.data(), getActionSize(), m_config.torque_limit);
+    const Advance adv = advance(torques);
+    const std::vector<double> f = features();
+    r.observation = Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+    if (adv == Advance::kDiverged) {
+        // A diverging simulation ends the episode as a failure; it is reported, not fatal.
+        r.end = StepEnd::kTerminated;
+        ++m_stats->fell;
+        return r;
+    }
+    const SimTK::State& s = m_sim->getState();
+    r.reward = m_reward->calcReward(s, m_applied);
+    if (adv == Advance::kFell || m_reward->calcComDeviation(s) > m_config.max_com_deviation) {
+        r.end = StepEnd::kTerminated;
+        ++m_stats->fell;
+        return r;
+    }
+    const double onTime = m_gate.getOnTime();
+    if (decide() == RecoveryGate::Event::kSwitchedOff) {
+        r.end = StepEnd::kTruncated;
+        ++m_stats->recovered;
+    } else if (s.getTime() - onTime >= m_config.max_active_seconds - 1e-9) {
+        r.end = StepEnd::kTruncated;
+        ++m_stats->time_limits;
+    }
+    return r;
+}
+
+}  // namespace exoguard::learning

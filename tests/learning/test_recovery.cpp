@@ -1,0 +1,344 @@
+// Unit: the recovery device (issue 8). The device never applies more than its 30 N m, even under a
+// policy that asks for 1000 N m; the gate switches on at the predictor's signal and off at the
+// steady-gait criterion (a scripted fake predictor, in the gate, the controller and the env); a
+// policy of zeros leaves the trajectory bit for bit as with no device torque; the env is
+// deterministic and its config round-trips.
+#define BOOST_TEST_MODULE recovery
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "controllers/clip_tracking_controller.h"
+#include "controllers/pd_gains.h"
+#include "controllers/rollout.h"
+#include "learning/gaussian_policy.h"
+#include "learning/policy_export.h"
+#include "learning/recovery_controller.h"
+#include "learning/recovery_task.h"
+#include "model/input_error.h"
+#include "model/strict_toml.h"
+#include "scratch_dir.h"
+
+using namespace exoguard;
+using namespace exoguard::learning;
+
+namespace {
+
+/// A policy n -> 16 -> k whose weights are all zero and whose output is the constant `bias`.
+ExportedPolicy constantPolicy(int n, int k, const std::vector<float>& bias) {
+    GaussianPolicy<float> p(n, {16}, k, 0.0f);
+    Eigen::VectorXf phi = Eigen::VectorXf::Zero(p.getParameterCount());
+    const Eigen::Index theta = p.getMeanNetwork().getParameterCount();
+    for (int j = 0; j < k; ++j) phi[theta - k + j] = bias[j];  // the output layer's b is last in θ
+    p.setParameters(phi);
+    return ExportedPolicy::parse(encodeExportedPolicy(p, nullptr), "test policy");
+}
+
+/// The walking policy of zeros: PD tracking of the reference (deterministic, needs no file).
+ExportedPolicy zeroWalker() { return constantPolicy(kWalkObservationSize, kWalkActionSize, std::vector<float>(23, 0.f)); }
+
+model::ModelConfig exoConfig(model::ExoVariant v) {
+    model::ModelConfig mc;
+    mc.exo.variant = v;
+    return mc;
+}
+
+RecoveryTaskConfig alwaysOn(const std::string& actuation = "sagittal") {
+    RecoveryTaskConfig c;
+    c.actuation = actuation;
+    c.gate = GateMode::kAlways;
+    return c;
+}
+
+/// A fake predictor: the probability of the n-th call (0-based) is script(n).
+struct ScriptedPredictor {
+    std::shared_ptr<int> calls = std::make_shared<int>(0);
+    std::function<double(int)> script;
+    FallProbabilityFunction function() const {
+        auto c = calls;
+        auto s = script;
+        return [c, s](const std::vector<double>&) { return s((*c)++); };
+    }
+};
+
+}  // namespace
+
+// ---- The torque clamp -------------------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(a_policy_asking_1000_Nm_gets_30_in_the_controller_and_the_model) {
+    const auto sys = std::make_unique<model::HumanExoSystem>(
+        model::loadHumanDescription(model::defaultHumanDescriptionPath()), exoConfig(model::ExoVariant::Sagittal));
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *sys);
+    const ExportedPolicy greedy = constantPolicy(10, 2, {1000.f, -1000.f});
+    RecoveryController device(greedy, alwaysOn(), nullptr, 0.002);
+    // What the controller itself commands: already clamped, before the model's own clamp.
+    std::vector<double> tau;
+    device.compute(model::DeviceReading{}, tau);
+    BOOST_REQUIRE_EQUAL(tau.size(), 2u);
+    BOOST_CHECK_EQUAL(tau[0], 30.0);
+    BOOST_CHECK_EQUAL(tau[1], -30.0);
+    // And in a rollout: every applied torque within the limit, and the limit reached.
+    model::Simulation sim(*sys);
+    SimTK::State s = sys->makeDefaultState();
+    model::applyReferencePose(*sys, ref.sample(0.0), s);
+    sim.initialize(s);
+    controllers::ClipTrackingController human(ref, controllers::defaultPdGains());
+    controllers::RolloutOptions opt;
+    opt.duration = 0.1;
+    const controllers::RolloutResult r = controllers::runRollout(sim, human, &device, opt);
+    BOOST_REQUIRE(!r.diverged);
+    BOOST_CHECK_EQUAL(r.max_exo_torque, 30.0);
+    BOOST_CHECK_EQUAL(device.getMaxCommandedTorque(), 30.0);
+    for (std::size_t k = 1; k < r.steps.size(); ++k) {
+        BOOST_REQUIRE_EQUAL(r.steps[k].exo_tau.size(), 2u);
+        BOOST_CHECK_EQUAL(r.steps[k].exo_tau[0], 30.0);
+        BOOST_CHECK_EQUAL(r.steps[k].exo_tau[1], -30.0);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(the_env_clamps_1000_Nm_actions_on_four_actuators_and_charges_the_applied_torque) {
+    RecoveryEnv env(alwaysOn("sagittal+frontal"), zeroWalker(), WalkTaskConfig{}, nullptr);
+    BOOST_CHECK_EQUAL(env.getActionSize(), 4);
+    BOOST_CHECK_EQUAL(env.getObservationSize(), 10);
+    env.reset(3);
+    Eigen::VectorXd a(4);
+    a << 1000, -1000, 1000, NAN;
+    const StepResult r = env.step(a);
+    const std::vector<double> want{30, -30, 30, 0};
+    BOOST_REQUIRE_EQUAL(env.getAppliedTorques().size(), 4u);
+    for (int i = 0; i < 4; ++i) BOOST_CHECK_EQUAL(env.getAppliedTorques()[i], want[i]);
+    BOOST_CHECK(std::isfinite(r.reward));
+    // The torque penalty is that of the applied 30 N m, not of the 1000 asked.
+    RecoveryEnv same(alwaysOn("sagittal+frontal"), zeroWalker(), WalkTaskConfig{}, nullptr);
+    same.reset(3);
+    Eigen::VectorXd limit(4);
+    limit << 30, -30, 30, 0;
+    BOOST_CHECK_EQUAL(same.step(limit).reward, r.reward);
+}
+
+// ---- The gate ---------------------------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(gate_switches_on_above_threshold_and_off_after_the_steady_hold) {
+    RecoveryGateConfig g;  // on > 0.5, off < 0.2 for 0.6 s, on >= 0.3 s, start delay 0.5 s
+    RecoveryGate gate(GateMode::kPredictor, g);
+    gate.reset(0.0);
+    const double dt = 0.016;
+    auto at = [&](int k) { return k * dt; };
+    // 0.9 inside the start delay is ignored.
+    for (int k = 0; at(k) < 0.5 - 1e-9; ++k) BOOST_CHECK(gate.update(at(k), 0.9) == RecoveryGate::Event::kNone);
+    BOOST_CHECK(!gate.isOn());
+    // 0.5 is not above the threshold; 0.51 is.
+    BOOST_CHECK(gate.update(at(40), 0.5) == RecoveryGate::Event::kNone);
+    BOOST_CHECK(gate.update(at(41), 0.51) == RecoveryGate::Event::kSwitchedOn);
+    BOOST_CHECK_CLOSE(gate.getOnTime(), at(41), 1e-12);
+    // Calm from k = 42; a value between the thresholds at k = 50 restarts the hold.
+    int k = 42;
+    for (; k < 50; ++k) BOOST_CHECK(gate.update(at(k), 0.1) == RecoveryGate::Event::kNone);
+    BOOST_CHECK(gate.update(at(50), 0.3) == RecoveryGate::Event::kNone);
+    // Calm again from k = 51: off at the first decision 0.6 s later (k = 51 + 37.5 -> 89).
+    int offAt = -1;
+    for (k = 51; k < 200 && offAt < 0; ++k)
+        if (gate.update(at(k), 0.1) == RecoveryGate::Event::kSwitchedOff) offAt = k;
+    BOOST_CHECK_EQUAL(offAt, 89);
+    BOOST_CHECK(!gate.isOn());
+    BOOST_REQUIRE_EQUAL(gate.getIntervals().size(), 1u);
+    BOOST_CHECK_CLOSE(gate.getIntervals()[0].off, at(89), 1e-12);
+    // A second alarm is a second switch-on (counted as chatter by the caller).
+    BOOST_CHECK(gate.update(at(90), 0.95) == RecoveryGate::Event::kSwitchedOn);
+    BOOST_CHECK_EQUAL(gate.getSwitchOnCount(), 2);
+}
+
+BOOST_AUTO_TEST_CASE(gate_stays_on_for_the_minimum_time_even_when_calm_at_once) {
+    RecoveryGateConfig g;
+    g.steady_hold_seconds = 0;
+    g.min_active_seconds = 0.3;
+    g.start_delay_seconds = 0;
+    RecoveryGate gate(GateMode::kPredictor, g);
+    gate.reset(1.0);
+    BOOST_CHECK(gate.update(1.0, 0.8) == RecoveryGate::Event::kSwitchedOn);
+    BOOST_CHECK(gate.update(1.2, 0.0) == RecoveryGate::Event::kNone);
+    BOOST_CHECK(gate.update(1.3, 0.0) == RecoveryGate::Event::kSwitchedOff);
+    RecoveryGate always(GateMode::kAlways, g);
+    always.reset(0.0);
+    BOOST_CHECK(always.isOn());
+    BOOST_CHECK(always.update(5.0, 0.0) == RecoveryGate::Event::kNone);
+    BOOST_CHECK(always.isOn());
+}
+
+BOOST_AUTO_TEST_CASE(controller_torque_follows_the_gate_driven_by_a_fake_predictor) {
+    // Decisions every 8 steps of 2 ms (16 ms); the predictor alarms at its calls 40..44 (t =
+    // 0.640..0.704 s), then is calm: steady after 0.6 s of calm -> off at the call at 0.72 + 0.6.
+    ScriptedPredictor fake;
+    fake.script = [](int n) { return n >= 40 && n <= 44 ? 0.9 : 0.0; };
+    RecoveryTaskConfig c;
+    c.gate = GateMode::kPredictor;
+    const ExportedPolicy pushy = constantPolicy(10, 2, {5.f, -7.f});
+    RecoveryController device(pushy, c, fake.function(), 0.002);
+    std::vector<double> tau;
+    double firstOn = -1, lastOn = -1;
+    for (int step = 0; step < 1000; ++step) {
+        device.compute(model::DeviceReading{}, tau);
+        const double t = step * 0.002;
+        const bool on = tau[0] != 0;
+        BOOST_CHECK_EQUAL(on, device.getGate().isOn());
+        if (on) {
+            BOOST_CHECK_EQUAL(tau[0], 5.0);
+            BOOST_CHECK_EQUAL(tau[1], -7.0);
+            if (firstOn < 0) firstOn = t;
+            lastOn = t;
+        }
+    }
+    BOOST_CHECK_EQUAL(*fake.calls, 125);  // once per decision, not per control step
+    BOOST_CHECK_CLOSE(firstOn, 40 * 0.016, 1e-9);
+    BOOST_REQUIRE_EQUAL(device.getGate().getIntervals().size(), 1u);
+    const double off = device.getGate().getIntervals()[0].off;
+    // First calm call 45 (0.72 s); steady at the first decision 0.6 s later: call 83 (1.328 s).
+    BOOST_CHECK_CLOSE(off, 83 * 0.016, 1e-9);
+    BOOST_CHECK_CLOSE(lastOn, off - 0.002, 1e-9);  // torque until the decision that switched off
+}
+
+BOOST_AUTO_TEST_CASE(env_episode_starts_at_the_predictor_signal_and_is_cut_at_steady_gait) {
+    // Decisions every 16 ms from t = 16 ms: call n at (n + 1) * 16 ms. The fake predictor alarms at
+    // its calls 10..14 (t = 0.176 s on), then is calm (the walker of zeros falls after ~1 s, so
+    // the scenario is kept short: start delay 0.1 s, hold 0.3 s, at least 0.2 s on).
+    ScriptedPredictor fake;
+    fake.script = [](int n) { return n >= 10 && n <= 14 ? 0.8 : 0.05; };
+    RecoveryTaskConfig c;
+    c.gate = GateMode::kPredictor;
+    c.gate_config.start_delay_seconds = 0.1;
+    c.gate_config.steady_hold_seconds = 0.3;
+    c.gate_config.min_active_seconds = 0.2;
+    c.push_max = 0;  // a push of 0 N: the fake alone drives the gate
+    auto stats = std::make_shared<RecoveryEpisodeStats>();
+    RecoveryEnv env(c, zeroWalker(), WalkTaskConfig{}, fake.function(), stats);
+    const Eigen::VectorXd o = env.reset(7);
+    BOOST_CHECK_EQUAL(o.size(), 10);
+    BOOST_CHECK(env.getGate().isOn());
+    BOOST_CHECK_CLOSE(env.getGate().getOnTime(), 11 * 0.016, 1e-6);
+    BOOST_CHECK_EQUAL(*fake.calls, 11);  // reset() returned at the switch-on: calls 0..10
+    int steps = 0;
+    StepResult r;
+    do {
+        r = env.step(Eigen::VectorXd::Zero(2));
+        ++steps;
+    } while (r.end == StepEnd::kContinue && steps < 500);
+    BOOST_CHECK(r.end == StepEnd::kTruncated);  // switch-off: the world goes on, V is bootstrapped
+    BOOST_CHECK(!env.getGate().isOn());
+    // Calm from call 15 (t = 0.256 s); steady at the first decision 0.3 s later: call 34 (0.56 s).
+    BOOST_REQUIRE_EQUAL(env.getGate().getIntervals().size(), 1u);
+    BOOST_CHECK_CLOSE(env.getGate().getIntervals()[0].off, 35 * 0.016, 1e-6);
+    BOOST_CHECK_EQUAL(steps, 35 - 11);
+    BOOST_CHECK_CLOSE(env.getSimulation().getTime(), 35 * 0.016, 1e-6);
+    BOOST_CHECK_EQUAL(stats->recovered, 1);
+    BOOST_CHECK_EQUAL(stats->resets, 1);
+    BOOST_CHECK_EQUAL(stats->active_control_steps, (35 - 11) * 8);
+}
+
+BOOST_AUTO_TEST_CASE(a_missed_start_is_redrawn_and_too_many_are_an_error) {
+    ScriptedPredictor never;
+    never.script = [](int) { return 0.0; };
+    RecoveryTaskConfig c;
+    c.gate = GateMode::kPredictor;
+    c.push_time_min = c.push_time_max = 0.5;
+    c.detection_window = 0.1;
+    c.max_reset_attempts = 2;
+    auto stats = std::make_shared<RecoveryEpisodeStats>();
+    RecoveryEnv env(c, zeroWalker(), WalkTaskConfig{}, never.function(), stats);
+    BOOST_CHECK_EXCEPTION(env.reset(1), std::runtime_error, [](const std::runtime_error& e) {
+        return test::contains(e.what(), "did not switch on in 2 starts");
+    });
+    BOOST_CHECK_EQUAL(stats->start_attempts, 2);
+    BOOST_CHECK_EQUAL(stats->missed_starts + stats->fell_before_gate, 2);
+}
+
+// ---- A policy of zeros ------------------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(a_policy_of_zeros_changes_nothing) {
+    for (const auto variant : {model::ExoVariant::Sagittal, model::ExoVariant::SagittalFrontal}) {
+        const auto sys = std::make_unique<model::HumanExoSystem>(
+            model::loadHumanDescription(model::defaultHumanDescriptionPath()), exoConfig(variant));
+        const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *sys);
+        const int k = model::exoActuatorCount(variant);
+        const ExportedPolicy zeros = constantPolicy(10, k, std::vector<float>(k, 0.f));
+        RecoveryTaskConfig c = alwaysOn(variant == model::ExoVariant::Sagittal ? "sagittal" : "sagittal+frontal");
+        RecoveryController device(zeros, c, nullptr, 0.002);
+        controllers::RolloutOptions opt;
+        opt.duration = 0.3;
+        opt.pushes.push_back(model::parsePush("magnitude=300,direction=30,start=0.1,duration=0.05"));
+        auto run = [&](controllers::ExoController* exo) {
+            model::Simulation sim(*sys);
+            SimTK::State s = sys->makeDefaultState();
+            model::applyReferencePose(*sys, ref.sample(0.2), s);
+            sim.initialize(s);
+            controllers::ClipTrackingController human(ref, controllers::defaultPdGains(), 0.2);
+            return controllers::runRollout(sim, human, exo, opt);
+        };
+        const controllers::RolloutResult with = run(&device), without = run(nullptr);
+        BOOST_REQUIRE_EQUAL(with.steps.size(), without.steps.size());
+        BOOST_CHECK(device.getGate().isOn());
+        for (std::size_t n = 0; n < with.steps.size(); ++n) {
+            BOOST_REQUIRE(with.steps[n].q == without.steps[n].q);
+            BOOST_REQUIRE(with.steps[n].u == without.steps[n].u);
+            BOOST_REQUIRE(with.steps[n].p_GCom == without.steps[n].p_GCom);
+        }
+        BOOST_CHECK_EQUAL(with.max_exo_torque, 0.0);
+        // And the opposite: a small constant torque does change the trajectory (the test can fail).
+        const ExportedPolicy small = constantPolicy(10, k, std::vector<float>(k, 2.f));
+        RecoveryController nudging(small, c, nullptr, 0.002);
+        const controllers::RolloutResult nudged = run(&nudging);
+        BOOST_CHECK(nudged.steps.back().q != without.steps.back().q);
+    }
+}
+
+// ---- Determinism and config -------------------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(same_seed_same_episode_bit_for_bit) {
+    RecoveryTaskConfig c = alwaysOn();
+    c.push_time_min = 0.05;
+    c.push_time_max = 0.1;
+    RecoveryEnv a(c, zeroWalker(), WalkTaskConfig{}, nullptr), b(c, zeroWalker(), WalkTaskConfig{}, nullptr);
+    const Eigen::VectorXd oa = a.reset(11), ob = b.reset(11);
+    BOOST_CHECK(oa == ob);
+    Eigen::VectorXd act(2);
+    act << 3.0, -2.0;
+    for (int k = 0; k < 10; ++k) {
+        const StepResult ra = a.step(act), rb = b.step(act);
+        BOOST_CHECK(ra.observation == rb.observation);
+        BOOST_CHECK_EQUAL(ra.reward, rb.reward);
+        if (ra.end != StepEnd::kContinue) break;
+    }
+    BOOST_CHECK(a.getPush().magnitude == b.getPush().magnitude);
+    RecoveryEnv d(c, zeroWalker(), WalkTaskConfig{}, nullptr);
+    d.reset(12);
+    BOOST_CHECK(d.getPush().magnitude != a.getPush().magnitude);
+}
+
+BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
+    test::ScratchDir dir("recovery_config");
+    RecoveryTaskConfig c;
+    c.sensors = "imu";
+    c.actuation = "sagittal+frontal";
+    c.gate = GateMode::kAlways;
+    c.w_v = 0.123456789012345;
+    c.gate_config.steady_hold_seconds = 0.7;
+    const auto path = dir.write("device.toml", formatRecoveryTaskConfig(c));
+    const RecoveryTaskConfig back = loadRecoveryTaskConfig(path.string());
+    BOOST_CHECK_EQUAL(back.sensors, "imu");
+    BOOST_CHECK_EQUAL(back.actuation, "sagittal+frontal");
+    BOOST_CHECK(back.gate == GateMode::kAlways);
+    BOOST_CHECK_EQUAL(back.w_v, c.w_v);
+    BOOST_CHECK_EQUAL(back.gate_config.steady_hold_seconds, 0.7);
+    BOOST_CHECK_EQUAL(back.getObservationSize(), 12);
+    BOOST_CHECK_EQUAL(back.getActionSize(), 4);
+    const auto bad = dir.write("bad.toml", "[env]\nw_v = 0.5\nw_velocity = 1.0\n");
+    BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(bad.string()), InputError, [](const InputError& e) {
+        return test::contains(e.what(), "w_velocity") && test::contains(e.what(), "bad.toml");
+    });
+    const auto range = dir.write("range.toml", "[env]\noff_probability = 0.7\n");
+    BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(range.string()), InputError, [](const InputError& e) {
+        return test::contains(e.what(), "off_probability") && test::contains(e.what(), "0.7");
+    });
+    const auto set = dir.write("set.toml", "[env]\nsensors = \"gps\"\n");
+    BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(set.string()), InputError,
+                          [](const InputError& e) { return test::contains(e.what(), "gps"); });
+}
