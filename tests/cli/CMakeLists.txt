@@ -15,3 +15,13 @@ add_test(NAME cli_train_walk_2ranks
   COMMAND sh -c "rm -rf cli_train_out; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --out cli_train_out > train.txt 2>&1 || { cat train.txt; exit 1; }; test -s cli_train_out/policy.exgp && grep -q '\"ranks\": 2' cli_train_out/metadata.json && test $(wc -l < cli_train_out/curriculum.csv) -eq 5 && tail -1 cli_train_out/curriculum.csv | grep -q '^4,0,'"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_train_walk_2ranks PROPERTIES LABELS unit TIMEOUT 300)
+# The recovery device (issue 8): train two iterations on the walking policy snapshot, resume for a
+# third, run it with simulate --device; bad device flags exit 2.
+add_test(NAME cli_train_recovery_resume_and_simulate_device
+  COMMAND sh -c "rm -rf cli_rec_out; \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$2\" --config \"$1\" --out cli_rec_out > rec.txt 2>&1 || { cat rec.txt; exit 1; }; grep -q '\"iterations\": 2' cli_rec_out/metadata.json && grep -q 'sensors = \"imu+encoder\"' cli_rec_out/device.toml && sed 's/^total_samples = 256/total_samples = 384/' \"$1\" > rec3.toml && \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$2\" --config rec3.toml --resume --out cli_rec_out > rec.txt 2>&1 || { cat rec.txt; exit 1; }; grep -q '\"iterations\": 3' cli_rec_out/metadata.json && \"$0\" simulate --policy \"$2\" --device cli_rec_out --duration 0.2 --json > dev.json && grep -q '\"device_active_intervals\"' dev.json && grep -q '\"exo\": \"sagittal\"' dev.json && grep -q '\"max_exo_torque_Nm\"' dev.json"
+  ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_tiny.toml ${PROJECT_SOURCE_DIR}/trained/walk-training)
+add_test(NAME cli_train_recovery_bad_input_exits_2
+  COMMAND sh -c "\"$0\" train recovery --sensors gps --actuation sagittal --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q \"'gps'\" e.txt && test ! -e cli_rec_bad && \"$0\" train recovery --sensors imu --actuation sagittal+frontal --walk /nonexistent/walk --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walk e.txt && test ! -e cli_rec_bad && \"$0\" simulate --device /nonexistent/dev 2>e.txt; test $? -eq 2 && grep -q /nonexistent/dev e.txt"
+  ${EXO})
+set_tests_properties(cli_train_recovery_resume_and_simulate_device cli_train_recovery_bad_input_exits_2
+  PROPERTIES LABELS unit TIMEOUT 300)
