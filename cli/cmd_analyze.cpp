@@ -82,6 +82,11 @@ public:
         std::vector<double> prev = encode(sim.getState());
         double fPrev = m_sys.calcFootGroundForces(sim.getState())[1][1];
         const double t0 = start.getTime();
+        double fMin = fPrev / weight, fMax = fPrev / weight;
+        auto forces = [&]() {
+            return fmt::format("right vertical GRF {:.2f}..{:.2f} body weights so far, {}", fMin, fMax,
+                               swung ? "a swing seen" : "no swing yet");
+        };
         while (sim.getTime() - t0 < m_maxTime) {
             human->compute(m_sys, sim.getState(), cmds);
             m_sys.setJointCommands(sim.updCommandState(), cmds);
@@ -91,9 +96,11 @@ public:
             const SimTK::State& s = sim.getState();
             const auto fall = model::checkFall(m_sys, s);
             if (fall.fell)
-                throw validation::StrideFailure(fmt::format("the walker fell at t = {:.3f} s ({} s after the section): {}",
-                                                            s.getTime(), s.getTime() - t0, fall.reason));
+                throw validation::StrideFailure(fmt::format("the walker fell at t = {:.3f} s ({:.3f} s after the section): {} ({})",
+                                                            s.getTime(), s.getTime() - t0, fall.reason, forces()));
             const double f = m_sys.calcFootGroundForces(s)[1][1];
+            fMin = std::min(fMin, f / weight);
+            fMax = std::max(fMax, f / weight);
             std::vector<double> cur = encode(s);
             if (f < 0.03 * weight) swung = true;
             if (swung && fPrev < 0.05 * weight && f >= 0.05 * weight) {

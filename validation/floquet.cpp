@@ -81,7 +81,7 @@ double RimlessWheel::stride(double omega) const {
   SimTK::SimbodyMatterSubsystem matter(system);
   SimTK::GeneralForceSubsystem forces(system);
   SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, m_g);
-  const SimTK::Body::Rigid mass(SimTK::MassProperties(1.0, SimTK::Vec3(0, m_l, 0), SimTK::UnitInertia(0)));
+  const SimTK::Body::Rigid mass(SimTK::MassProperties(1.0, SimTK::Vec3(0, m_l, 0), SimTK::UnitInertia::pointMassAt(SimTK::Vec3(0, m_l, 0))));
   SimTK::MobilizedBody::Pin leg(matter.Ground(), SimTK::Transform(), mass, SimTK::Transform());
   system.addEventHandler(new StanceEnd(leg, -phiEnd));
   SimTK::State s = system.realizeTopology();

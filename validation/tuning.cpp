@@ -184,10 +184,9 @@ TuneConfig readTuneConfig(const std::filesystem::path& path, const model::HumanD
 TuneEvaluation evaluateTuneObjective(const TuneConfig& config, const GaitTrial& trial, const WinterReference& winter) {
   TuneEvaluation e;
   e.cycles = analyzeGaitCycles(trial);
-  const WinterReference left = winter.shiftedByHalfCycle();
   for (const auto& term : config.curves) {
     const LegCycles& leg = e.cycles.getLeg(term.side);
-    const auto& ref = (term.side == Side::Left ? left : winter).getCurve(term.signal).mean;
+    const auto& ref = winter.getCurve(term.signal).mean;
     const std::string name = fmt::format("{}.{}", getSideName(term.side), term.signal);
     e.term_names.push_back(name);
     auto it = leg.curves.find(term.signal);
@@ -360,9 +359,8 @@ int writeTuneOutputs(const TuneConfig& config, const TuneModel& base, const Tune
     sec.metrics.push_back({"tune.term." + r.before.term_names[i] + ".before", r.before.term_values[i], "", "weighted term"});
     sec.metrics.push_back({"tune.term." + r.before.term_names[i] + ".after", r.after.term_values[i], "", "weighted term"});
   }
-  const WinterReference left = winter.shiftedByHalfCycle();
   for (const auto& term : config.curves) {
-    const auto& ref = (term.side == Side::Left ? left : winter).getCurve(term.signal);
+    const auto& ref = winter.getCurve(term.signal);
     const double k = isAngle(term.signal) ? 180.0 / M_PI : 1.0;
     Figure fig;
     fig.stem = fmt::format("tune_{}_{}", getSideName(term.side), term.signal);

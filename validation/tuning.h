@@ -52,7 +52,7 @@ struct TuneParameter {
 /// (both curves de-meaned first), as for Winter's 2-D hip angle.
 struct TuneCurveTerm {
   std::string signal;          ///< one of getCycleSignalNames()
-  Side side = Side::Right;     ///< the leg; the left compares with Winter shifted by 50 %
+  Side side = Side::Right;     ///< the leg (its strides start at its own heel strike, as Winter's)
   double weight = 1;           ///< >= 0
   bool remove_offset = false;
 };

@@ -25,3 +25,13 @@ add_test(NAME cli_train_recovery_bad_input_exits_2
   ${EXO})
 set_tests_properties(cli_train_recovery_resume_and_simulate_device cli_train_recovery_bad_input_exits_2
   PROPERTIES LABELS unit TIMEOUT 300)
+# exoguard tune / scale / analyze floquet (issue 10).
+add_test(NAME cli_tune_bad_parameter_path_exits_2
+  COMMAND sh -c "sed 's/human.body.abdomen.com_m.x/model.contact.stifness/' \"$1\" > tune_bad.toml && \"$0\" tune --config tune_bad.toml --out cli_tune_bad 2>tune_err.txt; rc=$?; grep -q 'parameter.*path' tune_err.txt && grep -q 'model.contact.stifness' tune_err.txt && grep -q 'tune_bad.toml' tune_err.txt && test $rc -eq 2 && test ! -e cli_tune_bad"
+  ${EXO} ${PROJECT_SOURCE_DIR}/validation/configs/tune_trunk_com_vs_winter_moments.toml)
+add_test(NAME cli_analyze_floquet_rimless_wheel
+  COMMAND sh -c "\"$0\" analyze floquet --system rimless_wheel --json > fq.json && grep -q '\"max_floquet_multiplier\": 0.68117' fq.json" ${EXO})
+add_test(NAME cli_scale_winter_table_a1
+  COMMAND sh -c "rm -rf cli_scale_out; \"$0\" scale --markers \"$1\" --mass 56.7 --height 1.62 --out cli_scale_out --no-figures --json > scale.json && grep -q '\"pearson_r\"' scale.json && \"$0\" simulate --model cli_scale_out/model.toml --duration 0.1 --json | grep -q '\"fell\": false'"
+  ${EXO} ${PROJECT_SOURCE_DIR}/reference_data/winter2009_tableA1/tableA1_markers.csv)
+set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rimless_wheel cli_scale_winter_table_a1 PROPERTIES LABELS unit)

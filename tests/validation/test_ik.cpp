@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(ik_returns_the_angles_the_markers_were_made_with) {
     truth.push_back(p);
     frames.push_back(calcSagittalMarkerPositions(sys, markers, p));
   }
-  frames[2][1] = Eigen::Vector2d(NAN, NAN);  // rib marker missing in one frame
+  frames[2][4] = Eigen::Vector2d(NAN, NAN);  // shin marker missing in one frame
   SagittalPose guess = truth[0];
   guess.pitch += 0.3;
   for (auto& q : guess.q) q += 0.3;
@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(scaled_description_round_trips_and_markers_give_the_lengths
   // A Winter-style marker trial made on the scaled model: a walking pose sweep at 100 Hz.
   const model::HumanExoSystem sys(back, {});
   const std::vector<ModelMarker> set{
-      {"rib_cage", "pelvis", SimTK::Vec3(0, 0.5, 0)}, {"hip", "pelvis", SimTK::Vec3(0, -0.035, 0)},
+      {"rib_cage", "pelvis", SimTK::Vec3(0, 0.5, 0)}, {"hip", "pelvis", SimTK::Vec3(0, -0.035 * 0.95, 0)},
       {"knee", "shank_r", SimTK::Vec3(0)},            {"ankle", "foot_r", SimTK::Vec3(0)},
       {"heel", "foot_r", SimTK::Vec3(-0.05, -0.04, 0)}, {"toe", "foot_r", SimTK::Vec3(0.17, -0.04, 0)}};
   MarkerTrial trial;

@@ -2,6 +2,7 @@
 // - the whole tuning loop (config file -> parameters by path -> trial -> objective -> Ipopt) recovers a
 //   known parameter: the trial is Winter's own gait scaled by thigh_r mass / 7.6 kg, so the objective
 //   is zero exactly at 7.6 kg, and Ipopt from 5 kg must land there;
+// - a left-leg term compares the left strides (from the left heel strike) with Winter unshifted;
 // - the objective is the weighted mean squared curve error in closed form (scale 1.1 on the hip
 //   angle: weight * 0.01 * mean(w^2));
 // - a config with a misspelt parameter path, or bounds a field does not accept, fails with an
@@ -73,7 +74,7 @@ BOOST_AUTO_TEST_CASE(ipopt_recovers_a_known_parameter_through_the_tuning_loop) {
   BOOST_TEST(r.before.objective > 1e-3);
   BOOST_TEST(r.after.objective < 1e-10);
   BOOST_TEST(builds >= r.optimization.evaluations);
-  BOOST_TEST(out.str().find("iteration") != std::string::npos);
+  BOOST_TEST(out.str().find("iteration") != std::string::npos, out.str());
 }
 
 BOOST_AUTO_TEST_CASE(objective_is_the_weighted_mean_squared_curve_error) {
