@@ -8,6 +8,9 @@ exoguard_library(learning
     checkpoint.cpp
     envs/cartpole_env.cpp
     exported_policy.cpp
+    fall_dataset.cpp
+    fall_predictor.cpp
+    fall_predictor_training.cpp
     gae.cpp
     gaussian_policy.cpp
     gradient_clipping.cpp
@@ -22,6 +25,8 @@ exoguard_library(learning
     ppo_trainer.cpp
     ppo_update.cpp
     rollout.cpp
+    svm_scaling.cpp
+    svm_training.cpp
     running_normalizer.cpp
     training_log.cpp
     value_network.cpp
@@ -33,6 +38,7 @@ exoguard_library(learning
   DEPS
     exoguard::controllers
     Eigen3::Eigen
+    exoguard::libsvm
     MPI::MPI_CXX
     nlohmann_json::nlohmann_json
     tomlplusplus::tomlplusplus

@@ -1,0 +1,561 @@
+#include "learning/fall_dataset.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <random>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "controllers/pd_gains.h"
+#include "controllers/pd_hold_controller.h"
+#include "learning/atomic_file.h"
+#include "learning/binary_io.h"
+#include "learning/mpi_context.h"
+#include "model/fall_detector.h"
+#include "model/input_error.h"
+#include "model/model_description.h"
+#include "model/quaternion.h"
+#include "model/simulation.h"
+
+namespace exoguard::learning {
+
+namespace {
+
+constexpr const char* kMagic = "# exoguard fall dataset";
+constexpr int kFormatVersion = 1;
+
+std::uint64_t splitmix64(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return x ^ (x >> 31);
+}
+
+/// The seed of one attempt of one sample: independent of the rank that simulates it.
+std::uint64_t sampleSeed(std::uint64_t seed, long long index, int attempt) {
+    return splitmix64(splitmix64(splitmix64(seed) ^ static_cast<std::uint64_t>(index)) ^
+                      static_cast<std::uint64_t>(attempt));
+}
+
+std::string fileChecksum(const std::string& path) {
+    try {
+        const std::string bytes = readWholeFile(path);
+        return fmt::format("{:016x}", calcFnv1a64(bytes.data(), bytes.size()));
+    } catch (const std::exception&) {
+        return "unreadable";
+    }
+}
+
+class StandingWalker : public FallDatasetWalker {
+public:
+    explicit StandingWalker(const model::ModelConfig& config)
+        : m_sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), config),
+          m_s0(m_sys.makeDefaultState()) {
+        m_sys.getCoordinateValues(m_s0, m_pose.data());
+    }
+    const model::HumanExoSystem& getSystem() const override { return m_sys; }
+    std::unique_ptr<controllers::HumanController> start(double, SimTK::State& state, double& phase) const override {
+        state = m_s0;
+        state.setTime(0.0);
+        phase = 0.0;
+        return std::make_unique<controllers::PdHoldController>(controllers::defaultPdGains(), m_pose);
+    }
+    nlohmann::json describe() const override {
+        return {{"kind", "standing"},
+                {"controller", "PdHoldController (default PD gains, ankle balance) holding the default pose"},
+                {"exo", model::toString(m_sys.getConfig().exo.variant)}};
+    }
+
+private:
+    model::HumanExoSystem m_sys;
+    SimTK::State m_s0;
+    std::array<double, controllers::kNumActuated> m_pose{};
+};
+
+class PolicyWalker : public FallDatasetWalker {
+public:
+    PolicyWalker(const ExportedPolicy& policy, const WalkTaskConfig& task, const std::string& dir)
+        : m_sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), modelConfig(task)),
+          m_ref(model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), m_sys)),
+          m_policy(policy), m_task(task), m_dir(dir), m_s0(m_sys.makeDefaultState()) {}
+    const model::HumanExoSystem& getSystem() const override { return m_sys; }
+    std::unique_ptr<controllers::HumanController> start(double u01, SimTK::State& state, double& phase) const override {
+        phase = u01 * m_ref.getPeriod();
+        state = m_s0;
+        state.setTime(0.0);
+        model::applyReferencePose(m_sys, m_ref.sample(phase), state);
+        return std::make_unique<WalkPolicyController>(m_sys, m_ref, m_policy, m_task, phase);
+    }
+    nlohmann::json describe() const override {
+        return {{"kind", "policy"},
+                {"policy_dir", m_dir},
+                {"policy_fnv1a64", fileChecksum(m_dir + "/policy.exgp")},
+                {"train_config_fnv1a64", fileChecksum(m_dir + "/train_config.toml")},
+                {"exo", m_task.exo},
+                {"gait_period_s", m_ref.getPeriod()}};
+    }
+
+private:
+    static model::ModelConfig modelConfig(const WalkTaskConfig& task) {
+        model::ModelConfig mc;
+        mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+        return mc;
+    }
+    model::HumanExoSystem m_sys;
+    model::ReferenceMotion m_ref;
+    ExportedPolicy m_policy;  // this walker's own copy (inference uses work buffers)
+    WalkTaskConfig m_task;
+    std::string m_dir;
+    SimTK::State m_s0;
+};
+
+/// What one control step leaves for a possible observation.
+struct StepRecord {
+    double t = 0;
+    model::DeviceReading reading;
+    std::array<double, 23> q{}, u{};
+    SimTK::Vec3 p_GP, v_GP, w_GP, p_GCom, v_GCom;
+    std::array<double, 4> quat{};
+};
+
+StepRecord recordStep(const model::HumanExoSystem& sys, const SimTK::State& s, const model::DeviceReading& delayed) {
+    StepRecord r;
+    r.t = s.getTime();
+    r.reading = delayed;
+    sys.getCoordinateValues(s, r.q.data());
+    sys.getCoordinateSpeeds(s, r.u.data());
+    const SimTK::MobilizedBody& pelvis = sys.getPelvis();
+    r.p_GP = pelvis.getBodyOriginLocation(s);
+    r.v_GP = pelvis.getBodyOriginVelocity(s);
+    r.w_GP = pelvis.getBodyAngularVelocity(s);
+    r.quat = model::wxyzFromRotation(pelvis.getBodyRotation(s));
+    r.p_GCom = sys.calcHumanComPosition(s);
+    r.v_GCom = sys.calcHumanComVelocity(s);
+    return r;
+}
+
+void fillSample(FallSample& out, const StepRecord& r) {
+    out.observe_time = r.t;
+    out.reading = r.reading;
+    out.q = r.q;
+    out.u = r.u;
+    out.p_GP = r.p_GP;
+    out.v_GP = r.v_GP;
+    out.w_GP = r.w_GP;
+    out.quat_GP = r.quat;
+    out.p_GCom = r.p_GCom;
+    out.v_GCom = r.v_GCom;
+}
+
+std::optional<FallSample> labelPushedStateImpl(const FallDatasetWalker& walker, const FallDatasetOptions& opt,
+                                               double phaseU, const model::Push& push, double observeAfter,
+                                               double refallU) {
+    const model::HumanExoSystem& sys = walker.getSystem();
+    SimTK::State s0;
+    FallSample out;
+    std::unique_ptr<controllers::HumanController> ctrl = walker.start(phaseU, s0, out.phase);
+    out.push = push;
+    model::Simulation sim(sys);
+    sim.initialize(s0);
+    sim.setPushes({push});
+    const double dt = sim.getControlInterval();
+    model::DeviceSensors sensors(sys, opt.sensors, dt);
+    sensors.reset(sim.getState());
+    ctrl->reset(sys, sim.getState());
+    // Step k ends at k dt. Records are kept from the first step ending at or after the onset.
+    const long long kPush = std::max(1LL, static_cast<long long>(std::ceil(push.start / dt - 1e-9)));
+    const long long kObs = std::max(kPush, std::llround((push.start + observeAfter) / dt));
+    const long long kEnd = kObs + std::llround(opt.horizon / dt);
+    std::vector<StepRecord> window;
+    window.reserve(static_cast<std::size_t>(kObs - kPush + 1));
+    std::vector<model::JointCommand> commands;
+    for (long long k = 1; k <= kEnd; ++k) {
+        ctrl->compute(sys, sim.getState(), commands);
+        sys.setJointCommands(sim.updCommandState(), commands);
+        if (sim.step() != model::StepStatus::Ok) return std::nullopt;
+        const SimTK::State& s = sim.getState();
+        const model::DeviceReading& delayed = sensors.update(s);
+        if (k >= kPush && k <= kObs) window.push_back(recordStep(sys, s, delayed));
+        if (model::checkFall(sys, s).fell) {
+            if (k <= kPush) return std::nullopt;  // fell before (or as) the push began: not its outcome
+            out.fell = true;
+            if (k <= kObs) {
+                // Observe between the onset and the fall instead (a state on the ground is no sample).
+                const long long span = k - kPush;  // records kPush .. k-1 are before the fall
+                const long long j = std::min(span - 1, static_cast<long long>(std::floor(refallU * span)));
+                fillSample(out, window[static_cast<std::size_t>(j)]);
+            } else {
+                fillSample(out, window.back());
+            }
+            out.time_to_fall = s.getTime() - out.observe_time;
+            return out;
+        }
+    }
+    fillSample(out, window.back());
+    out.fell = false;
+    out.time_to_fall = -1;
+    return out;
+}
+
+std::string formatLine(const FallSample& x) {
+    fmt::memory_buffer b;
+    auto num = [&](double v) { fmt::format_to(std::back_inserter(b), ",{:.9g}", v); };
+    auto vec = [&](const SimTK::Vec3& v) { num(v[0]); num(v[1]); num(v[2]); };
+    fmt::format_to(std::back_inserter(b), "{},{}", x.index, x.attempt);
+    num(x.phase);
+    num(x.push.magnitude);
+    num(x.push.direction * 180.0 / SimTK::Pi);
+    num(x.push.start);
+    num(x.push.duration);
+    num(x.observe_time);
+    fmt::format_to(std::back_inserter(b), ",{}", x.fell ? 1 : 0);
+    num(x.time_to_fall);
+    const model::DeviceReading& r = x.reading;
+    vec(r.w_GE); vec(r.dw_GE); vec(r.v_GCom); vec(r.a_GCom);
+    for (double v : r.hip_q) num(v);
+    for (double v : r.hip_u) num(v);
+    for (double v : x.q) num(v);
+    for (double v : x.u) num(v);
+    vec(x.p_GP);
+    for (double v : x.quat_GP) num(v);
+    vec(x.v_GP); vec(x.w_GP); vec(x.p_GCom); vec(x.v_GCom);
+    b.push_back('\n');
+    return fmt::to_string(b);
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::istringstream in(line);
+    while (std::getline(in, cell, ',')) out.push_back(cell);
+    if (!line.empty() && line.back() == ',') out.emplace_back();
+    return out;
+}
+
+/// Header lines of a dataset file and the byte offset of the first data line.
+struct ParsedHeader {
+    nlohmann::json json;
+    std::size_t dataOffset = 0;
+};
+
+ParsedHeader parseHeader(const std::string& text, const std::string& path) {
+    ParsedHeader h;
+    const std::size_t e1 = text.find('\n');
+    if (e1 == std::string::npos || text.compare(0, e1, kMagic) != 0)
+        throw InputError(fmt::format("{}: line 1: expected '{}' (not a fall dataset)", path, kMagic));
+    const std::size_t e2 = text.find('\n', e1 + 1);
+    if (e2 == std::string::npos || text.compare(e1 + 1, 2, "# ") != 0)
+        throw InputError(fmt::format("{}: line 2: expected '# ' and the JSON header", path));
+    try {
+        h.json = nlohmann::json::parse(text.substr(e1 + 3, e2 - e1 - 3));
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(fmt::format("{}: line 2: the JSON header does not parse: {}", path, e.what()));
+    }
+    const std::size_t e3 = text.find('\n', e2 + 1);
+    if (e3 == std::string::npos) throw InputError(fmt::format("{}: line 3: expected the column names", path));
+    std::string names;
+    for (const auto& c : fallDatasetColumns()) names += (names.empty() ? "" : ",") + c;
+    if (text.compare(e2 + 1, e3 - e2 - 1, names) != 0)
+        throw InputError(fmt::format("{}: line 3: the column names differ from this version's ({} columns expected)",
+                                     path, fallDatasetColumns().size()));
+    h.dataOffset = e3 + 1;
+    return h;
+}
+
+FallSample parseLine(const std::string& line, const std::string& path, long long lineNo) {
+    const std::vector<std::string> c = splitCsv(line);
+    const std::size_t n = fallDatasetColumns().size();
+    if (c.size() != n)
+        throw InputError(fmt::format("{}: line {}: {} columns, expected {}", path, lineNo, c.size(), n));
+    std::size_t i = 0;
+    auto num = [&]() {
+        const std::string& t = c[i];
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        if (t.empty() || end != t.c_str() + t.size())
+            throw InputError(fmt::format("{}: line {}: column {} ('{}') = '{}': expected a number", path, lineNo, i + 1,
+                                         fallDatasetColumns()[i], t));
+        ++i;
+        return v;
+    };
+    auto vec = [&]() {
+        SimTK::Vec3 v;
+        for (int k = 0; k < 3; ++k) v[k] = num();
+        return v;
+    };
+    FallSample x;
+    x.index = static_cast<long long>(num());
+    x.attempt = static_cast<int>(num());
+    x.phase = num();
+    x.push.magnitude = num();
+    x.push.direction = num() * SimTK::Pi / 180.0;
+    x.push.start = num();
+    x.push.duration = num();
+    x.observe_time = num();
+    const double fell = num();
+    if (fell != 0 && fell != 1)
+        throw InputError(fmt::format("{}: line {}: column 'fell' = {}: expected 0 or 1", path, lineNo, fell));
+    x.fell = fell == 1;
+    x.time_to_fall = num();
+    model::DeviceReading& r = x.reading;
+    r.w_GE = vec(); r.dw_GE = vec(); r.v_GCom = vec(); r.a_GCom = vec();
+    for (double& v : r.hip_q) v = num();
+    for (double& v : r.hip_u) v = num();
+    for (double& v : x.q) v = num();
+    for (double& v : x.u) v = num();
+    x.p_GP = vec();
+    for (double& v : x.quat_GP) v = num();
+    x.v_GP = vec(); x.w_GP = vec(); x.p_GCom = vec(); x.v_GCom = vec();
+    return x;
+}
+
+/// Rank 0: prepares `path` (new header, or a checked resume) and returns the samples already in it.
+long long prepareFile(const std::string& path, const nlohmann::json& header, const nlohmann::json& definition) {
+    namespace fs = std::filesystem;
+    if (!fs::exists(path) || fs::file_size(path) == 0) {
+        if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(fmt::format("--out {}: cannot create the file", path));
+        out << kMagic << "\n# " << header.dump() << "\n";
+        std::string names;
+        for (const auto& c : fallDatasetColumns()) names += (names.empty() ? "" : ",") + c;
+        out << names << "\n";
+        if (!out.flush()) throw InputError(fmt::format("--out {}: cannot write the header", path));
+        return 0;
+    }
+    const std::string text = readWholeFile(path);
+    const ParsedHeader h = parseHeader(text, path);
+    if (!h.json.contains("definition") || h.json["definition"] != definition)
+        throw InputError(fmt::format(
+            "--out {}: resuming needs the same definition; the file has {} but this run makes {} (use another --out "
+            "or the same flags)",
+            path, h.json.value("definition", nlohmann::json()).dump(), definition.dump()));
+    // Complete lines only: a run killed mid-write leaves a partial last line, dropped here.
+    std::size_t pos = h.dataOffset;
+    long long count = 0;
+    while (true) {
+        const std::size_t e = text.find('\n', pos);
+        if (e == std::string::npos) break;
+        const std::string line = text.substr(pos, e - pos);
+        const std::size_t comma = line.find(',');
+        if (comma == std::string::npos || std::to_string(count) != line.substr(0, comma))
+            throw InputError(fmt::format("{}: data line {}: expected sample {} first", path, count + 1, count));
+        ++count;
+        pos = e + 1;
+    }
+    if (pos < text.size()) fs::resize_file(path, pos);
+    return count;
+}
+
+std::string progressBar(long long done, long long total, double rate, double eta) {
+    const int width = 30;
+    const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
+    return fmt::format("\rfalls [{}{}] {}/{} ({:.0f}%) {:.2f} samples/s ETA {:.0f} s   ", std::string(filled, '#'),
+                       std::string(width - filled, '.'), done, total, total > 0 ? 100.0 * done / total : 100.0, rate,
+                       eta);
+}
+
+}  // namespace
+
+nlohmann::json FallPushDistribution::toJson() const {
+    return {{"magnitude_N", {0.0, magnitude_max}},
+            {"direction_deg", {-direction_max_deg, direction_max_deg}},
+            {"duration_s", duration},
+            {"onset_s", {start_min, start_max}},
+            {"law", "uniform magnitude, direction and onset; 0 deg forward, +90 deg to the left"}};
+}
+
+FallPushDistribution pushDistributionOf(const WalkTaskConfig& task) {
+    FallPushDistribution d;
+    d.magnitude_max = task.push_max;
+    d.direction_max_deg = task.push_direction_max;
+    d.duration = task.push_duration;
+    d.start_min = task.first_push_min;
+    d.start_max = task.first_push_max;
+    return d;
+}
+
+std::unique_ptr<FallDatasetWalker> makeStandingWalker(const model::ModelConfig& config) {
+    return std::make_unique<StandingWalker>(config);
+}
+
+std::unique_ptr<FallDatasetWalker> makePolicyWalker(const ExportedPolicy& policy, const WalkTaskConfig& task,
+                                                    const std::string& policyDir) {
+    return std::make_unique<PolicyWalker>(policy, task, policyDir);
+}
+
+nlohmann::json FallDatasetOptions::definition(const FallDatasetWalker& walker) const {
+    const model::FallConfig& fall = walker.getSystem().getConfig().fall;
+    return {{"format_version", kFormatVersion},
+            {"seed", seed},
+            {"walker", walker.describe()},
+            {"horizon_s", horizon},
+            {"observe_window_s", observe_window},
+            {"max_attempts", max_attempts},
+            {"pushes", pushes.toJson()},
+            {"sensor_delay_s", sensors.delay},
+            {"gyro_noise_rad_per_s", sensors.gyro_noise},
+            {"encoder_noise_rad", sensors.encoder_noise},
+            {"fall", {{"min_pelvis_height_m", fall.min_pelvis_height}, {"non_foot_contact", fall.non_foot_contact}}},
+            {"control_interval_s", walker.getSystem().getConfig().integrator.control_interval}};
+}
+
+std::vector<std::string> fallDatasetColumns() {
+    std::vector<std::string> c = {"sample", "attempt", "phase_s", "push_magnitude_N", "push_direction_deg",
+                                  "push_start_s", "push_duration_s", "observe_time_s", "fell", "time_to_fall_s"};
+    auto v3 = [&](const std::string& n) {
+        for (const char* a : {"x", "y", "z"}) c.push_back(n + "_" + a);
+    };
+    v3("dev_w_GE"); v3("dev_dw_GE"); v3("dev_v_GCom"); v3("dev_a_GCom");
+    for (const char* n : {"flex_l", "flex_r", "add_l", "add_r"}) c.push_back(std::string("dev_hip_q_") + n);
+    for (const char* n : {"flex_l", "flex_r", "add_l", "add_r"}) c.push_back(std::string("dev_hip_u_") + n);
+    for (int k = 0; k < 23; ++k) c.push_back(fmt::format("q{}", k));
+    for (int k = 0; k < 23; ++k) c.push_back(fmt::format("u{}", k));
+    v3("p_GP");
+    for (const char* a : {"w", "x", "y", "z"}) c.push_back(std::string("quat_GP_") + a);
+    v3("v_GP"); v3("w_GP"); v3("p_GCom"); v3("v_GCom");
+    return c;
+}
+
+FallSample labelPushedState(const FallDatasetWalker& walker, const FallDatasetOptions& options, double phaseU,
+                            const model::Push& push, double observeAfter, double refallU) {
+    const auto s = labelPushedStateImpl(walker, options, phaseU, push, observeAfter, refallU);
+    if (!s) throw InputError(fmt::format("the walker fell before the push at {} s or the simulation diverged", push.start));
+    return *s;
+}
+
+FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDatasetOptions& opt, long long index) {
+    const FallPushDistribution& d = opt.pushes;
+    for (int attempt = 0; attempt < opt.max_attempts; ++attempt) {
+        std::mt19937_64 rng(sampleSeed(opt.seed, index, attempt));
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        const double uPhase = u01(rng);
+        model::Push p;
+        p.magnitude = d.magnitude_max * u01(rng);
+        p.direction = (2 * u01(rng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
+        p.start = d.start_min + (d.start_max - d.start_min) * u01(rng);
+        p.duration = d.duration;
+        const double observeAfter = opt.observe_window * u01(rng);
+        const double refallU = u01(rng);
+        auto s = labelPushedStateImpl(walker, opt, uPhase, p, observeAfter, refallU);
+        if (s) {
+            s->index = index;
+            s->attempt = attempt;
+            return *s;
+        }
+    }
+    throw InputError(fmt::format("sample {}: the walker ({}) fell before the push or diverged in all {} attempts: it "
+                                 "cannot walk to the push onsets {}..{} s",
+                                 index, walker.describe().dump(), opt.max_attempts, d.start_min, d.start_max));
+}
+
+FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const FallDatasetOptions& opt,
+                                       const std::string& path) {
+    if (opt.samples < 0) throw InputError(fmt::format("--samples = {}: expected >= 0", opt.samples));
+    if (!(opt.horizon > 0 && opt.horizon <= 60))
+        throw InputError(fmt::format("--horizon = {} s: expected (0, 60]", opt.horizon));
+    if (!(opt.observe_window >= 0 && opt.observe_window <= opt.horizon))
+        throw InputError(fmt::format("--observe-window = {} s: expected [0, horizon = {} s]", opt.observe_window,
+                                     opt.horizon));
+    if (opt.chunk < 1) throw InputError(fmt::format("chunk = {}: expected >= 1", opt.chunk));
+    const auto wall0 = std::chrono::steady_clock::now();
+    const MpiContext& mpi = MpiContext::get();
+    const nlohmann::json definition = opt.definition(walker);
+    nlohmann::json header;
+    header["format"] = "exoguard fall dataset";
+    header["command"] = opt.command;
+    header["commit"] = opt.commit;
+    header["definition"] = definition;
+    header["label"] = "fell = 1 if the person falls (fall criterion) within horizon_s after observe_time_s; "
+                      "time_to_fall_s = fall time - observe_time_s, -1 if no fall within the horizon";
+    header["features"] = "dev_* = the device's sensors at observe_time_s, delayed by sensor_delay_s; the rest is "
+                         "the full human state at observe_time_s (q, u of the 23 actuated joints, pelvis, COM), in G";
+    // Rank 0 opens the file; every rank learns where to start or the error.
+    std::string message;
+    std::vector<double> start{0.0};
+    if (mpi.isRoot()) {
+        try {
+            start[0] = static_cast<double>(prepareFile(path, header, definition));
+        } catch (const InputError& e) {
+            message = e.what();
+        }
+    }
+    mpi.broadcastFromRoot(message);
+    if (!message.empty()) throw InputError(message);
+    mpi.broadcastFromRoot(start);
+    FallDatasetSummary sum;
+    sum.skipped = static_cast<long long>(start[0]);
+    long long done = sum.skipped;
+    const long long target = opt.stop_after >= 0 ? std::min(opt.samples, done + opt.stop_after) : opt.samples;
+    std::ofstream out;
+    if (mpi.isRoot()) out.open(path, std::ios::binary | std::ios::app);
+    const int ranks = mpi.getSize(), rank = mpi.getRank();
+    while (done < target) {
+        const long long batch = std::min<long long>(static_cast<long long>(ranks) * opt.chunk, target - done);
+        std::string local;
+        try {
+            for (long long i = done + rank; i < done + batch; i += ranks) local += formatLine(simulateFallSample(walker, opt, i));
+        } catch (const InputError& e) {
+            local = std::string("\x01") + e.what();
+        }
+        const std::vector<std::string> all = mpi.gatherToRoot(local);
+        std::string error;
+        if (mpi.isRoot()) {
+            for (const auto& a : all)
+                if (!a.empty() && a[0] == '\x01' && error.empty()) error = a.substr(1);
+            if (error.empty()) {
+                // Interleave: rank r's k-th line is sample done + r + k ranks.
+                std::vector<std::istringstream> streams;
+                for (const auto& a : all) streams.emplace_back(a);
+                std::string line;
+                for (long long i = 0; i < batch; ++i) {
+                    std::getline(streams[static_cast<std::size_t>(i % ranks)], line);
+                    out << line << '\n';
+                    const std::vector<std::string> cells = splitCsv(line);
+                    sum.fell += cells.size() > 8 && cells[8] == "1";
+                }
+                out.flush();
+                if (!out) error = fmt::format("--out {}: write failed", path);
+            }
+        }
+        mpi.broadcastFromRoot(error);
+        if (!error.empty()) throw InputError(error);
+        done += batch;
+        sum.written += batch;
+        if (mpi.isRoot() && opt.progress) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            const double rate = sum.written / std::max(wall, 1e-9);
+            std::cerr << progressBar(done, opt.samples, rate, (opt.samples - done) / std::max(rate, 1e-9)) << std::flush;
+        }
+    }
+    if (mpi.isRoot() && opt.progress && sum.written > 0) std::cerr << "\n";
+    sum.total = done;
+    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return sum;
+}
+
+FallDataset readFallDataset(const std::string& path) {
+    if (!std::filesystem::exists(path)) throw InputError(fmt::format("--data {}: no such file", path));
+    const std::string text = readWholeFile(path);
+    const ParsedHeader h = parseHeader(text, path);
+    FallDataset d;
+    d.header = h.json;
+    std::size_t pos = h.dataOffset;
+    long long lineNo = 4;
+    while (pos < text.size()) {
+        std::size_t e = text.find('\n', pos);
+        if (e == std::string::npos) break;  // an incomplete last line (a run being written or killed)
+        d.samples.push_back(parseLine(text.substr(pos, e - pos), path, lineNo));
+        pos = e + 1;
+        ++lineNo;
+    }
+    return d;
+}
+
+}  // namespace exoguard::learning

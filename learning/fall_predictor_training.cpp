@@ -1,0 +1,426 @@
+#include "learning/fall_predictor_training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <libsvm/svm.h>
+
+#include "learning/atomic_file.h"
+#include "model/fall_detector.h"
+#include "model/input_error.h"
+#include "model/simulation.h"
+
+namespace exoguard::learning {
+
+namespace {
+
+std::vector<std::size_t> randomSubset(std::size_t n, int limit, unsigned seed) {
+    std::vector<std::size_t> idx(n);
+    std::iota(idx.begin(), idx.end(), 0);
+    if (limit <= 0 || static_cast<std::size_t>(limit) >= n) return idx;
+    std::mt19937_64 rng(seed);
+    std::shuffle(idx.begin(), idx.end(), rng);
+    idx.resize(static_cast<std::size_t>(limit));
+    std::sort(idx.begin(), idx.end());
+    return idx;
+}
+
+template <class T>
+std::vector<T> pick(const std::vector<T>& v, const std::vector<std::size_t>& idx) {
+    std::vector<T> out;
+    out.reserve(idx.size());
+    for (std::size_t i : idx) out.push_back(v[i]);
+    return out;
+}
+
+std::vector<std::vector<double>> scaleAll(const FeatureScaling& s, const std::vector<std::vector<double>>& x) {
+    std::vector<std::vector<double>> out;
+    out.reserve(x.size());
+    for (const auto& r : x) out.push_back(s.apply(r));
+    return out;
+}
+
+void requireBothClasses(const std::vector<int>& y, const std::string& what) {
+    const long long pos = std::count(y.begin(), y.end(), 1);
+    if (pos == 0 || pos == static_cast<long long>(y.size()))
+        throw InputError(fmt::format("{}: {} samples, {} of them falls: a classifier needs both falls and recoveries",
+                                     what, y.size(), pos));
+}
+
+/// Probabilities of a model fitted (scaling and SVM) on `train` for the rows of `test`.
+std::vector<double> fitAndPredict(const std::vector<std::vector<double>>& xTrain, const std::vector<int>& yTrain,
+                                  const std::vector<std::vector<double>>& xTest, const SvmParams& params,
+                                  unsigned seed, const std::vector<std::string>& names) {
+    const FeatureScaling s = FeatureScaling::fit(xTrain, names);
+    const SvmProblem prob(scaleAll(s, xTrain), yTrain);
+    const SvmModelPtr m = trainSvm(prob, params, seed);
+    std::vector<double> p;
+    p.reserve(xTest.size());
+    for (const auto& r : xTest) p.push_back(libsvmProbabilityOfOne(*m, s.apply(r)));
+    return p;
+}
+
+double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const double pos = q * (v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+nlohmann::json nullIfNan(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+/// The walker from its start for `duration` with `pushes`; `onStep(t, alarm)` after every control
+/// step with the predictor's verdict on the delayed sensors. Returns the fall time or -1.
+template <class OnStep>
+double monitor(const FallDatasetWalker& walker, const FallPredictor& predictor, const model::SensorConfig& sensorCfg,
+               double phaseU, const std::vector<model::Push>& pushes, double duration, OnStep onStep) {
+    const model::HumanExoSystem& sys = walker.getSystem();
+    SimTK::State s0;
+    double phase = 0;
+    auto ctrl = walker.start(phaseU, s0, phase);
+    model::Simulation sim(sys);
+    sim.initialize(s0);
+    sim.setPushes(pushes);
+    model::DeviceSensors sensors(sys, sensorCfg, sim.getControlInterval());
+    sensors.reset(sim.getState());
+    ctrl->reset(sys, sim.getState());
+    std::vector<model::JointCommand> commands;
+    const long long steps = std::llround(duration / sim.getControlInterval());
+    for (long long k = 1; k <= steps; ++k) {
+        ctrl->compute(sys, sim.getState(), commands);
+        sys.setJointCommands(sim.updCommandState(), commands);
+        if (sim.step() != model::StepStatus::Ok) return sim.getTime();  // a diverging run counts as a fall
+        const SimTK::State& s = sim.getState();
+        onStep(s.getTime(), predictor.predictsFall(sensors.update(s)));
+        if (model::checkFall(sys, s).fell) return s.getTime();
+    }
+    return -1;
+}
+
+}  // namespace
+
+std::vector<std::string> sensorFeatureNames(model::SensorSet set) {
+    const std::vector<std::string> w = {"w_GE_x", "w_GE_y", "w_GE_z"}, dw = {"dw_GE_x", "dw_GE_y", "dw_GE_z"},
+                                   v = {"v_GCom_x", "v_GCom_y", "v_GCom_z"}, a = {"a_GCom_x", "a_GCom_y", "a_GCom_z"},
+                                   hip = {"hip_q_flex_l", "hip_q_flex_r", "hip_u_flex_l", "hip_u_flex_r"};
+    std::vector<std::string> out;
+    auto add = [&](const std::vector<std::string>& p) { out.insert(out.end(), p.begin(), p.end()); };
+    switch (set) {
+        case model::SensorSet::Imu: add(w); add(dw); add(v); add(a); break;
+        case model::SensorSet::Encoder: add(hip); break;
+        case model::SensorSet::ImuEncoder: add(dw); add(w); add(hip); break;
+    }
+    return out;
+}
+
+void fallFeatures(const std::vector<FallSample>& samples, model::SensorSet set, std::vector<std::vector<double>>& x,
+                  std::vector<int>& y) {
+    x.clear();
+    y.clear();
+    for (const FallSample& s : samples) {
+        x.push_back(model::sensorFeatures(s.reading, set));
+        y.push_back(s.fell ? 1 : 0);
+    }
+}
+
+BinaryMetrics binaryMetrics(const std::vector<double>& p, const std::vector<int>& y) {
+    BinaryMetrics m;
+    m.n = static_cast<int>(y.size());
+    int tp = 0, fp = 0, fn = 0, ok = 0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        const bool pred = p[i] >= 0.5;
+        tp += pred && y[i] == 1;
+        fp += pred && y[i] == 0;
+        fn += !pred && y[i] == 1;
+        ok += pred == (y[i] == 1);
+    }
+    m.positives = tp + fn;
+    m.accuracy = m.n ? static_cast<double>(ok) / m.n : NAN;
+    m.precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : NAN;
+    m.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : NAN;
+    // AUC = P(p_pos > p_neg) + P(tie) / 2, from average ranks.
+    std::vector<std::size_t> idx(y.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+    double rankSumPos = 0;
+    for (std::size_t i = 0; i < idx.size();) {
+        std::size_t j = i;
+        while (j + 1 < idx.size() && p[idx[j + 1]] == p[idx[i]]) ++j;
+        const double rank = 0.5 * (i + j) + 1;
+        for (std::size_t k = i; k <= j; ++k)
+            if (y[idx[k]] == 1) rankSumPos += rank;
+        i = j + 1;
+    }
+    const double nPos = m.positives, nNeg = m.n - m.positives;
+    m.roc_auc = nPos > 0 && nNeg > 0 ? (rankSumPos - nPos * (nPos + 1) / 2) / (nPos * nNeg) : NAN;
+    return m;
+}
+
+PredictorTrainResult trainFallPredictor(const FallDataset& data, const PredictorTrainOptions& opt,
+                                        const std::string& outDir) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (opt.folds < 2) throw InputError(fmt::format("--folds = {}: expected >= 2", opt.folds));
+    std::vector<std::vector<double>> xAll;
+    std::vector<int> yAll;
+    fallFeatures(data.samples, opt.sensors, xAll, yAll);
+    requireBothClasses(yAll, "--data " + opt.data_path);
+    const std::vector<std::string> names = sensorFeatureNames(opt.sensors);
+    const std::vector<std::size_t> trainIdx = randomSubset(xAll.size(), opt.max_train_samples, opt.seed);
+    const std::vector<std::vector<double>> x = pick(xAll, trainIdx);
+    const std::vector<int> y = pick(yAll, trainIdx);
+    const FeatureScaling scaling = FeatureScaling::fit(x, names);
+    const std::vector<std::vector<double>> xs = scaleAll(scaling, x);
+    // Grid search on k-fold CV.
+    const std::vector<std::size_t> gridIdx = randomSubset(xs.size(), opt.grid_samples, opt.seed + 1);
+    const std::vector<int> yGrid = pick(y, gridIdx);
+    requireBothClasses(yGrid, "the grid-search subset of --data " + opt.data_path);
+    const SvmProblem gridProblem(pick(xs, gridIdx), yGrid);
+    const std::vector<GridPoint> grid = gridSearch(gridProblem, opt.C_grid, opt.gamma_grid, opt.folds, opt.seed);
+    const GridPoint best = *std::max_element(grid.begin(), grid.end(), [](const GridPoint& a, const GridPoint& b) {
+        return a.cv_accuracy < b.cv_accuracy;  // the first of equals: the smaller C, then gamma
+    });
+    // Final model with Platt probabilities on every training sample.
+    SvmParams params;
+    params.C = best.C;
+    params.gamma = best.gamma;
+    const SvmProblem problem(xs, y);
+    const SvmModelPtr model = trainSvm(problem, params, opt.seed);
+    std::filesystem::create_directories(outDir);
+    saveSvmModel(*model, outDir + "/model.svm");
+    scaling.save(outDir + "/scaling.txt");
+    PredictorTrainResult r;
+    r.C = best.C;
+    r.gamma = best.gamma;
+    r.cv_accuracy = best.cv_accuracy;
+    r.support_vectors = svm_get_nr_sv(model.get());
+    r.train_samples = static_cast<int>(xs.size());
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    nlohmann::json& m = r.metadata;
+    m["what"] = "fall predictor: libsvm C-SVC, RBF kernel, Platt probabilities; P(fall) of label 1 = fell";
+    m["sensors"] = model::toString(opt.sensors);
+    m["features"] = names;
+    m["threshold"] = 0.5;
+    const nlohmann::json def = data.header.value("definition", nlohmann::json::object());
+    m["horizon_s"] = def.value("horizon_s", 0.0);
+    m["sensor_delay_s"] = def.value("sensor_delay_s", 0.04);
+    m["C"] = best.C;
+    m["gamma"] = best.gamma;
+    m["cv_folds"] = opt.folds;
+    m["cv_accuracy"] = best.cv_accuracy;
+    m["grid"] = nlohmann::json::array();
+    for (const GridPoint& g : grid) m["grid"].push_back({{"C", g.C}, {"gamma", g.gamma}, {"cv_accuracy", g.cv_accuracy}});
+    m["grid_samples"] = gridProblem.size();
+    m["train_samples"] = r.train_samples;
+    m["train_falls"] = std::count(y.begin(), y.end(), 1);
+    m["support_vectors"] = r.support_vectors;
+    m["seed"] = opt.seed;
+    m["libsvm_version"] = libsvm_version;
+    m["data"] = {{"path", opt.data_path}, {"samples", data.samples.size()}, {"definition", def},
+                 {"command", data.header.value("command", "")}};
+    m["command"] = opt.command;
+    m["commit"] = opt.commit;
+    m["train_wall_seconds"] = r.wall_seconds;
+    writeFileAtomically(outDir + "/metadata.json", m.dump(2) + "\n");
+    return r;
+}
+
+nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallDataset& data,
+                                             const FallDatasetWalker* walker, const PredictorEvaluationOptions& opt) {
+    const FallPredictor predictor = FallPredictor::load(dir);
+    nlohmann::json meta = nlohmann::json::parse(std::ifstream(dir + "/metadata.json"));
+    const model::SensorSet set = predictor.sensors();
+    const std::vector<std::string> names = sensorFeatureNames(set);
+    SvmParams params;
+    params.C = meta.at("C").get<double>();
+    params.gamma = meta.at("gamma").get<double>();
+    const unsigned seed = opt.seed;
+    nlohmann::ordered_json j;
+    j["predictor"] = dir;
+    j["sensors"] = model::toString(set);
+    j["C"] = params.C;
+    j["gamma"] = params.gamma;
+    j["support_vectors"] = predictor.supportVectorCount();
+    // k-fold cross-validation: out-of-fold probabilities (scaling and SVM fitted per fold).
+    std::vector<std::vector<double>> xAll;
+    std::vector<int> yAll;
+    fallFeatures(data.samples, set, xAll, yAll);
+    requireBothClasses(yAll, "the evaluation data");
+    const std::vector<std::size_t> sub = randomSubset(xAll.size(), opt.max_samples, seed);
+    const auto x = pick(xAll, sub);
+    const auto y = pick(yAll, sub);
+    std::vector<std::size_t> order(x.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 rng(seed);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<int> fold(x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) fold[order[i]] = static_cast<int>(i % opt.folds);
+    std::vector<double> prob(x.size(), NAN);
+    for (int f = 0; f < opt.folds; ++f) {
+        std::vector<std::size_t> tr, te;
+        for (std::size_t i = 0; i < x.size(); ++i) (fold[i] == f ? te : tr).push_back(i);
+        const std::vector<double> p = fitAndPredict(pick(x, tr), pick(y, tr), pick(x, te), params, seed, names);
+        for (std::size_t k = 0; k < te.size(); ++k) prob[te[k]] = p[k];
+    }
+    const BinaryMetrics cv = binaryMetrics(prob, y);
+    j["cv_folds"] = opt.folds;
+    j["cv_samples"] = cv.n;
+    j["cv_falls"] = cv.positives;
+    j["cv_accuracy"] = nullIfNan(cv.accuracy);
+    j["precision"] = nullIfNan(cv.precision);
+    j["recall"] = nullIfNan(cv.recall);
+    j["roc_auc"] = nullIfNan(cv.roc_auc);
+    // Held-out push condition: train on directions below the limit, test on those at or above it.
+    {
+        std::vector<std::size_t> tr, te;
+        for (std::size_t i = 0; i < sub.size(); ++i) {
+            const double deg = data.samples[sub[i]].push.direction * 180.0 / SimTK::Pi;
+            (deg >= opt.heldout_direction_min_deg ? te : tr).push_back(i);
+        }
+        j["heldout_condition"] = fmt::format("push directions >= {} deg (to the left) never trained on",
+                                             opt.heldout_direction_min_deg);
+        j["heldout_samples"] = te.size();
+        const auto yTr = pick(y, tr);
+        const long long posTr = std::count(yTr.begin(), yTr.end(), 1);
+        if (te.empty() || posTr == 0 || posTr == static_cast<long long>(yTr.size())) {
+            j["heldout_accuracy"] = nullptr;
+        } else {
+            const auto p = fitAndPredict(pick(x, tr), yTr, pick(x, te), params, seed, names);
+            j["heldout_accuracy"] = nullIfNan(binaryMetrics(p, pick(y, te)).accuracy);
+        }
+    }
+    // Online, with the walker: false alarms on unperturbed walking, warning time before falls.
+    if (walker) {
+        const nlohmann::json def = data.header.value("definition", nlohmann::json::object());
+        const double horizon = def.value("horizon_s", 2.0), window = def.value("observe_window_s", 1.0);
+        model::SensorConfig sensorCfg;
+        sensorCfg.delay = def.value("sensor_delay_s", 0.04);
+        FallPushDistribution d;
+        if (def.contains("pushes")) {
+            const auto& pj = def["pushes"];
+            d.magnitude_max = pj["magnitude_N"][1].get<double>();
+            d.direction_max_deg = pj["direction_deg"][1].get<double>();
+            d.duration = pj["duration_s"].get<double>();
+            d.start_min = pj["onset_s"][0].get<double>();
+            d.start_max = pj["onset_s"][1].get<double>();
+        }
+        std::mt19937_64 orng(opt.online_seed);
+        std::uniform_real_distribution<double> u01(0.0, 1.0);
+        // False alarms: alarm onsets (rising edges) not followed by a fall within the horizon.
+        long long falseAlarms = 0, unpushedFalls = 0;
+        double counted = 0;
+        const int episodes = std::max(1, static_cast<int>(std::ceil(opt.walk_seconds / opt.episode_seconds)));
+        for (int e = 0; e < episodes; ++e) {
+            std::vector<double> onsets;
+            bool prev = false;
+            const double fall = monitor(*walker, predictor, sensorCfg, u01(orng), {}, opt.episode_seconds,
+                                        [&](double t, bool alarm) {
+                                            if (alarm && !prev) onsets.push_back(t);
+                                            prev = alarm;
+                                        });
+            const double end = fall < 0 ? opt.episode_seconds : std::max(0.0, fall - horizon);
+            unpushedFalls += fall >= 0;
+            counted += end;
+            for (double t : onsets) falseAlarms += t < end;
+        }
+        j["walk_seconds"] = counted;
+        j["walk_episodes"] = episodes;
+        j["unpushed_falls"] = unpushedFalls;
+        j["false_alarms"] = falseAlarms;
+        j["false_alarms_per_minute"] = counted > 0 ? nlohmann::json(falseAlarms / (counted / 60.0)) : nlohmann::json(nullptr);
+        // Lead time: fall time minus the first alarm after the push onset.
+        std::vector<double> leads;
+        int falls = 0, missed = 0;
+        for (int k = 0; k < opt.trials; ++k) {
+            const double phaseU = u01(orng);
+            model::Push p;
+            p.magnitude = d.magnitude_max * u01(orng);
+            p.direction = (2 * u01(orng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
+            p.start = d.start_min + (d.start_max - d.start_min) * u01(orng);
+            p.duration = d.duration;
+            double firstAlarm = -1;
+            const double fall = monitor(*walker, predictor, sensorCfg, phaseU, {p}, p.start + window + horizon,
+                                        [&](double t, bool alarm) {
+                                            if (alarm && firstAlarm < 0 && t >= p.start) firstAlarm = t;
+                                        });
+            if (fall < 0 || fall < p.start) continue;
+            ++falls;
+            if (firstAlarm >= 0 && firstAlarm <= fall) leads.push_back(1000.0 * (fall - firstAlarm));
+            else ++missed;
+        }
+        j["pushed_trials"] = opt.trials;
+        j["pushed_falls"] = falls;
+        j["falls_warned"] = falls - missed;
+        j["median_lead_time_ms"] = nullIfNan(percentile(leads, 0.5));
+        j["p10_lead_time_ms"] = nullIfNan(percentile(leads, 0.1));
+    } else {
+        j["false_alarms_per_minute"] = nullptr;
+        j["median_lead_time_ms"] = nullptr;
+        j["p10_lead_time_ms"] = nullptr;
+    }
+    return j;
+}
+
+double benchFallPredictorMicroseconds(const FallPredictor& predictor, int calls) {
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<std::vector<double>> inputs(64, std::vector<double>(predictor.featureCount()));
+    for (auto& v : inputs)
+        for (double& e : v) e = n(rng);
+    volatile double sink = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i) sink = sink + predictor.fallProbability(inputs[i % inputs.size()]);
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / calls;
+}
+
+}  // namespace exoguard::learning
+
+namespace exoguard::learning {
+SvmPredictBench benchSvmPredict(const std::string& dir) {
+    namespace fs = std::filesystem;
+    SvmPredictBench b;
+    if (fs::exists(dir + "/model.svm")) {
+        const FallPredictor p = FallPredictor::load(dir);
+        b.microseconds = benchFallPredictorMicroseconds(p);
+        b.support_vectors = p.supportVectorCount();
+        b.model = dir;
+        return b;
+    }
+    // Two overlapping Gaussian classes in 10-D: a realistic share of support vectors.
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<std::vector<double>> x(2000, std::vector<double>(10));
+    std::vector<int> y(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        y[i] = static_cast<int>(i % 2);
+        for (double& e : x[i]) e = n(rng) + (y[i] ? 0.7 : 0.0);
+    }
+    const fs::path tmp = fs::temp_directory_path() / fmt::format("exoguard_svm_bench_{}", ::getpid());
+    fs::create_directories(tmp);
+    const FeatureScaling s = FeatureScaling::fit(x, sensorFeatureNames(model::SensorSet::ImuEncoder));
+    const SvmProblem prob(scaleAll(s, x), y);
+    SvmParams params;
+    params.C = 10;
+    params.gamma = 0.1;
+    const SvmModelPtr m = trainSvm(prob, params, 1);
+    saveSvmModel(*m, (tmp / "model.svm").string());
+    s.save((tmp / "scaling.txt").string());
+    std::ofstream(tmp / "metadata.json") << nlohmann::json{{"sensors", "imu+encoder"}}.dump();
+    const FallPredictor p = FallPredictor::load(tmp.string());
+    b.microseconds = benchFallPredictorMicroseconds(p);
+    b.support_vectors = p.supportVectorCount();
+    b.model = "synthetic imu+encoder predictor (2000 samples, C 10, gamma 0.1)";
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    return b;
+}
+}  // namespace exoguard::learning
