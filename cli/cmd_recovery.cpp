@@ -40,6 +40,7 @@ struct RecoveryFlags {
     std::string sensors;
     std::string actuation;
     std::string walk = dataPath("trained/walk");
+    std::string predictor;
     std::string out;
     bool resume = false;
     std::string commandLine;
@@ -77,6 +78,9 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
     cmd->add_option("--actuation", f->actuation, "Hip actuators: sagittal (2) or sagittal+frontal (4)")->required();
     cmd->add_option("--walk", f->walk, "The walking policy directory (policy.exgp, train_config.toml)")
         ->capture_default_str();
+    cmd->add_option("--predictor", f->predictor,
+                    "The fall predictor directory for the same sensors (exoguard train predictor): the gate. "
+                    "Without it the device is always on (gate = always)");
     cmd->add_option("--config", f->config, "TOML config: [training] [ppo] [optimizer] [network] [normalizer] [env]")
         ->capture_default_str();
     cmd->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy.exgp, device.toml)")
@@ -97,12 +101,19 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
         }
         checkDeviceKey(f->config, "sensors", "--sensors", f->sensors);
         checkDeviceKey(f->config, "actuation", "--actuation", f->actuation);
-        checkDeviceKey(f->config, "gate", "the gate (no --predictor: always)", "always");
+        const learning::GateMode gate = f->predictor.empty() ? learning::GateMode::kAlways : learning::GateMode::kPredictor;
+        checkDeviceKey(f->config, "gate", f->predictor.empty() ? "no --predictor: gate" : "--predictor: gate",
+                       learning::toString(gate));
         learning::RecoveryTaskConfig env = learning::loadRecoveryTaskConfig(f->config);
         env.sensors = f->sensors;
         env.actuation = f->actuation;
-        // The fall predictor (issue 7) is not in this build yet: the device is always on.
-        env.gate = learning::GateMode::kAlways;
+        env.gate = gate;
+        if (!f->predictor.empty()) {
+            if (!std::filesystem::is_directory(f->predictor))
+                throw InputError(fmt::format("--predictor {}: not a directory (exoguard train predictor --out DIR)",
+                                             f->predictor));
+            learning::loadFallProbabilityFunction(f->predictor, env.getSensorSet());  // checks it before training
+        }
         if (!std::filesystem::is_directory(f->walk))
             throw InputError(fmt::format("--walk {}: not a directory (a trained walking policy: policy.exgp, "
                                          "train_config.toml; e.g. trained/walk-training)",
@@ -131,9 +142,13 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
         auto stats = std::make_shared<learning::RecoveryEpisodeStats>();
         const learning::ExportedPolicy walkPolicy = walker.policy;
         const learning::WalkTaskConfig walkTask = walker.task;
+        const std::string predictorDir = f->predictor;
         learning::PpoTrainer trainer(
-            [env, walkPolicy, walkTask, stats](int) {
-                return std::make_unique<learning::RecoveryEnv>(env, walkPolicy, walkTask, nullptr, stats);
+            [env, walkPolicy, walkTask, stats, predictorDir](int) {
+                learning::FallProbabilityFunction p;
+                if (env.gate == learning::GateMode::kPredictor)
+                    p = learning::loadFallProbabilityFunction(predictorDir, env.getSensorSet());
+                return std::make_unique<learning::RecoveryEnv>(env, walkPolicy, walkTask, p, stats);
             },
             ppo, opt);
         if (mpi.isRoot()) {
@@ -145,6 +160,13 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
                                                   "exoguard simulate --device.\n"
                                                << learning::formatRecoveryTaskConfig(env);
             std::filesystem::rename(devicePath + ".tmp", devicePath);
+            // The device carries its own copy of the predictor (simulate --device needs nothing else).
+            const std::string copy = learning::recoveryDevicePredictorDir(f->out);
+            if (!f->predictor.empty() &&
+                std::filesystem::weakly_canonical(f->predictor) != std::filesystem::weakly_canonical(copy)) {
+                std::filesystem::remove_all(copy);
+                std::filesystem::copy(f->predictor, copy, std::filesystem::copy_options::recursive);
+            }
             fmt::print("train recovery: sensors {}, actuation {}, gate {}, walking policy {}\n", env.sensors,
                        env.actuation, learning::toString(env.gate), f->walk);
         }
@@ -159,6 +181,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             meta["actuation"] = env.actuation;
             meta["gate"] = learning::toString(env.gate);
             meta["walking_policy"] = f->walk;
+            meta["fall_predictor"] = f->predictor.empty() ? nlohmann::json(nullptr) : nlohmann::json(f->predictor);
             meta["seed"] = ppo.seed;
             meta["commit"] = headCommit();
             meta["ranks"] = mpi.getSize();

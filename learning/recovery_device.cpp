@@ -4,9 +4,18 @@
 
 #include <fmt/format.h>
 
+#include "learning/fall_predictor.h"
 #include "model/input_error.h"
 
 namespace exoguard::learning {
+
+FallProbabilityFunction loadFallProbabilityFunction(const std::string& dir, model::SensorSet sensors) {
+    auto predictor = std::make_shared<const FallPredictor>(FallPredictor::load(dir));
+    if (predictor->sensors() != sensors)
+        throw InputError(fmt::format("fall predictor {}: trained on sensors {}, but the device has {}", dir,
+                                     model::toString(predictor->sensors()), model::toString(sensors)));
+    return [predictor](const std::vector<double>& features) { return predictor->fallProbability(features); };
+}
 
 RecoveryDevice loadRecoveryDevice(const std::string& dir) {
     RecoveryDevice d;
@@ -27,10 +36,12 @@ RecoveryDevice loadRecoveryDevice(const std::string& dir) {
                                      "actuation {}) needs {} and {}",
                                      dir, d.policy.getObservationSize(), d.policy.getActionSize(), d.config.sensors,
                                      d.config.actuation, d.config.getObservationSize(), d.config.getActionSize()));
-    if (d.config.gate == GateMode::kPredictor)
-        throw InputError(fmt::format("--device {}: gate = \"predictor\" needs the fall predictor of issue 7, which "
-                                     "this build does not have yet",
-                                     dir));
+    if (d.config.gate == GateMode::kPredictor) {
+        const std::string p = recoveryDevicePredictorDir(dir);
+        if (!std::filesystem::is_directory(p))
+            throw InputError(fmt::format("--device {}: gate = \"predictor\" but {} is missing", dir, p));
+        d.predictor = loadFallProbabilityFunction(p, d.config.getSensorSet());
+    }
     return d;
 }
 

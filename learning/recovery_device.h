@@ -24,6 +24,12 @@ struct RecoveryDevice {
 inline std::string recoveryDeviceConfigPath(const std::string& dir) { return dir + "/device.toml"; }
 inline std::string recoveryDevicePredictorDir(const std::string& dir) { return dir + "/predictor"; }
 
+/// The fall predictor of `dir` (issue 7: learning/fall_predictor.h, `exoguard train predictor`) as
+/// the gate's probability function (it owns the loaded predictor; thread-safe as the predictor).
+/// @throws InputError naming `dir` if it cannot be read or was trained on other sensors than
+/// `sensors` (the gate and the policy see the same features).
+FallProbabilityFunction loadFallProbabilityFunction(const std::string& dir, model::SensorSet sensors);
+
 /// @throws InputError naming DIR and the file that is missing or wrong.
 RecoveryDevice loadRecoveryDevice(const std::string& dir);
 

@@ -11,13 +11,21 @@
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/pd_gains.h"
 #include "controllers/rollout.h"
+#include "learning/fall_predictor.h"
+#include "learning/fall_predictor_training.h"
 #include "learning/gaussian_policy.h"
 #include "learning/policy_export.h"
 #include "learning/recovery_controller.h"
+#include "learning/recovery_device.h"
 #include "learning/recovery_task.h"
 #include "model/input_error.h"
 #include "model/strict_toml.h"
+#include "learning/svm_scaling.h"
+#include "learning/svm_training.h"
 #include "scratch_dir.h"
+
+#include <filesystem>
+#include <fstream>
 
 using namespace exoguard;
 using namespace exoguard::learning;
@@ -60,6 +68,41 @@ struct ScriptedPredictor {
         return [c, s](const std::vector<double>&) { return s((*c)++); };
     }
 };
+
+/// A real (libsvm) imu+encoder fall predictor on synthetic data: "falls" when the IMU's angular
+/// velocity (features 3..5) exceeds 1 rad/s.
+void writeSyntheticPredictor(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<std::vector<double>> x(600, std::vector<double>(10));
+    std::vector<int> y(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        for (int k = 0; k < 10; ++k) x[i][k] = (k >= 3 && k < 6 ? 1.0 : 0.5) * n(rng);
+        y[i] = std::sqrt(x[i][3] * x[i][3] + x[i][4] * x[i][4] + x[i][5] * x[i][5]) > 1.0;
+    }
+    const FeatureScaling scaling = FeatureScaling::fit(x, sensorFeatureNames(model::SensorSet::ImuEncoder));
+    const SvmProblem problem(
+        [&] {
+            std::vector<std::vector<double>> z;
+            for (const auto& r : x) z.push_back(scaling.apply(r));
+            return z;
+        }(),
+        y);
+    SvmParams params;
+    params.C = 10;
+    params.gamma = 0.1;
+    const SvmModelPtr m = trainSvm(problem, params, 1);
+    saveSvmModel(*m, (dir / "model.svm").string());
+    scaling.save((dir / "scaling.txt").string());
+    std::ofstream(dir / "metadata.json") << R"({"sensors": "imu+encoder"})";
+}
+
+model::DeviceReading spinning(double w) {
+    model::DeviceReading r;
+    r.w_GE = SimTK::Vec3(w, 0, 0);
+    return r;
+}
 
 }  // namespace
 
@@ -341,4 +384,60 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     const auto set = dir.write("set.toml", "[env]\nsensors = \"gps\"\n");
     BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(set.string()), InputError,
                           [](const InputError& e) { return test::contains(e.what(), "gps"); });
+}
+
+// ---- The fall predictor behind the gate (issue 7's FallPredictor) ------------------------------
+
+BOOST_AUTO_TEST_CASE(the_predictor_adapter_is_the_predictor_and_checks_its_sensors) {
+    test::ScratchDir dir("recovery_predictor");
+    writeSyntheticPredictor(dir.path() / "p");
+    const std::string p = (dir.path() / "p").string();
+    const FallPredictor predictor = FallPredictor::load(p);
+    const FallProbabilityFunction gate = loadFallProbabilityFunction(p, model::SensorSet::ImuEncoder);
+    for (double w : {0.0, 0.5, 1.5, 3.0}) {
+        const std::vector<double> f = model::sensorFeatures(spinning(w), model::SensorSet::ImuEncoder);
+        BOOST_CHECK_EQUAL(gate(f), predictor.fallProbability(f));
+    }
+    BOOST_CHECK_LT(gate(model::sensorFeatures(spinning(0.0), model::SensorSet::ImuEncoder)), 0.2);
+    BOOST_CHECK_GT(gate(model::sensorFeatures(spinning(3.0), model::SensorSet::ImuEncoder)), 0.5);
+    BOOST_CHECK_EXCEPTION(loadFallProbabilityFunction(p, model::SensorSet::Imu), InputError, [](const InputError& e) {
+        return test::contains(e.what(), "trained on sensors imu+encoder") && test::contains(e.what(), "has imu");
+    });
+}
+
+BOOST_AUTO_TEST_CASE(a_device_directory_runs_its_policy_behind_its_own_predictor) {
+    test::ScratchDir dir("recovery_device");
+    const auto dev = dir.path() / "device";
+    writeSyntheticPredictor(dev / "predictor");
+    GaussianPolicy<float> pol(10, {16}, 2, 0.0f);
+    Eigen::VectorXf phi = Eigen::VectorXf::Zero(pol.getParameterCount());
+    phi[pol.getMeanNetwork().getParameterCount() - 2] = 5.f;
+    phi[pol.getMeanNetwork().getParameterCount() - 1] = -5.f;
+    pol.setParameters(phi);
+    writeExportedPolicy(pol, nullptr, dev / "policy.exgp");
+    RecoveryTaskConfig c;
+    c.gate = GateMode::kPredictor;
+    c.device_interval_steps = 1;
+    c.gate_config.start_delay_seconds = 0;
+    c.gate_config.steady_hold_seconds = 0.01;
+    c.gate_config.min_active_seconds = 0;
+    std::ofstream(dev / "device.toml") << formatRecoveryTaskConfig(c);
+    const RecoveryDevice device = loadRecoveryDevice(dev.string());
+    BOOST_REQUIRE(device.predictor);
+    RecoveryController ctl(device.policy, device.config, device.predictor, 0.002);
+    std::vector<double> tau;
+    ctl.compute(spinning(0.0), tau);  // steady: off
+    BOOST_CHECK_EQUAL(tau[0], 0.0);
+    ctl.compute(spinning(3.0), tau);  // the predictor alarms: on, the policy's torques
+    BOOST_CHECK_EQUAL(tau[0], 5.0);
+    BOOST_CHECK_EQUAL(tau[1], -5.0);
+    int steps = 0;
+    for (; steps < 20 && ctl.getGate().isOn(); ++steps) ctl.compute(spinning(0.0), tau);
+    BOOST_CHECK_EQUAL(steps, 6);  // calm at 4 ms; steady 10 ms later on the 2 ms grid: at 14 ms
+    BOOST_CHECK_EQUAL(tau[0], 0.0);
+    BOOST_CHECK_EQUAL(ctl.getGate().getSwitchOnCount(), 1);
+    // A device without its predictor copy is an error naming the directory.
+    std::filesystem::remove_all(dev / "predictor");
+    BOOST_CHECK_EXCEPTION(loadRecoveryDevice(dev.string()), InputError,
+                          [](const InputError& e) { return test::contains(e.what(), "predictor") && test::contains(e.what(), "missing"); });
 }
