@@ -19,6 +19,6 @@ add_executable(exoguard
   rollout_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(exoguard PRIVATE exoguard::validation_model exoguard::validation exoguard::learning exoguard::controllers
+target_link_libraries(exoguard PRIVATE exoguard::validation_experiments exoguard::validation_model exoguard::validation exoguard::learning exoguard::controllers
   exoguard::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 exoguard_target_defaults(exoguard)

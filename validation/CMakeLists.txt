@@ -52,3 +52,14 @@ exoguard_library(validation_model
     exoguard::validation
     exoguard::model
 )
+
+# exoguard::validation_experiments — stability regions of trained walking policies and recovery devices,
+# and the paper's four experiments as `exoguard validate` suites (issue 9): needs the model and learning/.
+exoguard_library(validation_experiments
+  SOURCES
+    stability_experiment.cpp
+    experiment_suites.cpp
+  DEPS
+    exoguard::validation
+    exoguard::learning
+)

@@ -34,3 +34,4 @@ exoguard_add_test(validation_tuning_solvers SOURCES test_tuning_solvers.cpp LABE
 exoguard_add_test(validation_tune SOURCES test_tune.cpp LABELS unit DEPS exoguard::validation_model)
 exoguard_add_test(validation_ik SOURCES test_ik.cpp LABELS unit DEPS exoguard::validation_model)
 exoguard_add_test(validation_floquet SOURCES test_floquet.cpp LABELS unit DEPS exoguard::validation_model)
+exoguard_add_test(validation_stability_experiment SOURCES test_stability_experiment.cpp LABELS unit DEPS exoguard::validation_experiments)

@@ -1,0 +1,128 @@
+// Stability regions of a real simulated walker (validation/stability_experiment.h) on the interim
+// walking policy trained/walk-training, kept cheap (4 directions, 100 N resolution, a short settle):
+// the push onset lies inside a left swing found from the walk's ground forces; the same region twice
+// (one and two threads) is identical bit for bit; a higher resolution only refines it; a missing
+// walking policy makes each experiment suite report a failed check naming the directory.
+// Does not prove: that the interim policy's region resembles the paper's (it falls on its own ~1.6 s
+// after the clip's first frame), nor anything about a recovery device (none is trained yet).
+#define BOOST_TEST_MODULE validation_stability_experiment
+#include <boost/test/unit_test.hpp>
+
+#include <memory>
+#include <string>
+
+#include "model/data_paths.h"
+#include "validation/experiment_suites.h"
+#include "validation/stability_experiment.h"
+#include "validation/thresholds.h"
+
+namespace ev = exoguard::validation;
+
+namespace {
+
+const std::string kWalker = exoguard::dataPath("trained/walk-training");
+
+ev::RegionExperimentOptions cheapOptions() {
+  ev::RegionExperimentOptions o;
+  o.directions = 4;
+  o.resolution_N = 100;
+  o.max_magnitude_N = 400;
+  o.warmup = 0.0;
+  o.settle = 0.4;
+  o.phase_pct = 30;
+  return o;
+}
+
+void checkIdentical(const ev::StabilityRegion& a, const ev::StabilityRegion& b) {
+  BOOST_TEST(a.directions_rad == b.directions_rad);
+  BOOST_TEST(a.max_survived_N == b.max_survived_N);
+  BOOST_TEST(a.evaluations_by_direction == b.evaluations_by_direction);
+  BOOST_TEST(a.area_N2 == b.area_N2);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(onset_in_the_left_swing_and_the_region_is_reproducible) {
+  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  const ev::WalkingScene scene(walker, nullptr);
+  const ev::LeftGaitEvents events = scene.findLeftGaitEvents(1.5);
+  BOOST_REQUIRE(!events.toe_off.empty());
+  BOOST_REQUIRE(!events.heel_strike.empty());
+  ev::RegionExperimentOptions o = cheapOptions();
+  const ev::PushOnset onset = scene.findPushOnset(ev::PushTiming::LeftSwing, o.phase_pct, o.warmup);
+  // The interval is a left toe-off and the next left heel strike of the unpushed walk.
+  BOOST_TEST(std::count(events.toe_off.begin(), events.toe_off.end(), onset.interval_start) == 1);
+  BOOST_TEST(std::count(events.heel_strike.begin(), events.heel_strike.end(), onset.interval_end) == 1);
+  BOOST_TEST(onset.interval_end > onset.interval_start);
+  const double expected = onset.interval_start + 0.3 * (onset.interval_end - onset.interval_start);
+  BOOST_TEST(std::abs(onset.time - expected) <= 0.001 + 1e-12);
+
+  o.threads = 1;
+  const ev::RegionExperimentResult a = ev::computeSceneStabilityRegion(scene, o);
+  o.threads = 2;
+  const ev::RegionExperimentResult b = ev::computeSceneStabilityRegion(scene, o);
+  checkIdentical(a.region, b.region);
+  BOOST_TEST(a.onset.time == onset.time);
+  BOOST_TEST(a.region.directions_rad.size() == 4u);
+  BOOST_TEST(a.exhaustive_grid_evaluations == 16);
+  // A real walker: some push of at most 400 N knocks it over, and some direction takes more than 0 N.
+  double lo = 1e9, hi = 0;
+  for (double m : a.region.max_survived_N) {
+    lo = std::min(lo, m);
+    hi = std::max(hi, m);
+  }
+  BOOST_TEST(lo < 400.0);
+  BOOST_TEST(hi > 0.0);
+  // Every bisection point is a multiple of 50 N below 400 N: at 50 N the answers refine the 100 N ones.
+  o.resolution_N = 50;
+  const ev::RegionExperimentResult c = ev::computeSceneStabilityRegion(scene, o);
+  for (std::size_t i = 0; i < 4; ++i) {
+    BOOST_TEST(c.region.max_survived_N[i] >= a.region.max_survived_N[i]);
+    BOOST_TEST(c.region.max_survived_N[i] <= a.region.max_survived_N[i] + 100.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
+  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  const ev::WalkingScene scene(walker, nullptr);
+  ev::RegionExperimentOptions o = cheapOptions();
+  o.directions = 2;
+  BOOST_CHECK_THROW(ev::computeSceneStabilityRegion(scene, o), exoguard::InputError);
+  o = cheapOptions();
+  o.settle = 30.0;  // the interim walker falls on its own long before: no region by definition
+  try {
+    ev::computeSceneStabilityRegion(scene, o);
+    BOOST_ERROR("no InputError for a settle time the unpushed walker does not survive");
+  } catch (const exoguard::InputError& e) {
+    BOOST_TEST(std::string(e.what()).find("without a push the walker falls") != std::string::npos, e.what());
+  }
+  BOOST_CHECK_THROW(ev::parsePushTiming("right-swing", "--phase-of"), exoguard::InputError);
+  BOOST_CHECK_THROW(ev::loadWalkerPolicy("/nonexistent/walk"), exoguard::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(missing_policies_are_failed_checks_naming_the_directory) {
+  ev::ExperimentSuiteOptions o;
+  o.walk_policy = "/nonexistent/walk-policy";
+  o.device_root = "/nonexistent/devices";
+  o.region = cheapOptions();
+  const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
+  const auto suites = ev::makeExperimentSuites(o);
+  BOOST_TEST(suites.size() == 4u);
+  for (const auto& suite : suites) {
+    BOOST_TEST_CONTEXT(suite->getName()) {
+      const ev::SuiteResult r = suite->run(th);
+      BOOST_REQUIRE(!r.sections.empty());
+      bool walker_named = false, device_named = false, finding_failed = false;
+      for (const auto& c : r.sections[0].checks) {
+        if (c.threshold == "experiment_inputs_available" && !c.pass) {
+          walker_named |= c.description.find("/nonexistent/walk-policy") != std::string::npos;
+          device_named |= c.description.find("/nonexistent/devices/recovery-") != std::string::npos;
+        }
+        if (c.threshold != "experiment_inputs_available" && !c.pass) finding_failed = true;
+      }
+      BOOST_TEST(walker_named);
+      BOOST_TEST(device_named);
+      BOOST_TEST(finding_failed);  // the comparison with the paper is failed, not skipped
+    }
+  }
+}

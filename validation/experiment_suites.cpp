@@ -1,0 +1,707 @@
+#include "validation/experiment_suites.h"
+
+#include <algorithm>
+#include <array>
+#include <exception>
+#include <mutex>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "model/data_paths.h"
+#include "model/input_error.h"
+#include "validation/gait_events.h"
+
+namespace exoguard::validation {
+
+namespace {
+
+constexpr const char* kCitation =
+    "Kumar, Ha, Sawicki & Liu, \"Learning a Control Policy for Fall Prevention on an Assistive Walking Device\", "
+    "ICRA 2020, Sec. V-B and V-C (Figs. 6-10)";
+constexpr double kRadToDeg = 180.0 / M_PI;
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Paths {
+  std::string walk, device, root;
+};
+
+Paths resolvePaths(const ExperimentSuiteOptions& o) {
+  Paths p;
+  p.walk = o.walk_policy.empty() ? dataPath("trained/walk") : o.walk_policy;
+  p.root = o.device_root.empty() ? dataPath("trained") : o.device_root;
+  p.device = o.device.empty() ? getDeviceDir(p.root, "imu+encoder", "sagittal") : o.device;
+  return p;
+}
+
+std::shared_ptr<const WalkerPolicy> tryWalker(const std::string& dir, std::string* error) {
+  try {
+    return std::make_shared<const WalkerPolicy>(loadWalkerPolicy(dir));
+  } catch (const InputError& e) {
+    *error = e.what();
+    return nullptr;
+  }
+}
+
+std::shared_ptr<const learning::RecoveryDevice> tryDevice(const std::string& dir, std::string* error) {
+  try {
+    return std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(dir));
+  } catch (const InputError& e) {
+    *error = e.what();
+    return nullptr;
+  }
+}
+
+// The availability check of one input (a directory, or an experiment that needs its walker to walk).
+Check inputCheck(const Thresholds& th, const std::string& name, const std::string& what, const std::string& error) {
+  return th.makeBoolCheck(name, "experiment_inputs_available", error.empty(),
+                          error.empty() ? what : what + ": " + error);
+}
+
+struct RegionAttempt {
+  std::optional<RegionExperimentResult> result;
+  std::string error;
+};
+
+RegionAttempt tryRegion(const WalkingScene& scene, const RegionExperimentOptions& o) {
+  RegionAttempt a;
+  try {
+    a.result = computeSceneStabilityRegion(scene, o);
+  } catch (const InputError& e) {
+    a.error = e.what();
+  }
+  return a;
+}
+
+std::string slug(const std::string& s) {
+  std::string o;
+  for (char c : s) o += (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ? c : '_';
+  return o;
+}
+
+OutputTable regionTable(const std::string& stem, const StabilityRegion& r) {
+  OutputTable t;
+  t.relative_path = "regions/" + stem + ".csv";
+  t.columns = {"direction_deg", "max_survived_N", "evaluations"};
+  t.values.resize(3);
+  for (std::size_t i = 0; i < r.directions_rad.size(); ++i) {
+    t.values[0].push_back(r.directions_rad[i] * kRadToDeg);
+    t.values[1].push_back(r.max_survived_N[i]);
+    t.values[2].push_back(r.evaluations_by_direction[i]);
+  }
+  return t;
+}
+
+void addRegionMetrics(Section& s, const std::string& prefix, const std::string& what, const RegionExperimentResult& r) {
+  s.metrics.push_back({prefix + ".area", r.region.area_N2, "N^2", "area of the stability region, " + what});
+  s.metrics.push_back({prefix + ".push_time", r.onset.time, "s",
+                       fmt::format("push onset (interval {:.3f}-{:.3f} s of the unpushed walk)", r.onset.interval_start,
+                                   r.onset.interval_end)});
+  s.metrics.push_back({prefix + ".simulations", static_cast<double>(r.region.evaluations), "1",
+                       fmt::format("pushed simulations of the bisection ({} on an exhaustive grid)",
+                                   r.exhaustive_grid_evaluations)});
+  s.metrics.push_back({prefix + ".wall_time", r.wall_seconds, "s", "wall time of the region"});
+}
+
+std::string regionSettings(const RegionExperimentOptions& o) {
+  return fmt::format("{} directions, {} N resolution, magnitudes up to {} N, {} ms pushes on the pelvis parallel to the "
+                     "ground; survived = no fall within {} s after the push; every push branches from one saved walk.",
+                     o.directions, o.resolution_N, o.max_magnitude_N, o.push_duration * 1000, o.settle);
+}
+
+std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }
+
+// ---- stability ------------------------------------------------------------------------------------
+
+class StabilitySuite : public Suite {
+ public:
+  explicit StabilitySuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  std::string getName() const override { return "stability"; }
+  std::string getDescription() const override {
+    return "stability region without and with the default recovery device (paper: +35 % area)";
+  }
+  SuiteResult run(const Thresholds& th) const override {
+    const Paths p = resolvePaths(m_o);
+    SuiteResult res;
+    Section s;
+    s.id = "stability";
+    s.title = "Stability region with and without the recovery device";
+    s.citation = kCitation;
+    RegionExperimentOptions ro = m_o.region;
+    ro.timing = PushTiming::LeftSwing;
+    ro.phase_pct = m_o.stability_phase_pct;
+    s.paragraphs.push_back(fmt::format(
+        "Paper (Fig. 6): with the learned recovery policy (IMU + hip encoders, sagittal hip actuation) the area of "
+        "the stability region grows by 35 %; the region covers little of the rightward side, the push being in "
+        "the left leg's swing. Here: pushes at {} % of the left swing (from the walk's own left toe-off and heel "
+        "strike), {}",
+        ro.phase_pct, regionSettings(ro)));
+    std::string walk_err, dev_err;
+    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto device = tryDevice(p.device, &dev_err);
+    s.checks.push_back(inputCheck(th, "stability.walking_policy", "walking policy " + p.walk, walk_err));
+    s.checks.push_back(inputCheck(th, "stability.device", "recovery device " + p.device, dev_err));
+    std::vector<NamedRegion> drawn;
+    std::optional<RegionExperimentResult> none, with;
+    if (walker) {
+      const WalkingScene scene(walker, nullptr);
+      RegionAttempt a = tryRegion(scene, ro);
+      s.checks.push_back(inputCheck(th, "stability.region_without_device",
+                                    "the region without a device can be computed", a.error));
+      none = a.result;
+      if (device) {
+        const WalkingScene dscene(walker, device);
+        RegionAttempt b = tryRegion(dscene, ro);
+        s.checks.push_back(inputCheck(th, "stability.region_with_device", "the region with the device can be computed",
+                                      b.error));
+        with = b.result;
+      }
+    }
+    if (none) {
+      drawn.push_back({"no device", none->region});
+      addRegionMetrics(s, "stability.no_device", "walking policy alone", *none);
+      res.tables.push_back(regionTable("stability_no_device", none->region));
+    }
+    if (with) {
+      drawn.push_back({"with recovery device", with->region});
+      addRegionMetrics(s, "stability.with_device", "with the device " + p.device, *with);
+      res.tables.push_back(regionTable("stability_with_device", with->region));
+    }
+    double gain = kNaN;
+    if (none && with && none->region.area_N2 > 0) gain = 100.0 * (with->region.area_N2 / none->region.area_N2 - 1.0);
+    Check c = th.makeCheck("stability.area_gain", "device_region_area_gain", gain,
+                           "change of the region's area with the device (paper: +35 %)");
+    if (std::isnan(gain))
+      s.paragraphs.push_back(
+          "Ours: the area change cannot be computed: " +
+          std::string(!walker ? "the walking policy is missing (" + walk_err + ")"
+                      : !device ? "the recovery device is missing (" + dev_err + ")"
+                      : !none || !with ? "a region could not be computed (see the failed checks)"
+                                       : "the region without the device has zero area") +
+          ". The comparison with the paper is therefore not made; it counts as failed.");
+    else
+      s.paragraphs.push_back(fmt::format("Ours: area {:.0f} N^2 without and {:.0f} N^2 with the device, {:+.1f} %; this "
+                                         "{} with the paper's +35 % (accepted band {}).",
+                                         none->region.area_N2, with->region.area_N2, gain, agreeWord(c.pass),
+                                         c.formatThreshold()));
+    s.checks.push_back(c);
+    if (!drawn.empty())
+      s.figures.push_back(makeStabilityRegionFigure(drawn, "stability_region_device", "Stability region with and without the device"));
+    res.sections.push_back(std::move(s));
+    return res;
+  }
+
+ private:
+  ExperimentSuiteOptions m_o;
+};
+
+// ---- timing ---------------------------------------------------------------------------------------
+
+class TimingSuite : public Suite {
+ public:
+  explicit TimingSuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  std::string getName() const override { return "timing"; }
+  std::string getDescription() const override {
+    return "stability regions with the device for pushes at 10/30/60/90 % of the left swing; COM velocity";
+  }
+  SuiteResult run(const Thresholds& th) const override {
+    const Paths p = resolvePaths(m_o);
+    SuiteResult res;
+    Section s;
+    s.id = "timing";
+    s.title = "Push timing within the left leg's swing";
+    s.citation = kCitation;
+    RegionExperimentOptions ro = m_o.region;
+    ro.timing = PushTiming::LeftSwing;
+    s.paragraphs.push_back(
+        "Paper (Figs. 7-8): with the recovery device, the stability region is largest for pushes at 30 % of the left "
+        "swing and smallest at 90 % (just before heel strike), about 28 % apart; the COM velocity does not return to "
+        "steady walking after a late-swing push. Swing here is from the walk's own left toe-off to left heel strike "
+        "(vertical ground force), not the clip's phase. " + regionSettings(ro));
+    std::string walk_err, dev_err;
+    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto device = tryDevice(p.device, &dev_err);
+    s.checks.push_back(inputCheck(th, "timing.walking_policy", "walking policy " + p.walk, walk_err));
+    s.checks.push_back(inputCheck(th, "timing.device", "recovery device " + p.device, dev_err));
+    std::map<double, double> area;  // phase -> area
+    std::vector<NamedRegion> drawn;
+    Figure com;
+    com.stem = "timing_com_velocity";
+    com.title = "Forward COM velocity around a push, by push timing";
+    com.caption = fmt::format(
+        "Forward COM velocity (m/s) against gait cycles from the left heel strike that starts the push's cycle 'p' "
+        "(0), cycles of the clip's period; a {} N forward push of {} ms at each timing, with the device. A line that "
+        "ends early fell.",
+        m_o.timing_push_N, ro.push_duration * 1000);
+    std::string plot = "set xlabel 'gait cycles from the start of the pushed cycle p'\nset ylabel 'forward COM velocity "
+                       "(m/s)'\nset key bottom left\nset xrange [-2:3]\nplot ";
+    if (walker && device) {
+      const WalkingScene scene(walker, device);
+      const double T = scene.getReference().getPeriod();
+      for (double pct : m_o.timing_phases_pct) {
+        ro.phase_pct = pct;
+        const std::string tag = fmt::format("p{:02.0f}", pct);
+        RegionAttempt a = tryRegion(scene, ro);
+        s.checks.push_back(inputCheck(th, "timing." + tag + ".region",
+                                      fmt::format("the region at {} % of the left swing can be computed", pct), a.error));
+        if (!a.result) continue;
+        area[pct] = a.result->region.area_N2;
+        drawn.push_back({fmt::format("{} % of left swing", pct), a.result->region});
+        addRegionMetrics(s, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result);
+        res.tables.push_back(regionTable("timing_" + tag, a.result->region));
+        // COM velocity: one recorded walk with the push, from the clip's first frame.
+        const double onset = a.result->onset.time;
+        const model::Push push{m_o.timing_push_N, 0.0, onset, ro.push_duration};
+        const controllers::RolloutResult r = scene.simulate({push}, onset + 3.5 * T, true);
+        GaitTrial t;
+        t.body_mass = scene.getSystem().getHumanMass();
+        const int n = static_cast<int>(r.steps.size());
+        t.time.resize(n);
+        for (auto& f : t.feet) f.F_GFoot.resize(3, n);
+        for (int i = 0; i < n; ++i) {
+          t.time(i) = r.steps[i].t;
+          for (int side = 0; side < 2; ++side)
+            for (int k = 0; k < 3; ++k) t.feet[side].F_GFoot(k, i) = r.steps[i].F_foot[side][k];
+        }
+        const FootEvents ev = detectFootEvents(t, Side::Left);
+        double hs = 0;  // the clip's start when no left heel strike precedes the push
+        for (double h : ev.heel_strike)
+          if (h <= onset) hs = h;
+        DataBlock b;
+        b.name = "com_" + tag;
+        b.columns = {"cycles", "v_GCom_x_mps"};
+        b.values.resize(2);
+        for (const auto& st : r.steps) {
+          const double c = (st.t - hs) / T;
+          if (c < -2 || c > 3) continue;
+          b.values[0].push_back(c);
+          b.values[1].push_back(st.v_GCom[0]);
+        }
+        com.data.push_back(b);
+        plot += fmt::format("{}${} using 1:2 with lines lw 2 title '{} % swing{}'", com.data.size() > 1 ? ", " : "",
+                            b.name, pct, r.fell ? " (fell)" : "");
+        s.metrics.push_back({"timing." + tag + ".com_push_fell", r.fell ? 1.0 : 0.0, "1",
+                             fmt::format("1 if the walker fell after the {} N forward push at {} % swing", m_o.timing_push_N, pct)});
+      }
+    }
+    if (!com.data.empty()) {
+      com.gnuplot = "set arrow from 0, graph 0 to 0, graph 1 nohead dt 3 lc rgb '#888888'\n" + plot;
+      s.figures.push_back(com);
+    }
+    if (!drawn.empty())
+      s.figures.push_back(makeStabilityRegionFigure(drawn, "timing_regions", "Stability region by push timing"));
+    const bool all = area.size() == m_o.timing_phases_pct.size() && area.count(30.0) && area.count(90.0);
+    const std::string why = !walker   ? "the walking policy is missing (" + walk_err + ")"
+                            : !device ? "the recovery device is missing (" + dev_err + ")"
+                                      : "not every region could be computed (see the failed checks)";
+    if (!all) {
+      s.paragraphs.push_back("Ours: cannot be computed: " + why + ". The comparison with the paper is not made; it counts as failed.");
+      s.checks.push_back(th.makeBoolCheck("timing.largest_at_30", "paper_finding_reproduced", false,
+                                          "largest region at 30 % of the swing: cannot be computed"));
+      s.checks.push_back(th.makeBoolCheck("timing.smallest_at_90", "paper_finding_reproduced", false,
+                                          "smallest region at 90 % of the swing: cannot be computed"));
+      s.checks.push_back(th.makeCheck("timing.difference_30_90", "push_timing_area_difference", kNaN,
+                                      "(A30 - A90) / A30: cannot be computed"));
+    } else {
+      auto largest = std::max_element(area.begin(), area.end(), [](auto& a, auto& b) { return a.second < b.second; });
+      auto smallest = std::min_element(area.begin(), area.end(), [](auto& a, auto& b) { return a.second < b.second; });
+      const double diff = area[30.0] > 0 ? 100.0 * (area[30.0] - area[90.0]) / area[30.0] : kNaN;
+      Check c1 = th.makeBoolCheck("timing.largest_at_30", "paper_finding_reproduced", largest->first == 30.0,
+                                  fmt::format("largest region at 30 % of the swing (ours: at {} %)", largest->first));
+      Check c2 = th.makeBoolCheck("timing.smallest_at_90", "paper_finding_reproduced", smallest->first == 90.0,
+                                  fmt::format("smallest region at 90 % of the swing (ours: at {} %)", smallest->first));
+      Check c3 = th.makeCheck("timing.difference_30_90", "push_timing_area_difference", diff,
+                              "(A30 - A90) / A30 (paper: about 28 %)");
+      std::string areas;
+      for (const auto& [pct, a] : area) areas += fmt::format("{}{} %: {:.0f} N^2", areas.empty() ? "" : ", ", pct, a);
+      s.paragraphs.push_back(fmt::format(
+          "Ours: {}. Largest at {} % ({} with the paper's 30 %), smallest at {} % ({} with the paper's 90 %); the 30 % "
+          "region is {:.1f} % larger than the 90 % one relative to the 30 % area ({} with the paper's ~28 %, band {}).",
+          areas, largest->first, agreeWord(c1.pass), smallest->first, agreeWord(c2.pass), diff, agreeWord(c3.pass),
+          c3.formatThreshold()));
+      s.checks.push_back(c1);
+      s.checks.push_back(c2);
+      s.checks.push_back(c3);
+    }
+    res.sections.push_back(std::move(s));
+    return res;
+  }
+
+ private:
+  ExperimentSuiteOptions m_o;
+};
+
+// ---- torques --------------------------------------------------------------------------------------
+
+struct TorqueTrials {
+  int survived = 0, fell = 0;
+  double max_device_torque = 0;  // [N m] over every trial, whole branch
+  // [series][leg] -> per trial 101 samples
+  std::vector<std::array<std::vector<double>, 2>> human, device;
+};
+
+TorqueTrials runTorqueTrials(const WalkingScene& scene, const std::vector<model::Push>& pushes_at, const PushOnset& cycle,
+                             int threads) {
+  const PushBrancher brancher(scene, cycle.interval_start, threads);
+  const int hip[2] = {scene.getCoordinateIndex("hip_flexion_l"), scene.getCoordinateIndex("hip_flexion_r")};
+  const int n = static_cast<int>(pushes_at.size());
+  std::vector<controllers::RolloutResult> rs(static_cast<std::size_t>(n));
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  std::exception_ptr error;
+  std::mutex em;
+  for (int k = 0; k < std::max(1, std::min(threads, n)); ++k)
+    pool.emplace_back([&] {
+      for (int i = next++; i < n; i = next++) {
+        try {
+          rs[static_cast<std::size_t>(i)] = brancher.branch({pushes_at[static_cast<std::size_t>(i)]}, cycle.interval_end, true);
+        } catch (...) {
+          std::lock_guard<std::mutex> l(em);
+          if (!error) error = std::current_exception();
+        }
+      }
+    });
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  TorqueTrials out;
+  for (const auto& r : rs) {
+    out.max_device_torque = std::max(out.max_device_torque, r.max_exo_torque);
+    if (r.fell || r.diverged || r.steps.size() < 2) {
+      ++out.fell;
+      continue;
+    }
+    ++out.survived;
+    std::array<std::vector<double>, 2> h, d;
+    const double t0 = r.steps.front().t, dt = r.steps[1].t - r.steps[0].t;
+    for (int k = 0; k < kCyclePoints; ++k) {
+      const double t = cycle.interval_start + (cycle.interval_end - cycle.interval_start) * k / (kCyclePoints - 1);
+      const std::size_t i = static_cast<std::size_t>(
+          std::clamp<long>(std::lround((t - t0) / dt), 0L, static_cast<long>(r.steps.size()) - 1));
+      for (int leg = 0; leg < 2; ++leg) {
+        h[leg].push_back(r.steps[i].tau[static_cast<std::size_t>(hip[leg])]);
+        d[leg].push_back(r.steps[i].exo_tau.size() > static_cast<std::size_t>(leg) ? r.steps[i].exo_tau[leg] : 0.0);
+      }
+    }
+    out.human.push_back(h);
+    out.device.push_back(d);
+  }
+  return out;
+}
+
+// Mean and SD over trials at each point of curves(trial) [101].
+std::pair<std::vector<double>, std::vector<double>> meanSd(const std::vector<std::vector<double>>& curves) {
+  std::vector<double> m(kCyclePoints, kNaN), sd(kCyclePoints, kNaN);
+  if (curves.empty()) return {m, sd};
+  for (int k = 0; k < kCyclePoints; ++k) {
+    double s = 0, s2 = 0;
+    for (const auto& c : curves) s += c[k];
+    const double mu = s / curves.size();
+    for (const auto& c : curves) s2 += (c[k] - mu) * (c[k] - mu);
+    m[k] = mu;
+    sd[k] = curves.size() > 1 ? std::sqrt(s2 / (curves.size() - 1)) : 0.0;
+  }
+  return {m, sd};
+}
+
+class TorquesSuite : public Suite {
+ public:
+  explicit TorquesSuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  std::string getName() const override { return "torques"; }
+  std::string getDescription() const override {
+    return "hip torques over random 200-800 N pushes at 30 % of the gait cycle: human, human + device, device";
+  }
+  SuiteResult run(const Thresholds& th) const override {
+    const Paths p = resolvePaths(m_o);
+    SuiteResult res;
+    Section s;
+    s.id = "torques";
+    s.title = "Hip torques after pushes, with and without the recovery device";
+    s.citation = kCitation;
+    s.paragraphs.push_back(fmt::format(
+        "Paper (Fig. 9): over 50 trials with random 200-800 N pushes at 30 % of the gait cycle, the hip torques of "
+        "the human with the recovery policy keep the profile of the human alone (minor modifications, no large "
+        "impulse), and the device's torque never exceeds its 30 N m limit. Here: {} trials, magnitudes uniform in "
+        "[{}, {}] N, directions uniform in [-{}, {}] deg (0 forward, + left), {} ms, at {} % of the left gait cycle "
+        "(left heel strike to the next, from the walk's own ground forces; the same pushes for both cases, seed {}). "
+        "Curves span that unpushed cycle; trials that fall before its end are left out of the means.",
+        m_o.torque_trials, m_o.torque_min_N, m_o.torque_max_N, m_o.torque_direction_max_deg,
+        m_o.torque_direction_max_deg, m_o.torque_push_duration * 1000, m_o.torque_phase_pct, m_o.seed));
+    std::string walk_err, dev_err;
+    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto device = tryDevice(p.device, &dev_err);
+    s.checks.push_back(inputCheck(th, "torques.walking_policy", "walking policy " + p.walk, walk_err));
+    s.checks.push_back(inputCheck(th, "torques.device", "recovery device " + p.device, dev_err));
+    std::mt19937_64 rng(m_o.seed);
+    std::uniform_real_distribution<double> mag(m_o.torque_min_N, m_o.torque_max_N);
+    std::uniform_real_distribution<double> dir(-m_o.torque_direction_max_deg, m_o.torque_direction_max_deg);
+    std::vector<std::pair<double, double>> draws;
+    for (int i = 0; i < m_o.torque_trials; ++i) {
+      const double a = mag(rng);
+      draws.emplace_back(a, dir(rng) / kRadToDeg);
+    }
+    auto trials = [&](const WalkingScene& scene, const std::string& tag, std::string* err) -> std::optional<TorqueTrials> {
+      try {
+        const PushOnset onset = scene.findPushOnset(PushTiming::LeftGaitCycle, m_o.torque_phase_pct, m_o.region.warmup);
+        std::vector<model::Push> pushes;
+        for (const auto& [a, d] : draws) pushes.push_back(model::Push{a, d, onset.time, m_o.torque_push_duration});
+        TorqueTrials t = runTorqueTrials(scene, pushes, onset, m_o.region.threads);
+        s.metrics.push_back({"torques." + tag + ".survived", static_cast<double>(t.survived), "1",
+                             fmt::format("trials still up at the end of the pushed cycle ({:.3f}-{:.3f} s, push at {:.3f} s)",
+                                         onset.interval_start, onset.interval_end, onset.time)});
+        return t;
+      } catch (const InputError& e) {
+        *err = e.what();
+        return std::nullopt;
+      }
+    };
+    std::optional<TorqueTrials> alone, with;
+    if (walker) {
+      std::string e1;
+      alone = trials(WalkingScene(walker, nullptr), "human_alone", &e1);
+      s.checks.push_back(inputCheck(th, "torques.trials_without_device", "the trials without a device can be run", e1));
+      if (device) {
+        std::string e2;
+        with = trials(WalkingScene(walker, device), "with_device", &e2);
+        s.checks.push_back(inputCheck(th, "torques.trials_with_device", "the trials with the device can be run", e2));
+      }
+    }
+    const double limit = device ? device->config.torque_limit : 30.0;
+    const char* legName[2] = {"left", "right"};
+    for (int leg = 0; leg < 2; ++leg) {
+      std::vector<std::vector<double>> ha, hw, dv;
+      if (alone)
+        for (const auto& c : alone->human) ha.push_back(c[leg]);
+      if (with)
+        for (std::size_t i = 0; i < with->human.size(); ++i) {
+          std::vector<double> sum(kCyclePoints);
+          for (int k = 0; k < kCyclePoints; ++k) sum[k] = with->human[i][leg][k] + with->device[i][leg][k];
+          hw.push_back(sum);
+          dv.push_back(with->device[i][leg]);
+        }
+      const auto [ma, sa] = meanSd(ha);
+      const auto [mw, sw] = meanSd(hw);
+      const auto [md, sd] = meanSd(dv);
+      OutputTable t;
+      t.relative_path = fmt::format("curves/hip_torques_{}.csv", legName[leg]);
+      t.columns = {"pct", "human_alone_mean_Nm", "human_alone_sd_Nm", "human_with_device_mean_Nm",
+                   "human_with_device_sd_Nm", "device_mean_Nm", "device_sd_Nm"};
+      std::vector<double> pct(kCyclePoints);
+      for (int k = 0; k < kCyclePoints; ++k) pct[k] = k;
+      t.values = {pct, ma, sa, mw, sw, md, sd};
+      if (!ha.empty() || !hw.empty()) {
+        Figure f;
+        f.stem = fmt::format("torques_hip_{}", legName[leg]);
+        f.title = fmt::format("{} hip flexion torque after a push (mean, 3 sigma)", legName[leg]);
+        f.caption = fmt::format("Blue: human alone ({} trials). Red: human plus device ({} trials). Green: the device "
+                                "alone. Bands: mean +- 3 SD. Dashed: the device's +-{} N m limit. Flexion +.",
+                                ha.size(), hw.size(), limit);
+        DataBlock b;
+        b.name = "hip";
+        b.columns = t.columns;
+        b.values = t.values;
+        f.data.push_back(b);
+        std::string plot = fmt::format(
+            "set xlabel '% of the left gait cycle (left heel strike to the next)'\nset ylabel 'hip flexion torque "
+            "(N m)'\nset key top right\nplot ");
+        bool first = true;
+        auto add = [&](int col, const char* colour, const std::string& title) {
+          plot += fmt::format("{}$hip using 1:(${}-3*${}):(${}+3*${}) with filledcurves fc rgb '{}' fs transparent solid "
+                              "0.2 notitle, $hip using 1:{} with lines lw 2 lc rgb '{}' title '{}'",
+                              first ? "" : ", ", col, col + 1, col, col + 1, colour, col, colour, title);
+          first = false;
+        };
+        if (!ha.empty()) add(2, "#1f4e9c", "human alone");
+        if (!hw.empty()) {
+          add(4, "#c0392b", "human + device");
+          add(6, "#27ae60", "device");
+        }
+        plot += fmt::format(", {} with lines dt 2 lc rgb '#27ae60' title 'device limit', -{} with lines dt 2 lc rgb "
+                            "'#27ae60' notitle",
+                            limit, limit);
+        f.gnuplot = plot;
+        s.figures.push_back(f);
+      }
+      res.tables.push_back(t);
+      // Profile change: RMS of the mean difference relative to the range of the human-alone mean.
+      double change = kNaN;
+      if (!ha.empty() && !hw.empty()) {
+        double ss = 0, lo = ma[0], hi = ma[0];
+        for (int k = 0; k < kCyclePoints; ++k) {
+          ss += (mw[k] - ma[k]) * (mw[k] - ma[k]);
+          lo = std::min(lo, ma[k]);
+          hi = std::max(hi, ma[k]);
+        }
+        change = hi > lo ? 100.0 * std::sqrt(ss / kCyclePoints) / (hi - lo) : kNaN;
+      }
+      Check c = th.makeCheck(fmt::format("torques.{}.profile_change", legName[leg]), "hip_torque_profile_change", change,
+                             fmt::format("RMS difference of the mean {} hip torque with and without the device over the "
+                                         "cycle, relative to the range of the mean without",
+                                         legName[leg]));
+      s.paragraphs.push_back(
+          std::isnan(change)
+              ? fmt::format("Ours ({} hip): the profile change cannot be computed ({}); not compared with the paper, "
+                            "counts as failed.",
+                            legName[leg], !walker ? "walking policy missing" : !device ? "device missing"
+                                                                                       : "no surviving trials in a case")
+              : fmt::format("Ours ({} hip): the mean torque with the device differs from the human alone by {:.1f} % "
+                            "of its range (RMS); this {} with the paper's 'no significant change' (band {}).",
+                            legName[leg], change, agreeWord(c.pass), c.formatThreshold()));
+      s.checks.push_back(c);
+    }
+    const double peak = with ? with->max_device_torque : kNaN;
+    Check pc = th.makeCheck("torques.device_peak", "device_hip_torque_peak", peak,
+                            "largest |device torque| in any trial (paper: never above the 30 N m limit)");
+    s.paragraphs.push_back(std::isnan(peak) ? "Ours: the device's peak torque cannot be computed (no device trials); "
+                                              "counts as failed."
+                                            : fmt::format("Ours: the device's largest torque in any trial is {:.1f} N m; "
+                                                          "this {} with the paper.",
+                                                          peak, agreeWord(pc.pass)));
+    s.checks.push_back(pc);
+    res.sections.push_back(std::move(s));
+    return res;
+  }
+
+ private:
+  ExperimentSuiteOptions m_o;
+};
+
+// ---- design ---------------------------------------------------------------------------------------
+
+class DesignSuite : public Suite {
+ public:
+  explicit DesignSuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  std::string getName() const override { return "design"; }
+  std::string getDescription() const override {
+    return "stability regions of six devices: imu / encoder / imu+encoder x sagittal / sagittal+frontal";
+  }
+  SuiteResult run(const Thresholds& th) const override {
+    const Paths p = resolvePaths(m_o);
+    SuiteResult res;
+    Section s;
+    s.id = "design";
+    s.title = "Six device designs: sensors and actuation";
+    s.citation = kCitation;
+    RegionExperimentOptions ro = m_o.region;
+    ro.timing = PushTiming::LeftSwing;
+    ro.phase_pct = m_o.stability_phase_pct;
+    s.paragraphs.push_back(fmt::format(
+        "Paper (Fig. 10): frontal actuation enlarges the stability region in all directions compared with sagittal "
+        "only; the IMU matters more than the hip encoders; IMU and encoders together are best. Devices from {}/"
+        "recovery-SENSORS-ACTUATION; pushes at {} % of the left swing; {}",
+        p.root, ro.phase_pct, regionSettings(ro)));
+    std::string walk_err;
+    const auto walker = tryWalker(p.walk, &walk_err);
+    s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
+    const std::vector<std::string> sensors{"imu", "encoder", "imu+encoder"};
+    const std::vector<std::string> actuations{"sagittal", "sagittal+frontal"};
+    std::map<std::pair<std::string, std::string>, StabilityRegion> got;
+    std::map<std::pair<std::string, std::string>, std::string> missing;
+    for (const auto& act : actuations)
+      for (const auto& sen : sensors) {
+        const std::string dir = getDeviceDir(p.root, sen, act);
+        const std::string tag = slug(sen + "_" + act);
+        std::string err;
+        const auto device = tryDevice(dir, &err);
+        s.checks.push_back(inputCheck(th, "design." + tag + ".device", "recovery device " + dir, err));
+        if (!device) {
+          missing[{sen, act}] = dir + " missing or unusable";
+          continue;
+        }
+        if (!walker) {
+          missing[{sen, act}] = "walking policy missing";
+          continue;
+        }
+        const WalkingScene scene(walker, device);
+        RegionAttempt a = tryRegion(scene, ro);
+        s.checks.push_back(inputCheck(th, "design." + tag + ".region", "the region of " + dir + " can be computed", a.error));
+        if (!a.result) {
+          missing[{sen, act}] = "region of " + dir + " not computable";
+          continue;
+        }
+        got[{sen, act}] = a.result->region;
+        addRegionMetrics(s, "design." + tag, sen + ", " + act, *a.result);
+        res.tables.push_back(regionTable("design_" + tag, a.result->region));
+      }
+    for (const auto& act : actuations) {
+      std::vector<NamedRegion> drawn;
+      for (const auto& sen : sensors)
+        if (got.count({sen, act})) drawn.push_back({sen, got[{sen, act}]});
+      if (!drawn.empty())
+        s.figures.push_back(makeStabilityRegionFigure(drawn, "design_" + slug(act), "Stability region, " + act + " actuation"));
+    }
+    auto need = [&](std::initializer_list<std::pair<std::string, std::string>> keys, std::string* why) {
+      for (const auto& k : keys)
+        if (!got.count(k)) {
+          *why = k.first + "/" + k.second + ": " + (missing.count(k) ? missing[k] : std::string("not computed"));
+          return false;
+        }
+      return true;
+    };
+    auto addFinding = [&](const std::string& name, const std::string& finding, bool computable, bool holds,
+                          const std::string& ours, const std::string& why) {
+      Check c = th.makeBoolCheck("design." + name, "paper_finding_reproduced", computable && holds,
+                                 finding + (computable ? "" : " (cannot be computed: " + why + ")"));
+      s.paragraphs.push_back(computable ? fmt::format("{}: ours {}; this {} with the paper.", finding, ours, agreeWord(holds))
+                                        : fmt::format("{}: cannot be computed ({}); counts as failed.", finding, why));
+      s.checks.push_back(c);
+    };
+    const double res_N = ro.resolution_N;
+    for (const auto& sen : sensors) {
+      std::string why;
+      const bool ok = need({{sen, "sagittal"}, {sen, "sagittal+frontal"}}, &why);
+      bool holds = false;
+      std::string ours;
+      if (ok) {
+        const auto& a = got[{sen, "sagittal"}];
+        const auto& b = got[{sen, "sagittal+frontal"}];
+        int worse = 0;
+        for (std::size_t i = 0; i < a.max_survived_N.size(); ++i)
+          if (b.max_survived_N[i] < a.max_survived_N[i] - res_N) ++worse;
+        holds = worse == 0 && b.area_N2 > a.area_N2;
+        ours = fmt::format("area {:.0f} -> {:.0f} N^2 ({:+.1f} %), smaller in {} of {} directions (beyond the {} N resolution)",
+                           a.area_N2, b.area_N2, a.area_N2 > 0 ? 100 * (b.area_N2 / a.area_N2 - 1) : kNaN, worse,
+                           a.max_survived_N.size(), res_N);
+      }
+      addFinding("frontal_enlarges." + slug(sen), "Frontal actuation enlarges the region in all directions (" + sen + ")",
+                 ok, holds, ours, why);
+    }
+    for (const auto& act : actuations) {
+      std::string why;
+      bool ok = need({{"imu", act}, {"encoder", act}}, &why);
+      addFinding("imu_over_encoder." + slug(act), "The IMU matters more than the encoders (" + act + ")", ok,
+                 ok && got[{"imu", act}].area_N2 > got[{"encoder", act}].area_N2,
+                 ok ? fmt::format("IMU {:.0f} N^2, encoder {:.0f} N^2", got[{"imu", act}].area_N2,
+                                  got[{"encoder", act}].area_N2)
+                    : "",
+                 why);
+      ok = need({{"imu", act}, {"encoder", act}, {"imu+encoder", act}}, &why);
+      addFinding("both_best." + slug(act), "IMU and encoders together are best (" + act + ")", ok,
+                 ok && got[{"imu+encoder", act}].area_N2 >= std::max(got[{"imu", act}].area_N2, got[{"encoder", act}].area_N2),
+                 ok ? fmt::format("IMU+encoder {:.0f} N^2", got[{"imu+encoder", act}].area_N2) : "", why);
+    }
+    res.sections.push_back(std::move(s));
+    return res;
+  }
+
+ private:
+  ExperimentSuiteOptions m_o;
+};
+
+}  // namespace
+
+std::string getDeviceDir(const std::string& root, const std::string& sensors, const std::string& actuation) {
+  return root + "/recovery-" + sensors + "-" + actuation;
+}
+
+std::vector<std::shared_ptr<const Suite>> makeExperimentSuites(const ExperimentSuiteOptions& o) {
+  return {std::make_shared<StabilitySuite>(o), std::make_shared<TimingSuite>(o), std::make_shared<TorquesSuite>(o),
+          std::make_shared<DesignSuite>(o)};
+}
+
+}  // namespace exoguard::validation
