@@ -12,6 +12,8 @@ add_executable(exoguard
   cmd_recovery.cpp
   cmd_evaluate.cpp
   cmd_stability.cpp
+  cmd_dataset.cpp
+  cmd_predictor.cpp
   cmd_tune.cpp
   cmd_scale.cpp
   cmd_analyze.cpp

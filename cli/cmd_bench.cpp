@@ -10,6 +10,8 @@
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
 #include "learning/bench.h"
+#include "learning/fall_predictor_training.h"
+#include "model/data_paths.h"
 #include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "model/simulation.h"
@@ -118,6 +120,13 @@ Runner addBenchCommand(CLI::App& app) {
         for (const learning::BenchResult& b : {learning::benchMlpInference(), learning::benchPpoUpdate()}) {
             j[b.name] = b.value;
             if (!*json) fmt::print("{:<24} {:>8.3g} {} ({})\n", b.name, b.value, b.unit, b.description);
+        }
+        {  // the fall predictor (issue 7): the shipped imu+encoder one, else a synthetic one
+            const learning::SvmPredictBench b = learning::benchSvmPredict(dataPath("trained/predictor-imu+encoder"));
+            j["svm_predict_us"] = b.microseconds;
+            j["svm_predict_support_vectors"] = b.support_vectors;
+            j["svm_predict_model"] = b.model;
+            if (!*json) fmt::print("{:<24} {:>8.3g} us ({} support vectors, {})\n", "svm_predict_us", b.microseconds, b.support_vectors, b.model);
         }
         j["sagittal_cost_ratio"] = j["human_steps_per_s"].get<double>() / j["human_sagittal_steps_per_s"].get<double>();
         if (*json) std::cout << j.dump(2) << "\n";

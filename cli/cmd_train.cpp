@@ -52,7 +52,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         ->capture_default_str();
     walk->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy)")->required();
     walk->add_flag("--resume", f->resume, "Continue from DIR's checkpoint");
-    const Runner recovery = addTrainRecoveryCommand(*cmd, commandLine);
+    const Runner recovery = withTrainPredictorCommand(*cmd, commandLine, addTrainRecoveryCommand(*cmd, commandLine));
     return [f, walk, recovery]() {
         if (!walk->parsed()) return recovery();
         learning::PpoConfig ppo;

@@ -20,6 +20,10 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
 Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine);
 Runner addEvaluateCommand(CLI::App& app);
 Runner addStabilityCommand(CLI::App& app);
+Runner addDatasetCommand(CLI::App& app, const std::string& commandLine);
+/// `train predictor` / `evaluate predictor` beside the existing subcommands (cmd_predictor.cpp).
+Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine, Runner other);
+Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other);
 Runner addTuneCommand(CLI::App& app);
 Runner addScaleCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     add(exoguard::cli::addTrainCommand(app, commandLine));
     add(exoguard::cli::addEvaluateCommand(app));
     add(exoguard::cli::addStabilityCommand(app));
+    add(exoguard::cli::addDatasetCommand(app, commandLine));
     add(exoguard::cli::addTuneCommand(app));
     add(exoguard::cli::addScaleCommand(app));
     add(exoguard::cli::addAnalyzeCommand(app));

@@ -52,3 +52,7 @@ exoguard_add_test(learning_walk_curriculum SOURCES test_walk_curriculum.cpp LABE
 
 # The recovery device (issue 8): torque clamp, gate, zero policy, determinism, config.
 exoguard_add_test(learning_recovery SOURCES test_recovery.cpp LABELS unit DEPS exoguard::learning)
+
+# The fall predictor (issue 7).
+exoguard_add_test(learning_fall_predictor SOURCES test_fall_predictor.cpp LABELS unit DEPS exoguard::learning exoguard::libsvm)
+exoguard_add_test(learning_fall_dataset SOURCES test_fall_dataset.cpp LABELS unit DEPS exoguard::learning)

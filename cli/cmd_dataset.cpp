@@ -1,0 +1,107 @@
+// exoguard dataset falls: labelled states for the fall predictor (issue 7); run under mpirun for
+// more ranks. Resumes an existing --out file with the same definition.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "cli/policy_setup.h"
+#include "learning/fall_dataset.h"
+#include "learning/mpi_context.h"
+#include "model/data_paths.h"
+#include "model/input_error.h"
+
+namespace exoguard::cli {
+
+std::string datasetGitCommit() {
+    std::string cmd = "git -C '" + dataRoot() + "' rev-parse HEAD 2>/dev/null";
+    std::string out;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+        char buf[128];
+        while (fgets(buf, sizeof buf, p)) out += buf;
+        pclose(p);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+    return out.empty() ? "unknown" : out;
+}
+
+std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
+                                                            learning::FallPushDistribution* pushes) {
+    if (policy == "standing") {
+        if (pushes) *pushes = learning::pushDistributionOf(learning::WalkTaskConfig{});
+        return learning::makeStandingWalker(model::ModelConfig{});
+    }
+    const WalkingPolicy w = loadWalkingPolicy(policy);
+    if (pushes) *pushes = learning::pushDistributionOf(w.task);
+    return learning::makePolicyWalker(w.policy, w.task, policy);
+}
+
+std::string defaultFallPolicy() {
+    const std::string shipped = dataPath("trained/walk");
+    return std::filesystem::exists(shipped + "/policy.exgp") ? shipped : "";
+}
+
+namespace {
+struct DatasetFlags {
+    long long samples = 0;
+    unsigned long long seed = 1;
+    std::string policy = defaultFallPolicy();
+    std::string out;
+    double horizon = 2.0, window = 1.0, delay = 0.040;
+    int chunk = 4;
+    bool quiet = false;
+};
+}  // namespace
+
+Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
+    auto* cmd = app.add_subcommand("dataset", "Generate a dataset (mpirun -np N exoguard dataset ... for N ranks)");
+    cmd->require_subcommand(1);
+    auto* falls = cmd->add_subcommand(
+        "falls", "Labelled states for the fall predictor: walk, push (the walking policy's training distribution), "
+                 "observe the delayed device sensors and the full state, label fell/recovered within the horizon");
+    auto f = std::make_shared<DatasetFlags>();
+    falls->add_option("--samples", f->samples, "Number of samples in the file")->required();
+    falls->add_option("--seed", f->seed, "Dataset seed (sample i uses its own seed from it)")->capture_default_str();
+    falls->add_option("--policy", f->policy,
+                      "Walking policy directory, or 'standing' (PD standing controller with ankle balance); default "
+                      "trained/walk when it exists")
+        ->capture_default_str();
+    falls->add_option("--out", f->out, "Dataset file (CSV with a header); an existing file is resumed")->required();
+    falls->add_option("--horizon", f->horizon, "Label: a fall within this long after the observed instant [s]")
+        ->capture_default_str();
+    falls->add_option("--observe-window", f->window, "Observed instant uniform in [onset, onset + window] [s]")
+        ->capture_default_str();
+    falls->add_option("--delay", f->delay, "The device's sensor latency [s]")->capture_default_str();
+    falls->add_option("--chunk", f->chunk, "Samples per rank between writes")->capture_default_str();
+    falls->add_flag("--quiet", f->quiet, "No progress bar");
+    return [f, commandLine]() {
+        if (f->policy.empty())
+            throw InputError("--policy: trained/walk does not exist yet: give a walking policy directory (e.g. "
+                             "trained/walk-training) or 'standing'");
+        if (f->samples < 1 || f->samples > 10000000)
+            throw InputError(fmt::format("--samples = {}: expected 1..10000000", f->samples));
+        learning::FallDatasetOptions opt;
+        opt.seed = f->seed;
+        opt.samples = f->samples;
+        opt.horizon = f->horizon;
+        opt.observe_window = f->window;
+        opt.sensors.delay = f->delay;
+        opt.chunk = f->chunk;
+        opt.progress = !f->quiet;
+        opt.command = commandLine;
+        opt.commit = datasetGitCommit();
+        model::delayInSteps(f->delay, 0.002, "--delay");
+        const auto walker = makeFallWalker(f->policy, &opt.pushes);
+        const learning::FallDatasetSummary s = learning::generateFallDataset(*walker, opt, f->out);
+        const auto& mpi = learning::MpiContext::get();
+        if (mpi.isRoot())
+            fmt::print("{}: {} samples ({} new, {} fell, {} already there) in {:.1f} s, {:.2f} samples/s on {} ranks\n",
+                       f->out, s.total, s.written, s.fell, s.skipped, s.wall_seconds,
+                       s.written / std::max(s.wall_seconds, 1e-9), mpi.getSize());
+        return 0;
+    };
+}
+
+}  // namespace exoguard::cli

@@ -1,0 +1,124 @@
+// Unit: labels of obvious cases with the standing controller, determinism for a seed, resume
+// equals an uninterrupted run, the file reads back, a resumed file must match the definition.
+#define BOOST_TEST_MODULE fall_dataset
+#include <boost/test/unit_test.hpp>
+
+#include <fstream>
+
+#include "learning/fall_dataset.h"
+#include "learning/atomic_file.h"
+#include "model/input_error.h"
+#include "scratch_dir.h"
+
+using namespace exoguard;
+using namespace exoguard::learning;
+using exoguard::learning::test::ScratchDir;
+
+namespace {
+const FallDatasetWalker& standing() {
+    static const auto w = makeStandingWalker(model::ModelConfig{});
+    return *w;
+}
+
+/// Short pushes and horizon so that a sample is ~1 s of simulation.
+FallDatasetOptions quickOptions() {
+    FallDatasetOptions o;
+    o.seed = 7;
+    o.samples = 3;
+    o.horizon = 0.5;
+    o.observe_window = 0.2;
+    o.pushes.start_min = 0.1;
+    o.pushes.start_max = 0.3;
+    o.pushes.magnitude_max = 3000;  // falls and recoveries both
+    o.progress = false;
+    o.command = "test";
+    o.commit = "test";
+    return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(huge_push_falls_no_push_recovers) {
+    FallDatasetOptions o = quickOptions();
+    o.horizon = 1.5;
+    const model::Push huge{5000.0, 0.0, 0.3, 0.05};
+    const FallSample a = labelPushedState(standing(), o, 0.0, huge, 0.1);
+    BOOST_CHECK(a.fell);
+    BOOST_CHECK(a.time_to_fall > 0 && a.time_to_fall <= 1.5);
+    BOOST_CHECK_CLOSE(a.observe_time, 0.4, 1e-6);
+    const model::Push none{0.0, 0.0, 0.3, 0.05};
+    const FallSample b = labelPushedState(standing(), o, 0.0, none, 0.1);
+    BOOST_CHECK(!b.fell);
+    BOOST_CHECK_EQUAL(b.time_to_fall, -1);
+    // The device's reading is 40 ms old: 30 ms into the push the person moves forward, the
+    // delayed COM velocity is still that of standing.
+    const FallSample c = labelPushedState(standing(), o, 0.0, huge, 0.03);
+    BOOST_CHECK_GT(c.v_GCom[0], 0.5);
+    BOOST_CHECK_SMALL(c.reading.v_GCom[0], 0.02);
+    BOOST_CHECK_GT(a.reading.v_GCom[0], 1.0);  // 100 ms in, the device sees it
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_file_other_seed_other_file) {
+    ScratchDir dir("determinism");
+    const FallDatasetOptions o = quickOptions();
+    const auto pa = (dir.path() / "a.csv").string(), pb = (dir.path() / "b.csv").string(),
+               pc = (dir.path() / "c.csv").string();
+    const FallDatasetSummary sa = generateFallDataset(standing(), o, pa);
+    BOOST_CHECK_EQUAL(sa.written, 3);
+    generateFallDataset(standing(), o, pb);
+    BOOST_CHECK(readWholeFile(pa) == readWholeFile(pb));
+    FallDatasetOptions other = o;
+    other.seed = 8;
+    generateFallDataset(standing(), other, pc);
+    const FallDataset a = readFallDataset(pa), c = readFallDataset(pc);
+    BOOST_REQUIRE_EQUAL(a.samples.size(), 3u);
+    BOOST_CHECK_NE(a.samples[0].push.magnitude, c.samples[0].push.magnitude);
+    // One sample alone gives the same as in the file (per-sample seeds).
+    const FallSample one = simulateFallSample(standing(), o, 2);
+    BOOST_CHECK_CLOSE(one.push.magnitude, a.samples[2].push.magnitude, 1e-6);
+    BOOST_CHECK_EQUAL(one.fell, a.samples[2].fell);
+    BOOST_CHECK_CLOSE(one.reading.v_GCom[0] + 10, a.samples[2].reading.v_GCom[0] + 10, 1e-6);
+    BOOST_CHECK_EQUAL(a.header["definition"]["seed"], 7);
+    BOOST_CHECK_EQUAL(a.header["definition"]["walker"]["kind"], "standing");
+}
+
+BOOST_AUTO_TEST_CASE(resume_equals_an_uninterrupted_run) {
+    ScratchDir dir("resume");
+    FallDatasetOptions o = quickOptions();
+    o.chunk = 1;
+    const auto whole = (dir.path() / "whole.csv").string(), cut = (dir.path() / "cut.csv").string();
+    generateFallDataset(standing(), o, whole);
+    FallDatasetOptions first = o;
+    first.stop_after = 1;  // as if killed after the first write
+    BOOST_CHECK_EQUAL(generateFallDataset(standing(), first, cut).total, 1);
+    {  // and killed in the middle of the next line
+        std::ofstream(cut, std::ios::app) << "1,0,0,123.4";
+    }
+    const FallDatasetSummary s = generateFallDataset(standing(), o, cut);
+    BOOST_CHECK_EQUAL(s.skipped, 1);
+    BOOST_CHECK_EQUAL(s.written, 2);
+    BOOST_CHECK(readWholeFile(whole) == readWholeFile(cut));
+    // Nothing left to do: the file stays as it is.
+    BOOST_CHECK_EQUAL(generateFallDataset(standing(), o, cut).written, 0);
+    BOOST_CHECK(readWholeFile(whole) == readWholeFile(cut));
+    // Another definition does not resume into this file.
+    FallDatasetOptions changed = o;
+    changed.horizon = 0.6;
+    try {
+        generateFallDataset(standing(), changed, cut);
+        BOOST_FAIL("resumed with another horizon");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "same definition"));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_files_are_errors) {
+    ScratchDir dir("bad");
+    BOOST_CHECK_THROW(readFallDataset((dir.path() / "none.csv").string()), InputError);
+    const auto p = dir.write("x.csv", "a,b\n1,2\n");
+    try {
+        readFallDataset(p.string());
+        BOOST_FAIL("read a file without the header");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "line 1"));
+    }
+}

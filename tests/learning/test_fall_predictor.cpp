@@ -1,0 +1,146 @@
+// Unit: feature scaling round-trips, a separable synthetic set is learned perfectly (and the dense
+// prediction equals libsvm's), the metrics by hand, a malformed predictor directory is an error.
+#define BOOST_TEST_MODULE fall_predictor
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include <libsvm/svm.h>
+
+#include "learning/fall_predictor.h"
+#include "learning/fall_predictor_training.h"
+#include "learning/svm_scaling.h"
+#include "learning/svm_training.h"
+#include "model/input_error.h"
+#include "scratch_dir.h"
+
+using namespace exoguard;
+using namespace exoguard::learning;
+using exoguard::learning::test::ScratchDir;
+
+BOOST_AUTO_TEST_CASE(scaling_round_trips_exactly) {
+    ScratchDir dir("scaling");
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::vector<std::vector<double>> rows(50, std::vector<double>(4));
+    for (auto& r : rows) r = {3 + 0.1 * n(rng), -1e3 * n(rng), 1e-6 * n(rng), 7.0};  // last: constant
+    const FeatureScaling s = FeatureScaling::fit(rows, {"a", "b", "c", "d"});
+    BOOST_CHECK_EQUAL(s.scale[3], 1.0);  // a constant feature is not divided by zero
+    s.save((dir.path() / "scaling.txt").string());
+    const FeatureScaling t = FeatureScaling::load((dir.path() / "scaling.txt").string());
+    BOOST_CHECK(t.names == s.names);
+    BOOST_CHECK(t.offset == s.offset);  // bit for bit (17 digits)
+    BOOST_CHECK(t.scale == s.scale);
+    BOOST_CHECK(t.apply(rows[7]) == s.apply(rows[7]));
+    // Scaled columns have mean 0 and SD 1.
+    double m = 0, v = 0;
+    for (const auto& r : rows) m += s.apply(r)[1];
+    m /= rows.size();
+    for (const auto& r : rows) v += std::pow(s.apply(r)[1] - m, 2);
+    BOOST_CHECK_SMALL(m, 1e-12);
+    BOOST_CHECK_CLOSE(v / rows.size(), 1.0, 1e-9);
+    // A bad scale is an error naming the file and line.
+    dir.write("bad.txt", "# exoguard feature scaling v1\nfeature,offset,scale\na,0,-1\n");
+    try {
+        FeatureScaling::load((dir.path() / "bad.txt").string());
+        BOOST_FAIL("accepted a negative scale");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "bad.txt: line 3"));
+    }
+}
+
+namespace {
+/// Samples whose imu+encoder features separate by the sign of dw_x, with a margin.
+std::vector<FallSample> separableSamples(int n, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<FallSample> out;
+    for (int i = 0; i < n; ++i) {
+        FallSample s;
+        s.index = i;
+        s.fell = i % 2 == 1;
+        s.reading.dw_GE = SimTK::Vec3((s.fell ? 1.0 : -1.0) * (2.0 + 3.0 * (u(rng) + 1)), 20 * u(rng), 20 * u(rng));
+        s.reading.w_GE = SimTK::Vec3(u(rng), u(rng), u(rng));
+        s.reading.hip_q = {0.3 * u(rng), 0.3 * u(rng), 0, 0};
+        s.reading.hip_u = {2 * u(rng), 2 * u(rng), 0, 0};
+        s.push.direction = u(rng) * SimTK::Pi / 2;
+        out.push_back(s);
+    }
+    return out;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(separable_set_is_learned_perfectly) {
+    ScratchDir dir("separable");
+    FallDataset data;
+    data.header = {{"definition", {{"horizon_s", 2.0}, {"sensor_delay_s", 0.04}}}};
+    data.samples = separableSamples(300, 1);
+    PredictorTrainOptions opt;
+    opt.sensors = model::SensorSet::ImuEncoder;
+    opt.C_grid = {1, 100};
+    opt.gamma_grid = {0.03, 0.3};
+    opt.data_path = "synthetic";
+    const PredictorTrainResult r = trainFallPredictor(data, opt, dir.path().string());
+    BOOST_CHECK_EQUAL(r.cv_accuracy, 1.0);
+    BOOST_CHECK_EQUAL(r.metadata["grid"].size(), 4u);
+    const FallPredictor p = FallPredictor::load(dir.path().string());
+    BOOST_CHECK(p.sensors() == model::SensorSet::ImuEncoder);
+    BOOST_CHECK_EQUAL(p.featureCount(), 10);
+    BOOST_CHECK_EQUAL(p.horizon(), 2.0);
+    // Every training sample and every fresh one on the right side of 0.5.
+    svm_model* m = svm_load_model((dir.path() / "model.svm").string().c_str());
+    BOOST_REQUIRE(m);
+    const FeatureScaling s = FeatureScaling::load((dir.path() / "scaling.txt").string());
+    int wrong = 0;
+    double maxDiff = 0;
+    for (const auto& set : {data.samples, separableSamples(200, 2)})
+        for (const FallSample& x : set) {
+            const double pf = p.fallProbability(x.reading);
+            wrong += (pf >= 0.5) != x.fell;
+            const double lib = libsvmProbabilityOfOne(*m, s.apply(model::sensorFeatures(x.reading, p.sensors())));
+            maxDiff = std::max(maxDiff, std::abs(pf - lib));
+        }
+    svm_free_and_destroy_model(&m);
+    BOOST_CHECK_EQUAL(wrong, 0);
+    BOOST_CHECK_SMALL(maxDiff, 1e-9);  // the dense kernel sum is libsvm's own prediction
+    // Training repeats exactly (libsvm's rand() seeded).
+    ScratchDir dir2("separable2");
+    trainFallPredictor(data, opt, dir2.path().string());
+    std::ifstream a(dir.path() / "model.svm"), b(dir2.path() / "model.svm");
+    const std::string ta((std::istreambuf_iterator<char>(a)), {}), tb((std::istreambuf_iterator<char>(b)), {});
+    BOOST_CHECK(ta == tb);
+    // Wrong feature count is an error.
+    BOOST_CHECK_THROW(p.fallProbability(std::vector<double>(3, 0.0)), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(one_class_is_an_error) {
+    ScratchDir dir("oneclass");
+    FallDataset data;
+    data.samples = separableSamples(20, 3);
+    for (auto& s : data.samples) s.fell = false;
+    PredictorTrainOptions opt;
+    BOOST_CHECK_THROW(trainFallPredictor(data, opt, dir.path().string()), InputError);
+}
+
+BOOST_AUTO_TEST_CASE(metrics_by_hand) {
+    // p: 0.9 (1), 0.8 (0), 0.7 (1), 0.2 (0), 0.1 (1): TP 2, FP 1, FN 1, TN 1.
+    const BinaryMetrics m = binaryMetrics({0.9, 0.8, 0.7, 0.2, 0.1}, {1, 0, 1, 0, 1});
+    BOOST_CHECK_CLOSE(m.accuracy, 3.0 / 5, 1e-12);
+    BOOST_CHECK_CLOSE(m.precision, 2.0 / 3, 1e-12);
+    BOOST_CHECK_CLOSE(m.recall, 2.0 / 3, 1e-12);
+    // Pairs (pos, neg) with pos above: (0.9,0.8) (0.9,0.2) (0.7,0.2) = 3 of 6.
+    BOOST_CHECK_CLOSE(m.roc_auc, 3.0 / 6, 1e-12);
+    BOOST_CHECK_CLOSE(binaryMetrics({0.5, 0.5}, {1, 0}).roc_auc, 0.5, 1e-12);  // a tie counts one half
+}
+
+BOOST_AUTO_TEST_CASE(missing_files_are_errors) {
+    ScratchDir dir("missing");
+    try {
+        FallPredictor::load(dir.path().string());
+        BOOST_FAIL("loaded an empty directory");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "metadata.json is missing"));
+    }
+}
