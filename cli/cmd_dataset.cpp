@@ -51,6 +51,7 @@ struct DatasetFlags {
     std::string out;
     double horizon = 2.0, window = 1.0, delay = 0.040;
     int chunk = 4;
+    std::vector<double> onset;
     bool quiet = false;
 };
 }  // namespace
@@ -74,6 +75,10 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
     falls->add_option("--observe-window", f->window, "Observed instant uniform in [onset, onset + window] [s]")
         ->capture_default_str();
     falls->add_option("--delay", f->delay, "The device's sensor latency [s]")->capture_default_str();
+    falls->add_option("--push-onset", f->onset,
+                      "Push onset uniform in [MIN, MAX] after walking starts [s]; default: the walking policy's "
+                      "training distribution (first push)")
+        ->expected(2);
     falls->add_option("--chunk", f->chunk, "Samples per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
     return [f, commandLine]() {
@@ -94,6 +99,13 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         opt.commit = datasetGitCommit();
         model::delayInSteps(f->delay, 0.002, "--delay");
         const auto walker = makeFallWalker(f->policy, &opt.pushes);
+        if (!f->onset.empty()) {
+            if (!(f->onset[0] >= 0.05 && f->onset[1] >= f->onset[0] && f->onset[1] <= 60))
+                throw InputError(fmt::format("--push-onset {} {}: expected 0.05 <= MIN <= MAX <= 60 s", f->onset[0],
+                                             f->onset[1]));
+            opt.pushes.start_min = f->onset[0];
+            opt.pushes.start_max = f->onset[1];
+        }
         const learning::FallDatasetSummary s = learning::generateFallDataset(*walker, opt, f->out);
         const auto& mpi = learning::MpiContext::get();
         if (mpi.isRoot())
