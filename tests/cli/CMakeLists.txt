@@ -40,3 +40,11 @@ add_test(NAME cli_stability_1_and_2_ranks
   COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 100 --max 400 --warmup 0 --settle 0.4 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk-training)
 set_tests_properties(cli_stability_1_and_2_ranks PROPERTIES LABELS unit TIMEOUT 300)
+# The fall dataset and predictor (issue 7): bad input exits 2; 2 ranks write what 1 rank writes.
+add_test(NAME cli_fall_predictor_bad_input_exits_2
+  COMMAND sh -c "rm -f cli_falls_bad.csv; \"$0\" dataset falls --samples 0 --policy standing --out cli_falls_bad.csv 2>e1.txt; test $? -eq 2 && grep -q 'samples = 0' e1.txt && test ! -e cli_falls_bad.csv && \"$0\" train predictor --sensors elbow --data x.csv --out y 2>e2.txt; test $? -eq 2 && grep -q elbow e2.txt && \"$0\" evaluate predictor /nonexistent/pred 2>e3.txt; test $? -eq 2 && grep -q /nonexistent/pred e3.txt" ${EXO})
+set_tests_properties(cli_fall_predictor_bad_input_exits_2 PROPERTIES LABELS unit)
+add_test(NAME cli_dataset_falls_2ranks
+  COMMAND sh -c "rm -f cli_falls1.csv cli_falls2.csv; F='dataset falls --samples 4 --policy standing --push-onset 0.1 0.2 --horizon 0.4 --observe-window 0.2 --quiet'; \"$1\" $F --out cli_falls1.csv > /dev/null && \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $F --out cli_falls2.csv > o2.txt && grep -q 'on 2 ranks' o2.txt && test $(wc -l < cli_falls2.csv) -eq 7 && tail -n +3 cli_falls1.csv > falls_a.txt && tail -n +3 cli_falls2.csv > falls_b.txt && cmp falls_a.txt falls_b.txt"
+  ${MPIEXEC_EXECUTABLE} ${EXO})
+set_tests_properties(cli_dataset_falls_2ranks PROPERTIES LABELS unit TIMEOUT 120)
