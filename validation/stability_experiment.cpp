@@ -32,24 +32,6 @@ std::string formatTimes(const std::vector<double>& v) {
   return s.empty() ? "none" : s;
 }
 
-// Runs the device controllers of every slot in lockstep on the approach, so that each slot's copy
-// has the same state at the branch point but references its own policy.
-class LockstepExo : public controllers::ExoController {
- public:
-  explicit LockstepExo(std::vector<learning::RecoveryController*> all) : m_all(std::move(all)) {}
-  void reset() override {
-    for (auto* c : m_all) c->reset();
-  }
-  void compute(const model::DeviceReading& delayed, std::vector<double>& torques) override {
-    m_all.front()->compute(delayed, torques);
-    for (std::size_t k = 1; k < m_all.size(); ++k) m_all[k]->compute(delayed, m_scratch);
-  }
-
- private:
-  std::vector<learning::RecoveryController*> m_all;
-  std::vector<double> m_scratch;
-};
-
 }  // namespace
 
 WalkerPolicy loadWalkerPolicy(const std::string& dir) {
@@ -85,16 +67,19 @@ PushTiming parsePushTiming(const std::string& text, const std::string& what) {
 WalkingScene::WalkingScene(std::shared_ptr<const WalkerPolicy> walker,
                            std::shared_ptr<const learning::RecoveryDevice> device)
     : m_walker(std::move(walker)), m_device(std::move(device)) {
-  model::ModelConfig mc;
-  mc.exo.variant = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
-                            : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
-  if (m_device) mc.exo.torque_limit = std::min(mc.exo.torque_limit, m_device->config.torque_limit);
-  m_system = std::make_unique<model::HumanExoSystem>(
-      model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+  m_system = makeSystem();
   m_reference = std::make_unique<model::ReferenceMotion>(
       model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
   m_initial = m_system->makeDefaultState();
   model::applyReferencePose(*m_system, m_reference->sample(0.0), m_initial);
+}
+
+std::unique_ptr<model::HumanExoSystem> WalkingScene::makeSystem() const {
+  model::ModelConfig mc;
+  mc.exo.variant = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
+                            : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
+  if (m_device) mc.exo.torque_limit = std::min(mc.exo.torque_limit, m_device->config.torque_limit);
+  return std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
 }
 
 controllers::RolloutOptions WalkingScene::makeRolloutOptions(double duration, bool record) const {
@@ -186,49 +171,67 @@ PushOnset WalkingScene::findPushOnset(PushTiming timing, double pct, double warm
 // ---- PushBrancher -------------------------------------------------------------------------------
 
 struct PushBrancher::Slot {
+  std::unique_ptr<model::HumanExoSystem> system;
+  std::unique_ptr<model::ReferenceMotion> reference;
   learning::ExportedPolicy walker_policy;
   std::unique_ptr<learning::WalkPolicyController> human;
   learning::ExportedPolicy device_policy;
   std::unique_ptr<learning::RecoveryController> exo;
+  model::Snapshot snapshot;
+  std::string error;  // of the approach
 };
 
 PushBrancher::PushBrancher(const WalkingScene& scene, double onset_time, int slots) : m_scene(scene) {
   if (slots < 1 || slots > 64) throw InputError(fmt::format("threads = {}: expected 1..64", slots));
-  const model::HumanExoSystem& sys = scene.getSystem();
   const learning::RecoveryDevice* device = scene.getDevice();
-  model::Simulation sim(sys);
-  sim.initialize(scene.getInitialState());
-  const double dt = sim.getControlInterval();
+  const double dt = 0.002;
   m_onset = onset_time;
   m_branchTime = std::max(0.0, roundToStep(onset_time - kLead, dt));
-  for (int k = 0; k < slots; ++k) {
-    auto s = std::make_unique<Slot>();
-    s->walker_policy = scene.getWalker().policy;
+  for (int k = 0; k < slots; ++k) m_slots.push_back(std::make_unique<Slot>());
+  auto approach = [&](Slot& s) {
+    s.system = scene.makeSystem();
+    s.reference = std::make_unique<model::ReferenceMotion>(
+        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *s.system));
+    SimTK::State initial = s.system->makeDefaultState();
+    model::applyReferencePose(*s.system, s.reference->sample(0.0), initial);
+    model::Simulation sim(*s.system);
+    sim.initialize(initial);
+    if (sim.getControlInterval() != dt)
+      throw InputError(fmt::format("control interval {} s: the brancher expects {} s", sim.getControlInterval(), dt));
+    s.walker_policy = scene.getWalker().policy;
+    s.human = std::make_unique<learning::WalkPolicyController>(*s.system, *s.reference, s.walker_policy,
+                                                               scene.getWalker().task);
     if (device) {
-      s->device_policy = device->policy;
-      s->exo = std::make_unique<learning::RecoveryController>(s->device_policy, device->config, device->predictor, dt);
+      s.device_policy = device->policy;
+      s.exo = std::make_unique<learning::RecoveryController>(s.device_policy, device->config, device->predictor, dt);
     }
-    m_slots.push_back(std::move(s));
-  }
-  learning::WalkPolicyController approach(sys, scene.getReference(), m_slots.front()->walker_policy,
-                                          scene.getWalker().task);
-  std::vector<learning::RecoveryController*> exos;
-  for (auto& s : m_slots)
-    if (s->exo) exos.push_back(s->exo.get());
-  LockstepExo lockstep(exos);
-  if (m_branchTime > 0) {
-    const controllers::RolloutResult a =
-        controllers::runRollout(sim, approach, device ? &lockstep : nullptr, scene.makeRolloutOptions(m_branchTime, false));
-    if (a.fell || a.diverged)
-      throw InputError(fmt::format("walking policy {}{}: the walker fell at {:.3f} s ({}), before the push at {:.3f} s",
-                                   scene.getWalker().dir, device ? " with the device" : "", a.fall_time,
-                                   a.diverged ? a.divergence : a.fall_reason, onset_time));
-  } else {
-    approach.reset(sys, sim.getState());
-    lockstep.reset();
-  }
-  m_snapshot = sim.saveSnapshot();
-  for (auto& s : m_slots) s->human = std::make_unique<learning::WalkPolicyController>(approach, s->walker_policy);
+    if (m_branchTime > 0) {
+      const controllers::RolloutResult a =
+          controllers::runRollout(sim, *s.human, s.exo.get(), scene.makeRolloutOptions(m_branchTime, false));
+      if (a.fell || a.diverged)
+        s.error = fmt::format("walking policy {}{}: the walker fell at {:.3f} s ({}), before the push at {:.3f} s",
+                              scene.getWalker().dir, device ? " with the device" : "", a.fall_time,
+                              a.diverged ? a.divergence : a.fall_reason, onset_time);
+    } else {
+      s.human->reset(*s.system, sim.getState());
+      if (s.exo) s.exo->reset();
+    }
+    s.snapshot = sim.saveSnapshot();
+  };
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(slots));
+  for (int k = 0; k < slots; ++k)
+    pool.emplace_back([&, k] {
+      try {
+        approach(*m_slots[static_cast<std::size_t>(k)]);
+      } catch (...) {
+        errors[static_cast<std::size_t>(k)] = std::current_exception();
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (!m_slots.front()->error.empty()) throw InputError(m_slots.front()->error);
   for (int k = slots - 1; k >= 0; --k) m_free.push_back(k);
 }
 
@@ -258,8 +261,8 @@ controllers::RolloutResult PushBrancher::branch(const std::vector<model::Push>& 
   learning::WalkPolicyController human(*slot.human, slot.walker_policy);
   std::unique_ptr<learning::RecoveryController> exo;
   if (slot.exo) exo = std::make_unique<learning::RecoveryController>(*slot.exo);  // references slot.device_policy
-  model::Simulation sim(m_scene.getSystem());
-  sim.restoreSnapshot(m_snapshot);
+  model::Simulation sim(*slot.system);
+  sim.restoreSnapshot(slot.snapshot);
   controllers::RolloutOptions o = m_scene.makeRolloutOptions(std::max(0.0, until - m_branchTime), record);
   o.pushes = pushes;
   o.reset_controllers = false;

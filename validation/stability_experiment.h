@@ -78,6 +78,8 @@ class WalkingScene {
   const SimTK::State& getInitialState() const { return m_initial; }
   /// Rollout options of this scene (sensor delay of the device) without pushes.
   controllers::RolloutOptions makeRolloutOptions(double duration, bool record) const;
+  /// A new system like getSystem() (the same model and exoskeleton), for a thread of its own.
+  std::unique_ptr<model::HumanExoSystem> makeSystem() const;
   /// Index (0..22) of a human coordinate; @throws InputError if there is none of that name.
   int getCoordinateIndex(const std::string& name) const;
 
@@ -102,9 +104,12 @@ class WalkingScene {
   SimTK::State m_initial;
 };
 
-/// One saved walking state shortly before a push onset, and `slots` independent copies of the
-/// controllers (one per thread: policy inference uses work buffers) from which branches run.
-/// branch() is thread-safe; at most `slots` branches run at once (more wait).
+/// One saved walking state shortly before a push onset, from which branches run. Each of `slots`
+/// slots (one per thread) has its own Simbody system, reference, policies and controllers and walks
+/// the approach itself (deterministic: the same saved state in every slot), because neither policy
+/// inference (work buffers) nor a Simbody system realising several states at once is thread-safe
+/// (a shared system gave different regions on 1 and 2 threads). branch() is thread-safe; at most
+/// `slots` branches run at once (more wait).
 class PushBrancher {
  public:
   /// Walks from the scene's initial state to @p onset_time − lead (lead: 0.1 s, so that the device's
@@ -124,7 +129,6 @@ class PushBrancher {
   struct Slot;
   const WalkingScene& m_scene;
   double m_onset = 0, m_branchTime = 0;
-  model::Snapshot m_snapshot;
   std::vector<std::unique_ptr<Slot>> m_slots;
   mutable std::mutex m_mutex;
   mutable std::vector<int> m_free;

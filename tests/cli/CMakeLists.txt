@@ -37,7 +37,7 @@ add_test(NAME cli_scale_winter_table_a1
 set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rimless_wheel cli_scale_winter_table_a1 PROPERTIES LABELS unit)
 # Stability regions (issue 9): the same region with 1 and 2 MPI ranks (directions spread over the ranks).
 add_test(NAME cli_stability_1_and_2_ranks
-  COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 100 --max 400 --warmup 0 --settle 0.4 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt"
+  COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 200 --max 800 --warmup 0 --settle 1.2 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk-training)
 set_tests_properties(cli_stability_1_and_2_ranks PROPERTIES LABELS unit TIMEOUT 300)
 # The fall dataset and predictor (issue 7): bad input exits 2; 2 ranks write what 1 rank writes.

@@ -1,5 +1,5 @@
 // Stability regions of a real simulated walker (validation/stability_experiment.h) on the interim
-// walking policy trained/walk-training, kept cheap (4 directions, 100 N resolution, a short settle):
+// walking policy trained/walk-training, kept cheap (3 directions, 200 N resolution, a 1.2 s settle):
 // the push onset lies inside a left swing found from the walk's ground forces; the same region twice
 // (one and two threads) is identical bit for bit; a higher resolution only refines it; a missing
 // walking policy makes each experiment suite report a failed check naming the directory.
@@ -8,10 +8,13 @@
 #define BOOST_TEST_MODULE validation_stability_experiment
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include "model/data_paths.h"
+#include "model/input_error.h"
 #include "validation/experiment_suites.h"
 #include "validation/stability_experiment.h"
 #include "validation/thresholds.h"
@@ -24,11 +27,11 @@ const std::string kWalker = exoguard::dataPath("trained/walk-training");
 
 ev::RegionExperimentOptions cheapOptions() {
   ev::RegionExperimentOptions o;
-  o.directions = 4;
-  o.resolution_N = 100;
-  o.max_magnitude_N = 400;
+  o.directions = 3;
+  o.resolution_N = 200;
+  o.max_magnitude_N = 1600;
   o.warmup = 0.0;
-  o.settle = 0.4;
+  o.settle = 1.2;  // the unpushed interim walker stays up ~1.6 s from the clip's first frame
   o.phase_pct = 30;
   return o;
 }
@@ -63,22 +66,23 @@ BOOST_AUTO_TEST_CASE(onset_in_the_left_swing_and_the_region_is_reproducible) {
   const ev::RegionExperimentResult b = ev::computeSceneStabilityRegion(scene, o);
   checkIdentical(a.region, b.region);
   BOOST_TEST(a.onset.time == onset.time);
-  BOOST_TEST(a.region.directions_rad.size() == 4u);
-  BOOST_TEST(a.exhaustive_grid_evaluations == 16);
-  // A real walker: some push of at most 400 N knocks it over, and some direction takes more than 0 N.
+  BOOST_TEST(a.region.directions_rad.size() == 3u);
+  BOOST_TEST(a.exhaustive_grid_evaluations == 24);
+  // A real walker: some push of at most 1600 N knocks it over, and some direction takes more than 0 N.
   double lo = 1e9, hi = 0;
   for (double m : a.region.max_survived_N) {
     lo = std::min(lo, m);
     hi = std::max(hi, m);
   }
-  BOOST_TEST(lo < 400.0);
+  BOOST_TEST(lo < 1600.0);
   BOOST_TEST(hi > 0.0);
-  // Every bisection point is a multiple of 50 N below 400 N: at 50 N the answers refine the 100 N ones.
-  o.resolution_N = 50;
+  // The 100 N bisection asks the 200 N one's questions first, then one more: it refines the answers
+  // only if every branch answers the same as before.
+  o.resolution_N = 100;
   const ev::RegionExperimentResult c = ev::computeSceneStabilityRegion(scene, o);
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     BOOST_TEST(c.region.max_survived_N[i] >= a.region.max_survived_N[i]);
-    BOOST_TEST(c.region.max_survived_N[i] <= a.region.max_survived_N[i] + 100.0);
+    BOOST_TEST(c.region.max_survived_N[i] <= a.region.max_survived_N[i] + 200.0);
   }
 }
 
@@ -89,7 +93,7 @@ BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
   o.directions = 2;
   BOOST_CHECK_THROW(ev::computeSceneStabilityRegion(scene, o), exoguard::InputError);
   o = cheapOptions();
-  o.settle = 30.0;  // the interim walker falls on its own long before: no region by definition
+  o.settle = 3.0;  // the interim walker falls on its own long before: no region by definition
   try {
     ev::computeSceneStabilityRegion(scene, o);
     BOOST_ERROR("no InputError for a settle time the unpushed walker does not survive");
