@@ -19,7 +19,7 @@ set_tests_properties(cli_train_walk_2ranks PROPERTIES LABELS unit TIMEOUT 300)
 # third, run it with simulate --device; bad device flags exit 2.
 add_test(NAME cli_train_recovery_resume_and_simulate_device
   COMMAND sh -c "rm -rf cli_rec_out; \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$2\" --config \"$1\" --out cli_rec_out > rec.txt 2>&1 || { cat rec.txt; exit 1; }; grep -q '\"iterations\": 2' cli_rec_out/metadata.json && grep -q 'sensors = \"imu+encoder\"' cli_rec_out/device.toml && sed 's/^total_samples = 256/total_samples = 384/' \"$1\" > rec3.toml && \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$2\" --config rec3.toml --resume --out cli_rec_out > rec.txt 2>&1 || { cat rec.txt; exit 1; }; grep -q '\"iterations\": 3' cli_rec_out/metadata.json && \"$0\" simulate --policy \"$2\" --device cli_rec_out --duration 0.2 --json > dev.json && grep -q '\"device_active_intervals\"' dev.json && grep -q '\"exo\": \"sagittal\"' dev.json && grep -q '\"max_exo_torque_Nm\"' dev.json"
-  ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_tiny.toml ${PROJECT_SOURCE_DIR}/trained/walk-training)
+  ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_tiny.toml ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
 add_test(NAME cli_train_recovery_bad_input_exits_2
   COMMAND sh -c "\"$0\" train recovery --sensors gps --actuation sagittal --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q \"'gps'\" e.txt && test ! -e cli_rec_bad && \"$0\" train recovery --sensors imu --actuation sagittal+frontal --walk /nonexistent/walk --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walk e.txt && test ! -e cli_rec_bad && \"$0\" simulate --device /nonexistent/dev 2>e.txt; test $? -eq 2 && grep -q /nonexistent/dev e.txt"
   ${EXO})
@@ -38,7 +38,7 @@ set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rim
 # Stability regions (issue 9): the same region with 1 and 2 MPI ranks (directions spread over the ranks).
 add_test(NAME cli_stability_1_and_2_ranks
   COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 200 --max 800 --warmup 0 --settle 1.2 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt"
-  ${MPIEXEC_EXECUTABLE} ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk-training)
+  ${MPIEXEC_EXECUTABLE} ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
 set_tests_properties(cli_stability_1_and_2_ranks PROPERTIES LABELS unit TIMEOUT 300)
 # The fall dataset and predictor (issue 7): bad input exits 2; 2 ranks write what 1 rank writes.
 add_test(NAME cli_fall_predictor_bad_input_exits_2

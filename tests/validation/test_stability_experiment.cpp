@@ -1,5 +1,5 @@
 // Stability regions of a real simulated walker (validation/stability_experiment.h) on the interim
-// walking policy trained/walk-training, kept cheap (3 directions, 200 N resolution, a 1.2 s settle):
+// walking policy tests/data/interim_walker (frozen copy of trained/walk-training), kept cheap (3 directions, 200 N resolution, a 1.2 s settle):
 // the push onset lies inside a left swing found from the walk's ground forces; the same region twice
 // (one and two threads) is identical bit for bit; a higher resolution only refines it; a missing
 // walking policy makes each experiment suite report a failed check naming the directory.
@@ -23,7 +23,7 @@ namespace ev = exoguard::validation;
 
 namespace {
 
-const std::string kWalker = exoguard::dataPath("trained/walk-training");
+const std::string kWalker = exoguard::dataPath("tests/data/interim_walker");
 
 ev::RegionExperimentOptions cheapOptions() {
   ev::RegionExperimentOptions o;
