@@ -315,7 +315,10 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
         }
         std::mt19937_64 orng(opt.online_seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
-        // False alarms: alarm onsets (rising edges) not followed by a fall within the horizon.
+        // False alarms: alarm onsets (rising edges) not followed by a fall within the horizon,
+        // counted from the earliest push onset of the data (the dataset holds no state before it:
+        // the first moments settle from the start pose).
+        const double settle = d.start_min;
         long long falseAlarms = 0, unpushedFalls = 0;
         double counted = 0;
         const int episodes = std::max(1, static_cast<int>(std::ceil(opt.walk_seconds / opt.episode_seconds)));
@@ -324,15 +327,17 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
             bool prev = false;
             const double fall = monitor(*walker, predictor, sensorCfg, u01(orng), {}, opt.episode_seconds,
                                         [&](double t, bool alarm) {
+                                            if (t < settle) return;  // an alarm on at `settle` counts
                                             if (alarm && !prev) onsets.push_back(t);
                                             prev = alarm;
                                         });
             const double end = fall < 0 ? opt.episode_seconds : std::max(0.0, fall - horizon);
             unpushedFalls += fall >= 0;
-            counted += end;
+            counted += std::max(0.0, end - settle);
             for (double t : onsets) falseAlarms += t < end;
         }
         j["walk_seconds"] = counted;
+        j["walk_counted_from_s"] = settle;
         j["walk_episodes"] = episodes;
         j["unpushed_falls"] = unpushedFalls;
         j["false_alarms"] = falseAlarms;
