@@ -18,7 +18,7 @@ namespace exoguard::cli {
 
 namespace {
 struct ValidateFlags {
-    std::string motion, policy, out = "validation_report";
+    std::string motion, policy, model_file, out = "validation_report";
     std::vector<std::string> suites;
     bool no_figures = false;
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
@@ -33,6 +33,11 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--suite", f->suites, "Run only this suite (repeatable); default: all");
     cmd->add_option("--out", f->out, "Report directory")->capture_default_str();
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
+    // Only with --policy: the clip's table is retargeted to the default model's dimensions, so its
+    // pelvis path floats or sinks on another model and its gait events (hence every curve) shift.
+    cmd->add_option("--model", f->model_file,
+                    "Human model description (TOML, e.g. from exoguard scale) that the --policy walks; default: the kima port")
+        ->needs("--policy");
     // The paper's experiments (validation/experiment_suites.h); --policy is their walking policy too.
     auto& ex = f->experiments;
     ex.region.threads = 2;
@@ -52,6 +57,7 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel")->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
+        const std::string humanFile = f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file;
         validation::ValidateOptions opt;
         opt.out_dir = f->out;
         opt.suites = f->suites;
@@ -82,7 +88,7 @@ Runner addValidateCommand(CLI::App& app) {
             const learning::WalkTaskConfig& task = loaded.task;
             model::ModelConfig mc;
             mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
-            model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+            model::HumanExoSystem sys(model::loadHumanDescription(humanFile), mc);
             const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
             SimTK::State s = sys.makeDefaultState();
             model::applyReferencePose(sys, ref.sample(0.0), s);
@@ -110,7 +116,7 @@ Runner addValidateCommand(CLI::App& app) {
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
         model::ModelConfig cfg;
         cfg.contact.enabled = false;
-        model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), cfg);
+        model::HumanExoSystem sys(model::loadHumanDescription(humanFile), cfg);
         const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
         return validation::validateGaitTrial(makeClipGaitTrial(sys, clip), opt, std::cout, std::cerr, experiments);
