@@ -83,7 +83,7 @@ BOOST_AUTO_TEST_CASE(history_gives_the_level_of_the_checkpoint_iteration) {
     BOOST_CHECK_EQUAL(h.levelAt(10, start).assist, 1.0);  // no file yet
     for (int it = 1; it <= 10; ++it) h.append(it, {1.0 - 0.1 * it, 0.0});
     BOOST_CHECK_CLOSE(h.levelAt(5, start).assist, 0.5, 1e-9);
-    BOOST_CHECK_CLOSE(h.levelAt(100, start).assist, 0.0 + 1e-300, 1e-6);
+    BOOST_CHECK_SMALL(h.levelAt(100, start).assist, 1e-9);  // 1 - 10 x 0.1
     // A killed run resumed from iteration 5 rewrites what came after it.
     h.append(6, {0.9, 0.25});
     BOOST_CHECK_CLOSE(h.levelAt(100, start).assist, 0.9, 1e-9);
