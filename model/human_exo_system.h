@@ -32,6 +32,14 @@ struct CoordinateHandle {
     double range_low = 0, range_high = 0;
 };
 
+/// The human (and exo) as one Simbody MultibodySystem.
+///
+/// Threads: build one HumanExoSystem per thread that simulates. Two threads stepping their own
+/// States on one shared system give different trajectories run to run (measured: a 1 s pushed
+/// stand under PD, RMS q difference up to 3e-2 against the serial run, with or without contact,
+/// pushes and joint stops). A plausible cause, not confirmed: Simbody's GeneralForceSubsystem
+/// keeps its force-evaluation task objects in the subsystem, not in the State, so concurrent
+/// realizations share them. Const queries of one state from one thread are fine.
 class HumanExoSystem {
 public:
     HumanExoSystem(HumanDescription human, ModelConfig config);
