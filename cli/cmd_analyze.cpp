@@ -24,6 +24,7 @@ struct FloquetFlags {
     bool json = false;
     int max_iterations = 10, jacobian_update_interval = 1;
     double residual_tolerance = 1e-4, max_stride_time = 3.0;
+    std::string model_file;  ///< empty: the kima port
 };
 
 /// The human's stride map: Poincaré section at right heel strike (right vertical GRF rising through
@@ -170,6 +171,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
                    "Newton iterations between Jacobian updates")->capture_default_str();
     fl->add_option("--residual-tolerance", f->residual_tolerance, "max |P(x) - x| to accept (units of x)")->capture_default_str();
     fl->add_option("--max-stride-time", f->max_stride_time, "Longest stride allowed [s]")->capture_default_str();
+    fl->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
     fl->add_flag("--json", f->json, "JSON output");
     return [f]() {
         validation::FixedPointOptions opt;
@@ -194,7 +196,8 @@ Runner addAnalyzeCommand(CLI::App& app) {
             walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
             mc.exo.variant = model::parseExoVariant(walker->task.exo, "[env] exo");
         }
-        model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+        model::HumanExoSystem sys(
+            model::loadHumanDescription(f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::function<std::unique_ptr<controllers::HumanController>()> make;
         if (walker)

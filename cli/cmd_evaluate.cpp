@@ -19,6 +19,7 @@ namespace exoguard::cli {
 namespace {
 struct EvaluateFlags {
     std::string policy = dataPath("trained/walk");
+    std::string model_file;  ///< empty: the kima port
     int pushes = 200;
     unsigned long long seed = 1;
     double warmup = 2.0, after = 3.0;
@@ -36,6 +37,7 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--seed", f->seed, "Seed of the push draws and start phases")->capture_default_str();
     walk->add_option("--warmup", f->warmup, "Walking before the push window [s]")->capture_default_str();
     walk->add_option("--after", f->after, "Walking after the push to count as survived [s]")->capture_default_str();
+    walk->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
@@ -44,7 +46,8 @@ Runner addEvaluateCommand(CLI::App& app) {
         const learning::WalkTaskConfig& task = walker.task;
         model::ModelConfig mc;
         mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
-        model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+        model::HumanExoSystem sys(
+            model::loadHumanDescription(f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
