@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/source_commit.h"
 #include "cli/policy_setup.h"
 #include "learning/fall_dataset.h"
 #include "learning/mpi_context.h"
@@ -14,18 +15,6 @@
 #include "model/input_error.h"
 
 namespace exoguard::cli {
-
-std::string datasetGitCommit() {
-    std::string cmd = "git -C '" + dataRoot() + "' rev-parse HEAD 2>/dev/null";
-    std::string out;
-    if (FILE* p = popen(cmd.c_str(), "r")) {
-        char buf[128];
-        while (fgets(buf, sizeof buf, p)) out += buf;
-        pclose(p);
-    }
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out.empty() ? "unknown" : out;
-}
 
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
                                                             learning::FallPushDistribution* pushes) {
@@ -96,7 +85,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         opt.chunk = f->chunk;
         opt.progress = !f->quiet;
         opt.command = commandLine;
-        opt.commit = datasetGitCommit();
+        opt.commit = sourceCommit();
         model::delayInSteps(f->delay, 0.002, "--delay");
         const auto walker = makeFallWalker(f->policy, &opt.pushes);
         if (!f->onset.empty()) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/source_commit.h"
 #include "learning/fall_dataset.h"
 #include "learning/fall_predictor_training.h"
 #include "model/input_error.h"
@@ -16,7 +17,6 @@
 namespace exoguard::cli {
 
 // Defined in cmd_dataset.cpp.
-std::string datasetGitCommit();
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
                                                             learning::FallPushDistribution* pushes);
 
@@ -68,7 +68,7 @@ Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine
         opt.max_train_samples = f->max_train;
         opt.seed = f->seed;
         opt.command = commandLine;
-        opt.commit = datasetGitCommit();
+        opt.commit = sourceCommit();
         opt.data_path = f->data;
         const learning::FallDataset data = learning::readFallDataset(f->data);
         const learning::PredictorTrainResult r = learning::trainFallPredictor(data, opt, f->out);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/source_commit.h"
 #include "cli/policy_setup.h"
 #include "learning/mpi_context.h"
 #include "learning/ppo_config.h"
@@ -23,17 +24,6 @@
 namespace exoguard::cli {
 
 namespace {
-
-std::string headCommit() {
-    std::string out;
-    if (FILE* p = popen(("git -C '" + dataRoot() + "' rev-parse HEAD 2>/dev/null").c_str(), "r")) {
-        char buf[128];
-        while (fgets(buf, sizeof buf, p)) out += buf;
-        pclose(p);
-    }
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out.empty() ? "unknown" : out;
-}
 
 struct RecoveryFlags {
     std::string config = dataPath("learning/configs/recovery.toml");
@@ -183,7 +173,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             meta["walking_policy"] = f->walk;
             meta["fall_predictor"] = f->predictor.empty() ? nlohmann::json(nullptr) : nlohmann::json(f->predictor);
             meta["seed"] = ppo.seed;
-            meta["commit"] = headCommit();
+            meta["commit"] = sourceCommit();
             meta["ranks"] = mpi.getSize();
             meta["samples"] = summary.samples;
             meta["iterations"] = summary.iterations;

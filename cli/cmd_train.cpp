@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/source_commit.h"
 #include "learning/mpi_context.h"
 #include "learning/ppo_config.h"
 #include "learning/ppo_trainer.h"
@@ -20,18 +21,6 @@
 namespace exoguard::cli {
 
 namespace {
-
-std::string gitCommit() {
-    std::string cmd = "git -C '" + dataRoot() + "' rev-parse HEAD 2>/dev/null";
-    std::string out;
-    if (FILE* p = popen(cmd.c_str(), "r")) {
-        char buf[128];
-        while (fgets(buf, sizeof buf, p)) out += buf;
-        pclose(p);
-    }
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-    return out.empty() ? "unknown" : out;
-}
 
 struct TrainFlags {
     std::string config = dataPath("learning/configs/walk.toml");
@@ -114,7 +103,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
             meta["command"] = f->commandLine;
             meta["config_file"] = f->config;
             meta["seed"] = ppo.seed;
-            meta["commit"] = gitCommit();
+            meta["commit"] = sourceCommit();
             meta["ranks"] = learning::MpiContext::get().getSize();
             meta["samples"] = summary.samples;
             meta["iterations"] = summary.iterations;

@@ -1,20 +1,12 @@
 #include "cli/policy_setup.h"
 
-#include <fmt/format.h>
-
-#include "model/input_error.h"
+#include "validation/stability_experiment.h"
 
 namespace exoguard::cli {
 
 WalkingPolicy loadWalkingPolicy(const std::string& dir) {
-    WalkingPolicy w;
-    try {
-        w.policy = learning::ExportedPolicy::load(dir + "/policy.exgp");
-    } catch (const std::runtime_error& e) {
-        throw InputError(fmt::format("--policy {}: {}", dir, e.what()));
-    }
-    w.task = learning::loadWalkTaskConfig(dir + "/train_config.toml");
-    return w;
+    validation::WalkerPolicy w = validation::loadWalkerPolicy(dir);
+    return {std::move(w.policy), std::move(w.task)};
 }
 
 }  // namespace exoguard::cli
