@@ -56,6 +56,8 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         opt.outputDir = f->out;
         opt.start = f->resume ? learning::StartMode::kResume : learning::StartMode::kFresh;
         opt.title = "exoguard train walk";
+        opt.mirrorObservation = learning::mirrorWalkObservation;
+        opt.mirrorAction = learning::mirrorWalkAction;
         const learning::WalkCurriculumConfig curriculum = learning::loadWalkCurriculumConfig(f->config);
         auto level = std::make_shared<learning::WalkCurriculumLevel>();
         if (curriculum.enabled) *level = {curriculum.initial_assist, curriculum.initial_push_scale};

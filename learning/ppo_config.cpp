@@ -168,7 +168,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
                      "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl",
-                     "normalize_advantages"});
+                     "normalize_advantages", "mirror_augmentation"});
     r.readInt("epochs", c.epochs, 1, 1000);
     r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
     r.readDouble("gamma", c.gamma, 0, 1, false, false);
@@ -179,6 +179,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readDouble("max_grad_norm", c.maxGradNorm, 0, 1e6, true, false);
     r.readDouble("target_kl", c.targetKl, 0, 10, false, false);
     r.readBool("normalize_advantages", c.normalizeAdvantages);
+    r.readBool("mirror_augmentation", c.mirrorAugmentation);
   }
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
@@ -241,10 +242,10 @@ std::string formatPpoConfig(const PpoConfig& c) {
                    c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery);
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
-                   "target_kl = {}\nnormalize_advantages = {}\n\n",
+                   "target_kl = {}\nnormalize_advantages = {}\nmirror_augmentation = {}\n\n",
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
-                   c.normalizeAdvantages);
+                   c.normalizeAdvantages, c.mirrorAugmentation);
   s += fmt::format("[optimizer]\nlearning_rate = {}\nlr_schedule = \"{}\"\nlr_final_fraction = {}\n"
                    "adam_beta1 = {}\nadam_beta2 = {}\nadam_epsilon = {}\n\n",
                    num(c.learningRate), c.lrSchedule == LrSchedule::kLinear ? "linear" : "constant",

@@ -35,6 +35,9 @@ struct PpoConfig {
   double maxGradNorm = 0.5;        ///< global gradient-norm clip, (0, 1e6]
   double targetKl = 0.0;           ///< stop an iteration's epochs when approx KL > 1.5×; 0 = off, [0, 10]
   bool normalizeAdvantages = true; ///< standardise Â within each minibatch
+  /// Learn every sample also mirrored (left/right): needs the task's mirror maps
+  /// (TrainerOptions::mirrorObservation, mirrorAction). Doubles the samples of each update.
+  bool mirrorAugmentation = false;
 
   // [optimizer]
   double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]

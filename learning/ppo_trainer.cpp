@@ -71,6 +71,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
   TrainerImpl(EnvironmentFactory factory, PpoConfig config, TrainerOptions options)
       : m_config(std::move(config)), m_options(std::move(options)), m_mpi(MpiContext::get()) {
     validatePpoConfig(m_config, "PpoTrainer config");
+    if (m_config.mirrorAugmentation && (!m_options.mirrorObservation || !m_options.mirrorAction))
+      throw std::runtime_error(
+          "PpoTrainer: [ppo] mirror_augmentation = true, but this task has no mirror maps; "
+          "expected mirror_augmentation = false");
     if (m_config.samplesPerIteration < m_mpi.getSize())
       throw std::runtime_error(fmt::format(
           "PpoTrainer: [training] samples_per_iteration = {} is less than the {} MPI ranks; "
@@ -256,6 +260,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     const int n = m_policy.getObservationSize(), k = m_policy.getActionSize();
     Eigen::Index total = 0;
     for (const auto& m : gathered) total += Eigen::Index(m.at(0));
+    const RunningNormalizer normalizerOfRollout = m_normalizer;  // what normalised this data
     PpoMinibatch<Scalar> data;
     data.observations.resize(n, total);
     data.actions.resize(k, total);
@@ -296,6 +301,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
       for (std::size_t e = 0; e < E; ++e) lengthSum += m[p + E + e];
       episodes += std::int64_t(E);
     }
+    if (m_config.mirrorAugmentation) appendMirrored(data, normalizerOfRollout);
     const PpoUpdateStats stats =
         runPpoUpdate(m_policy, m_value, m_adam, data, m_config, row.learningRate, m_updateRng);
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -308,6 +314,38 @@ class TrainerImpl final : public PpoTrainer::Impl {
     row.approxKl = stats.approxKl;
     row.clipFraction = stats.clipFraction;
     row.gradNorm = stats.gradNorm;
+  }
+
+  // Doubles `data`: each sample's mirror image, observed through the normaliser that normalised
+  // the rollout, with its log π_old under the current (not yet updated) policy.
+  void appendMirrored(PpoMinibatch<Scalar>& data, const RunningNormalizer& normalizer) const {
+    const Eigen::Index N = data.observations.cols();
+    const int n = int(data.observations.rows()), k = int(data.actions.rows());
+    Matrix obs(n, N), act(k, N);
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const Eigen::VectorXd o = data.observations.col(j).template cast<double>();
+      const Eigen::VectorXd raw = m_config.normalizeObservations ? normalizer.denormalize(o) : o;
+      const Eigen::VectorXd mirrored = m_options.mirrorObservation(raw);
+      const Eigen::VectorXd a = m_options.mirrorAction(data.actions.col(j).template cast<double>());
+      if (mirrored.size() != n || a.size() != k)
+        throw std::runtime_error(fmt::format("PpoTrainer: the mirror maps returned {} and {} entries, expected {} and {}",
+                                             mirrored.size(), a.size(), n, k));
+      obs.col(j) = (m_config.normalizeObservations ? normalizer.normalize(mirrored) : mirrored).template cast<Scalar>();
+      act.col(j) = a.template cast<Scalar>();
+    }
+    const Vector logProb = m_policy.calcLogProbs(m_policy.calcMean(obs, nullptr), act);
+    PpoMinibatch<Scalar> both;
+    both.observations.resize(n, 2 * N);
+    both.observations << data.observations, obs;
+    both.actions.resize(k, 2 * N);
+    both.actions << data.actions, act;
+    both.logProbOld.resize(2 * N);
+    both.logProbOld << data.logProbOld, logProb;
+    both.advantages.resize(2 * N);
+    both.advantages << data.advantages, data.advantages;
+    both.returns.resize(2 * N);
+    both.returns << data.returns, data.returns;
+    data = std::move(both);
   }
 
   // φ, ψ, normaliser (count, mean, M2): what every rank needs for the next rollout.

@@ -33,6 +33,11 @@ struct TrainerOptions {
   /// Called on every rank after each iteration (after its checkpoint, if one was written).
   /// The row is complete on rank 0; other ranks see iteration and samples only.
   std::function<void(const IterationLog&)> onIterationEnd;
+  /// The task's left/right mirror of a raw observation and of an action, for
+  /// [ppo] mirror_augmentation (each must be its own inverse). Symmetric data augmentation
+  /// (Mittal et al. 2024): each sample is also learned as (mirror(o), mirror(a)) with the same
+  /// advantage and return, and log π_old of the mirrored pair from the policy before the update.
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> mirrorObservation, mirrorAction;
 };
 
 /// What run() did.

@@ -66,4 +66,12 @@ Eigen::VectorXd RunningNormalizer::normalize(const Eigen::VectorXd& observation)
   return z.max(-m_clip).min(m_clip).matrix();
 }
 
+Eigen::VectorXd RunningNormalizer::denormalize(const Eigen::VectorXd& z) const {
+  if (z.size() != getSize())
+    throw std::invalid_argument("RunningNormalizer::denormalize: vector has " +
+                                std::to_string(z.size()) + " entries, expected " +
+                                std::to_string(getSize()));
+  return (m_mean.array() + z.array() * calcVariance().array().sqrt()).matrix();
+}
+
 }  // namespace exoguard::learning

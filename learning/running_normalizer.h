@@ -35,6 +35,9 @@ class RunningNormalizer {
 
   /// õ for one observation (n).
   Eigen::VectorXd normalize(const Eigen::VectorXd& observation) const;
+  /// Inverse of normalize() for values inside the clip (mean + z·σ); clipped entries come back
+  /// at the clip boundary.
+  Eigen::VectorXd denormalize(const Eigen::VectorXd& normalized) const;
 
  private:
   double m_count = 0;

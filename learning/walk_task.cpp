@@ -1,6 +1,7 @@
 #include "learning/walk_task.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -47,6 +48,46 @@ WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
         readWalkTaskConfig(t, c);
     }
     return c;
+}
+
+namespace {
+
+// Mirror partner and sign of each of the 23 coordinates (docs/notation.md order).
+struct MirrorEntry {
+    int partner;
+    double sign;
+};
+constexpr MirrorEntry kCoordinateMirror[kWalkActionSize] = {
+    {6, 1},  {7, 1},  {8, 1},  {9, 1},  {10, 1}, {11, 1},   // left leg -> right leg
+    {0, 1},  {1, 1},  {2, 1},  {3, 1},  {4, 1},  {5, 1},    // right leg -> left leg
+    {12, 1}, {13, -1}, {14, -1},                            // lumbar extension, bending, rotation
+    {19, 1}, {20, 1}, {21, 1}, {22, 1},                     // left arm -> right arm
+    {15, 1}, {16, 1}, {17, 1}, {18, 1}};                    // right arm -> left arm
+
+void mirrorCoordinates(const double* in, double* out) {
+    for (int i = 0; i < kWalkActionSize; ++i) out[i] = kCoordinateMirror[i].sign * in[kCoordinateMirror[i].partner];
+}
+
+}  // namespace
+
+Eigen::VectorXd mirrorWalkObservation(const Eigen::VectorXd& o) {
+    if (o.size() != kWalkObservationSize)
+        throw std::invalid_argument(fmt::format("mirrorWalkObservation: {} entries, expected {}", o.size(), kWalkObservationSize));
+    Eigen::VectorXd m(kWalkObservationSize);
+    mirrorCoordinates(o.data(), m.data());
+    mirrorCoordinates(o.data() + 23, m.data() + 23);
+    m[46] = o[46], m[47] = o[47], m[48] = -o[48];     // COM velocity
+    m[49] = -o[49], m[50] = -o[50], m[51] = o[51];    // COM angular velocity
+    m[52] = std::fmod(o[52] + 0.5, 1.0);
+    return m;
+}
+
+Eigen::VectorXd mirrorWalkAction(const Eigen::VectorXd& a) {
+    if (a.size() != kWalkActionSize)
+        throw std::invalid_argument(fmt::format("mirrorWalkAction: {} entries, expected {}", a.size(), kWalkActionSize));
+    Eigen::VectorXd m(kWalkActionSize);
+    mirrorCoordinates(a.data(), m.data());
+    return m;
 }
 
 namespace {

@@ -62,6 +62,14 @@ WalkTaskConfig loadWalkTaskConfig(const std::string& path);
 constexpr int kWalkObservationSize = 53;
 constexpr int kWalkActionSize = 23;
 
+/// Left/right mirror images through the sagittal plane (x forward, y up, z right; coordinate
+/// order and anatomical signs of docs/notation.md). Joint values swap sides unchanged (left and
+/// right axes are already mirrored), lumbar bending and rotation change sign; the COM velocity
+/// (a vector) flips z, the COM angular velocity (a pseudo-vector) flips x and y; the phase moves
+/// half a cycle (the retargeted clip is its own mirror half a cycle later). Each is its own inverse.
+Eigen::VectorXd mirrorWalkObservation(const Eigen::VectorXd& observation);
+Eigen::VectorXd mirrorWalkAction(const Eigen::VectorXd& action);
+
 /// The task's sensing and actuation around a running simulation.
 class WalkTask {
 public:

@@ -12,6 +12,7 @@
 #include "tests/learning/scratch_dir.h"
 
 #include <fstream>
+#include <random>
 
 using namespace exoguard::learning;
 using exoguard::learning::test::contains;
@@ -152,4 +153,78 @@ BOOST_AUTO_TEST_CASE(evaluation_runs_fixed_seed_episodes_and_caps_their_length) 
   const EvaluationResult capped = evaluatePolicy(env, zero, 2, 10, 7);
   BOOST_CHECK(capped.lengths == (std::vector<int>{7, 7}));
   BOOST_CHECK_THROW(evaluatePolicy(env, zero, 0, 10, 7), std::invalid_argument);
+}
+
+namespace {
+
+// One-step task seen only from one side: o uniform in [0.5, 1.5], reward -(a - o)^2. Its mirror
+// (o -> -o, a -> -a) is a state the rollouts never visit.
+class OneSidedTargetEnv : public Environment {
+ public:
+  int getObservationSize() const override { return 1; }
+  int getActionSize() const override { return 1; }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    std::mt19937_64 rng(seed);
+    m_o = 0.5 + std::uniform_real_distribution<double>(0, 1)(rng);
+    return Eigen::VectorXd::Constant(1, m_o);
+  }
+  StepResult step(const Eigen::VectorXd& a) override {
+    StepResult r;
+    r.reward = -(a[0] - m_o) * (a[0] - m_o);
+    r.end = StepEnd::kTerminated;
+    r.observation = Eigen::VectorXd::Constant(1, m_o);
+    return r;
+  }
+
+ private:
+  double m_o = 1;
+};
+
+double meanActionAt(const std::filesystem::path& dir, double o) {
+  const ExportedPolicy p = ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir).string());
+  return double(p.calcAction(Eigen::VectorXf::Constant(1, float(o)))[0]);
+}
+
+double trainOneSided(const std::filesystem::path& dir, bool mirror) {
+  PpoConfig c = smallConfig(11);
+  c.totalSamples = 40 * 512;
+  c.learningRate = 3e-3;
+  c.mirrorAugmentation = mirror;
+  TrainerOptions options;
+  options.outputDir = dir;
+  options.progress = ProgressOutput::kSilent;
+  if (mirror) {
+    options.mirrorObservation = [](const Eigen::VectorXd& o) -> Eigen::VectorXd { return -o; };
+    options.mirrorAction = [](const Eigen::VectorXd& a) -> Eigen::VectorXd { return -a; };
+  }
+  PpoTrainer trainer([](int) { return std::make_unique<OneSidedTargetEnv>(); }, c, options);
+  trainer.run();
+  return meanActionAt(dir, -1.0);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(mirror_augmentation_teaches_the_mirrored_states_it_never_visits) {
+  ScratchDir with("mirror_on"), without("mirror_off");
+  const double mirrored = trainOneSided(with.path(), true);
+  const double plain = trainOneSided(without.path(), false);
+  BOOST_TEST_MESSAGE("mean action at o = -1: " << mirrored << " with mirroring, " << plain << " without");
+  BOOST_CHECK_CLOSE(meanActionAt(with.path(), 1.0), 1.0, 15.0);  // the visited side is learned
+  BOOST_CHECK_SMALL(mirrored + 1.0, 0.15);                      // and its mirror image
+  BOOST_CHECK_GT(std::abs(plain + 1.0), 0.5);                   // which plain PPO does not learn
+}
+
+BOOST_AUTO_TEST_CASE(mirror_augmentation_without_the_task_maps_is_an_error) {
+  ScratchDir dir("mirror_nomaps");
+  PpoConfig c = smallConfig(1);
+  c.mirrorAugmentation = true;
+  TrainerOptions options;
+  options.outputDir = dir.path();
+  options.progress = ProgressOutput::kSilent;
+  try {
+    PpoTrainer trainer(cartPole(), c, options);
+    BOOST_ERROR("no error");
+  } catch (const std::runtime_error& e) {
+    BOOST_CHECK(contains(e.what(), "mirror_augmentation"));
+  }
 }

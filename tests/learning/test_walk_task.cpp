@@ -74,3 +74,46 @@ BOOST_AUTO_TEST_CASE(reward_is_highest_on_the_reference) {
     model::applyReferencePose(sys, off, s);
     BOOST_CHECK_LT(task.reward(s), onReference);
 }
+
+BOOST_AUTO_TEST_CASE(mirror_maps_are_involutions_and_take_the_reference_half_a_cycle_on) {
+    // The retargeted clip is left/right symmetric: its state at phase p, mirrored, is its state
+    // at p + 0.5. So the maps, applied to observations of the reference, must give the
+    // observation half a cycle later; errors in a partner index or a sign show up here.
+    model::ModelConfig mc;
+    model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    auto observationAt = [&](double phase) {
+        SimTK::State s = sys.makeDefaultState();
+        model::applyReferencePose(sys, ref.sample(phase * ref.getPeriod()), s);
+        const auto o52 = model::calcHumanObservation(sys, s);
+        Eigen::VectorXd o(kWalkObservationSize);
+        for (int i = 0; i < 52; ++i) o[i] = o52[i];
+        o[52] = phase;
+        return o;
+    };
+    // The coordinate names pair up as the map says.
+    const auto& coords = sys.getCoordinates();
+    Eigen::VectorXd index(kWalkActionSize);
+    for (int i = 0; i < kWalkActionSize; ++i) index[i] = i + 1;
+    const Eigen::VectorXd partner = mirrorWalkAction(index);
+    for (int i = 0; i < kWalkActionSize; ++i) {
+        std::string name = coords[i].name, mirrored = coords[int(std::abs(partner[i])) - 1].name;
+        if (name.size() > 2 && name.substr(name.size() - 2) == "_l") name.replace(name.size() - 2, 2, "_r");
+        else if (name.size() > 2 && name.substr(name.size() - 2) == "_r") name.replace(name.size() - 2, 2, "_l");
+        BOOST_CHECK_EQUAL(name, mirrored);
+    }
+    for (double p : {0.05, 0.3, 0.62, 0.9}) {
+        const Eigen::VectorXd o = observationAt(p), later = observationAt(std::fmod(p + 0.5, 1.0));
+        const Eigen::VectorXd m = mirrorWalkObservation(o);
+        BOOST_CHECK_SMALL((mirrorWalkObservation(m) - o).cwiseAbs().maxCoeff(), 1e-12);
+        BOOST_TEST_MESSAGE("phase " << p << ": largest mirror mismatch " << (m - later).cwiseAbs().maxCoeff());
+        BOOST_CHECK_SMALL((m.head(46) - later.head(46)).cwiseAbs().maxCoeff(), 1e-6);   // q, u
+        BOOST_CHECK_SMALL((m.segment(46, 6) - later.segment(46, 6)).cwiseAbs().maxCoeff(), 1e-6);  // COM rates
+        BOOST_CHECK_SMALL(m[52] - later[52], 1e-12);
+        // A map that ignored the sides would fail: the legs differ at these phases.
+        BOOST_CHECK_GT((o.head(23) - later.head(23)).cwiseAbs().maxCoeff(), 0.1);
+    }
+    const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(kWalkActionSize, -1, 1);
+    BOOST_CHECK(mirrorWalkAction(mirrorWalkAction(a)) == a);
+    BOOST_CHECK_THROW(mirrorWalkAction(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
