@@ -250,6 +250,14 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     const SimTK::State& s = m_sim->getState();
     r.observation = m_task->observe(s);
     r.reward = m_task->reward(s);
+    if (!std::isfinite(r.reward) || !r.observation.allFinite()) {
+        // A state the integrator accepted but whose torques or kinematics are not finite (seen in
+        // the first rollouts of a random policy on a Release Simbody): a failure, not a crash.
+        r.end = StepEnd::kTerminated;
+        r.reward = 0.0;
+        if (!r.observation.allFinite()) r.observation = r.observation.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+        return r;
+    }
     if (r.end == StepEnd::kContinue && m_task->comDeviation(s) > m_config.max_com_deviation) r.end = StepEnd::kTerminated;
     if (r.end == StepEnd::kContinue && s.getTime() >= m_startTime + m_config.episode_seconds - 1e-9)
         r.end = StepEnd::kTruncated;

@@ -77,6 +77,11 @@ StepStatus Simulation::step() {
                 return StepStatus::Diverged;
             }
         }
+        // The integrator leaves its state realized after a clean step. Under wild random actions a
+        // Release build of Simbody once returned one whose Velocity-stage cache was stale (the first
+        // rollout of a fresh `train walk` threw reading the COM velocity); realizing here costs
+        // nothing when it is current and turns such a step into a reported divergence otherwise.
+        m_model.getSystem().realize(m_integrator->getState(), Stage::Velocity);
     } catch (const std::exception& e) {
         m_divergence = fmt::format("integrator failed at t = {:.4f} s: {}", t0, e.what());
         return StepStatus::Diverged;
