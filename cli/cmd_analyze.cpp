@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "controllers/clip_tracking_controller.h"
 #include "learning/walk_task.h"
@@ -197,7 +198,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
             mc.exo.variant = model::parseExoVariant(walker->task.exo, "[env] exo");
         }
         model::HumanExoSystem sys(
-            model::loadHumanDescription(f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file), mc);
+            model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::function<std::unique_ptr<controllers::HumanController>()> make;
         if (walker)

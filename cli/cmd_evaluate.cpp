@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
@@ -47,7 +48,7 @@ Runner addEvaluateCommand(CLI::App& app) {
         model::ModelConfig mc;
         mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
         model::HumanExoSystem sys(
-            model::loadHumanDescription(f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file), mc);
+            model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);

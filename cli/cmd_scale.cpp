@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/model_setup.h"
 #include "model/input_error.h"
 #include "validation/csv_table.h"
 #include "validation/gait_metrics.h"
@@ -54,7 +55,7 @@ Runner addScaleCommand(CLI::App& app) {
     cmd->add_flag("--json", f->json, "Print the summary as JSON");
     return [f]() {
         namespace v = validation;
-        const std::string baseFile = f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file;
+        const std::string baseFile = humanDescriptionFile(f->model_file);
         const auto base = model::loadHumanDescription(baseFile);
         v::MarkerTrial trial = v::readMarkerCsv(f->markers);
         v::lowPassFilterMarkers(trial, f->cutoff);

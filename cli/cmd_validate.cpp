@@ -5,6 +5,7 @@
 
 #include "cli/clip_trial.h"
 #include "cli/commands.h"
+#include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "cli/rollout_trial.h"
 #include "controllers/rollout.h"
@@ -57,7 +58,7 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel")->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
-        const std::string humanFile = f->model_file.empty() ? model::defaultHumanDescriptionPath() : f->model_file;
+        const std::string humanFile = humanDescriptionFile(f->model_file);
         validation::ValidateOptions opt;
         opt.out_dir = f->out;
         opt.suites = f->suites;

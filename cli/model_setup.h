@@ -10,6 +10,9 @@
 
 namespace exoguard::cli {
 
+/// The human description a --model flag names: `model_file`, or the shipped kima port if empty.
+std::string humanDescriptionFile(const std::string& model_file);
+
 struct ModelFlags {
     std::string model_file;       ///< empty: the shipped kima port
     std::string exo = "none";

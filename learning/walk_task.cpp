@@ -255,7 +255,7 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
         // the first rollouts of a random policy on a Release Simbody): a failure, not a crash.
         r.end = StepEnd::kTerminated;
         r.reward = 0.0;
-        if (!r.observation.allFinite()) r.observation = r.observation.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+        r.observation = r.observation.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
         return r;
     }
     if (r.end == StepEnd::kContinue && m_task->comDeviation(s) > m_config.max_com_deviation) r.end = StepEnd::kTerminated;
