@@ -47,6 +47,7 @@ std::string encodeCheckpoint(const TrainingCheckpoint& c) {
   w.writeDoubles("adam.m", c.adamFirstMoment);
   w.writeDoubles("adam.v", c.adamSecondMoment);
   w.writeInt("adam.t", c.adamStepCount);
+  w.writeDouble("adam.rate", c.adaptiveLearningRate);
   w.writeDouble("normalizer.count", c.normalizerCount);
   w.writeDoubles("normalizer.mean", c.normalizerMean);
   w.writeDoubles("normalizer.m2", c.normalizerM2);
@@ -83,6 +84,7 @@ TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source
   c.adamFirstMoment = r.readDoubles("adam.m", nPolicy + nValue);
   c.adamSecondMoment = r.readDoubles("adam.v", nPolicy + nValue);
   c.adamStepCount = r.readInt("adam.t");
+  if (r.getVersion() >= 2) c.adaptiveLearningRate = r.readDouble("adam.rate");
   c.normalizerCount = r.readDouble("normalizer.count");
   c.normalizerMean = r.readDoubles("normalizer.mean", c.observationSize);
   c.normalizerM2 = r.readDoubles("normalizer.m2", c.observationSize);

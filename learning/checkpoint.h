@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct TrainingCheckpoint {
   Eigen::VectorXd valueParameters;   ///< ψ
   Eigen::VectorXd adamFirstMoment, adamSecondMoment;  ///< m, v over [φ, ψ]
   std::int64_t adamStepCount = 0;                     ///< t
+  /// α of the next update under lr_schedule = "adaptive_kl" (version ≥ 2); NaN: not adapted yet
+  /// (a version-1 file, or another schedule): the run starts from [optimizer] learning_rate.
+  double adaptiveLearningRate = std::numeric_limits<double>::quiet_NaN();
   double normalizerCount = 0;
   Eigen::VectorXd normalizerMean, normalizerM2;  ///< (observationSize)
   std::string updateRngState;                 ///< minibatch shuffling RNG (std::mt19937_64 text)
@@ -34,7 +38,8 @@ struct TrainingCheckpoint {
 };
 
 /// Current format version of checkpoint files.
-constexpr std::uint32_t kCheckpointVersion = 1;
+/// 2 adds "adam.rate" (the adaptive learning rate); version-1 files still load.
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 /// Bytes of a checkpoint: magic "EXGCKPT\n", u32 version, named fields (binary_io.h), checksum.
 std::string encodeCheckpoint(const TrainingCheckpoint& checkpoint);

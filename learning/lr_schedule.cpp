@@ -1,6 +1,7 @@
 #include "learning/lr_schedule.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace exoguard::learning {
 
@@ -15,8 +16,20 @@ double calcLearningRate(LrSchedule schedule, double initialRate, double finalFra
                            : 1.0;
       return initialRate * (1.0 - (1.0 - finalFraction) * p);
     }
+    case LrSchedule::kAdaptiveKl:
+      return initialRate;  // the trainer carries the adapted rate from update to update
   }
   return initialRate;
+}
+
+double adaptLearningRate(double rate, double approxKl, const AdaptiveLrLimits& limits) {
+  if (std::isfinite(approxKl) && approxKl >= 0) {
+    if (approxKl > 2.0 * limits.desiredKl)
+      rate /= 1.5;
+    else if (approxKl < 0.5 * limits.desiredKl)
+      rate *= 1.5;
+  }
+  return std::clamp(rate, limits.minRate, limits.maxRate);
 }
 
 }  // namespace exoguard::learning

@@ -183,12 +183,15 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   }
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
-                    {"learning_rate", "lr_schedule", "lr_final_fraction", "adam_beta1",
-                     "adam_beta2", "adam_epsilon"});
+                    {"learning_rate", "lr_schedule", "lr_final_fraction", "desired_kl",
+                     "lr_min", "lr_max", "adam_beta1", "adam_beta2", "adam_epsilon"});
     r.readDouble("learning_rate", c.learningRate, 0, 1, true, false);
-    const int schedule = r.readChoice("lr_schedule", {"constant", "linear"});
+    const int schedule = r.readChoice("lr_schedule", {"constant", "linear", "adaptive_kl"});
     if (schedule >= 0) c.lrSchedule = LrSchedule(schedule);
     r.readDouble("lr_final_fraction", c.lrFinalFraction, 0, 1, false, false);
+    r.readDouble("desired_kl", c.adaptiveLr.desiredKl, 0, 1, true, false);
+    r.readDouble("lr_min", c.adaptiveLr.minRate, 0, 1, true, false);
+    r.readDouble("lr_max", c.adaptiveLr.maxRate, 0, 1, true, false);
     r.readDouble("adam_beta1", c.adamBeta1, 0, 1, false, true);
     r.readDouble("adam_beta2", c.adamBeta2, 0, 1, false, true);
     r.readDouble("adam_epsilon", c.adamEpsilon, 0, 1, true, true);
@@ -213,6 +216,12 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
 }
 
 void validatePpoConfig(const PpoConfig& c, const std::string& source) {
+  if (c.lrSchedule == LrSchedule::kAdaptiveKl &&
+      !(c.adaptiveLr.minRate <= c.learningRate && c.learningRate <= c.adaptiveLr.maxRate))
+    throw std::runtime_error(fmt::format(
+        "config '{}': [optimizer] learning_rate = {} is outside [lr_min, lr_max] = [{}, {}]; "
+        "expected lr_min <= learning_rate <= lr_max for lr_schedule = \"adaptive_kl\"",
+        source, c.learningRate, c.adaptiveLr.minRate, c.adaptiveLr.maxRate));
   if (c.minibatchSize > c.samplesPerIteration)
     throw std::runtime_error(fmt::format(
         "config '{}': [ppo] minibatch_size = {} exceeds [training] samples_per_iteration = {}; "
@@ -246,10 +255,15 @@ std::string formatPpoConfig(const PpoConfig& c) {
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
                    c.normalizeAdvantages, c.mirrorAugmentation);
+  const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
+                         : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
+                                                                   : "constant";
   s += fmt::format("[optimizer]\nlearning_rate = {}\nlr_schedule = \"{}\"\nlr_final_fraction = {}\n"
+                   "desired_kl = {}\nlr_min = {}\nlr_max = {}\n"
                    "adam_beta1 = {}\nadam_beta2 = {}\nadam_epsilon = {}\n\n",
-                   num(c.learningRate), c.lrSchedule == LrSchedule::kLinear ? "linear" : "constant",
-                   num(c.lrFinalFraction), num(c.adamBeta1), num(c.adamBeta2), num(c.adamEpsilon));
+                   num(c.learningRate), schedule, num(c.lrFinalFraction), num(c.adaptiveLr.desiredKl),
+                   num(c.adaptiveLr.minRate), num(c.adaptiveLr.maxRate), num(c.adamBeta1),
+                   num(c.adamBeta2), num(c.adamEpsilon));
   s += fmt::format("[network]\npolicy_hidden = {}\nvalue_hidden = {}\ninit_log_std = {}\n"
                    "precision = \"{}\"\n\n",
                    widths(c.policyHidden), widths(c.valueHidden), num(c.initLogStd),

@@ -41,8 +41,10 @@ struct PpoConfig {
 
   // [optimizer]
   double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]
-  LrSchedule lrSchedule = LrSchedule::kLinear;  ///< "constant" or "linear"
+  LrSchedule lrSchedule = LrSchedule::kLinear;  ///< "constant", "linear" or "adaptive_kl"
   double lrFinalFraction = 0.0;         ///< α at the end of the budget / α₀, [0, 1]
+  /// "adaptive_kl": desired_kl (0, 1], lr_min and lr_max (0, 1] with lr_min ≤ learning_rate ≤ lr_max.
+  AdaptiveLrLimits adaptiveLr;
   double adamBeta1 = 0.9;               ///< [0, 1)
   double adamBeta2 = 0.999;             ///< [0, 1)
   double adamEpsilon = 1e-8;            ///< (0, 1)

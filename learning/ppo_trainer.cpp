@@ -135,9 +135,11 @@ class TrainerImpl final : public PpoTrainer::Impl {
     while (m_iteration < totalIterations) {
       IterationLog row;
       const auto t0 = Clock::now();
-      row.learningRate = calcLearningRate(m_config.lrSchedule, m_config.learningRate,
-                                          m_config.lrFinalFraction, m_samplesDone,
-                                          m_config.totalSamples);
+      row.learningRate = m_config.lrSchedule == LrSchedule::kAdaptiveKl && std::isfinite(m_adaptiveRate)
+                             ? m_adaptiveRate
+                             : calcLearningRate(m_config.lrSchedule, m_config.learningRate,
+                                                m_config.lrFinalFraction, m_samplesDone,
+                                                m_config.totalSamples);
       // Rollout and GAE on every rank; an exception on one rank stops all of them.
       std::vector<double> packed;
       std::string error;
@@ -304,6 +306,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     if (m_config.mirrorAugmentation) appendMirrored(data, normalizerOfRollout);
     const PpoUpdateStats stats =
         runPpoUpdate(m_policy, m_value, m_adam, data, m_config, row.learningRate, m_updateRng);
+    if (m_config.lrSchedule == LrSchedule::kAdaptiveKl) m_adaptiveRate = stats.learningRate;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     row.episodes = episodes;
     row.meanReturn = episodes ? returnSum / double(episodes) : nan;
@@ -434,6 +437,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     c.adamFirstMoment = m_adam.getFirstMoment().template cast<double>();
     c.adamSecondMoment = m_adam.getSecondMoment().template cast<double>();
     c.adamStepCount = m_adam.getStepCount();
+    c.adaptiveLearningRate = m_adaptiveRate;
     c.normalizerCount = m_normalizer.getCount();
     c.normalizerMean = m_normalizer.getMean();
     c.normalizerM2 = m_normalizer.getSumSquaredDeviations();
@@ -484,6 +488,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     m_iteration = c.iteration;
     m_samplesDone = c.samplesDone;
     m_wallTime_s = c.wallTime_s;
+    m_adaptiveRate = c.adaptiveLearningRate;
   }
 
   PpoConfig m_config;
@@ -498,6 +503,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
   std::mt19937_64 m_rolloutRng, m_updateRng;
   std::int64_t m_iteration = 0, m_samplesDone = 0;
   double m_wallTime_s = 0;
+  double m_adaptiveRate = std::numeric_limits<double>::quiet_NaN();  // root only: lr_schedule "adaptive_kl"
   std::unique_ptr<TrainingLog> m_log;
 };
 

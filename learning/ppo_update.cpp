@@ -30,6 +30,8 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
   Vector params(nPolicy + nValue), grad(nPolicy + nValue);
   Vector gradPolicy(nPolicy), gradValue(nValue);
   PpoUpdateStats stats;
+  const bool adaptive = config.lrSchedule == LrSchedule::kAdaptiveKl;
+  double rate = learningRate;
   for (int epoch = 0; epoch < config.epochs; ++epoch) {
     std::iota(order.begin(), order.end(), Eigen::Index(0));
     std::shuffle(order.begin(), order.end(), rng);
@@ -60,8 +62,11 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       const PpoLossValue loss = calcPpoLoss(policy, value, mb, weights, &gradPolicy, &gradValue);
       grad << gradPolicy, gradValue;
       const Scalar norm = clipGradientNorm<Scalar>(grad, Scalar(config.maxGradNorm));
+      // The first step of an update sees the rollout policy itself (KL 0): nothing to adapt to.
+      if (adaptive && stats.minibatchSteps > 0)
+        rate = adaptLearningRate(rate, loss.diagnostics.approxKl, config.adaptiveLr);
       params << policy.getParameters(), value.getParameters();
-      adam.step(params, grad, learningRate);
+      adam.step(params, grad, rate);
       policy.setParameters(params.head(nPolicy));
       value.setParameters(params.tail(nValue));
 
@@ -78,6 +83,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
     ++stats.epochsDone;
     if (config.targetKl > 0 && epochKl / epochSteps > 1.5 * config.targetKl) break;
   }
+  stats.learningRate = rate;
   const double s = 1.0 / stats.minibatchSteps;
   stats.policyLoss *= s;
   stats.valueLoss *= s;

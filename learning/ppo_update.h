@@ -15,6 +15,7 @@ struct PpoUpdateStats {
   double gradNorm = 0;  ///< ‖∂L/∂[φ, ψ]‖₂ before clipping
   int epochsDone = 0;   ///< < config.epochs when the target KL stopped the update early
   int minibatchSteps = 0;
+  double learningRate = 0;  ///< α after the update (changed only by lr_schedule = "adaptive_kl")
 };
 
 /// For each epoch: a permutation of the N samples from `rng` (std::shuffle), minibatches of
@@ -22,7 +23,10 @@ struct PpoUpdateStats {
 /// per minibatch if config.normalizeAdvantages, L = L_clip + c_V L_V − c_H H (ppo_loss.h), the
 /// gradient over [φ, ψ] clipped to config.maxGradNorm, one Adam step with `learningRate`. If
 /// config.targetKl > 0 the update stops after the epoch whose mean approx KL exceeds
-/// 1.5 targetKl. `adam` covers [φ, ψ] (policy then value parameters).
+/// 1.5 targetKl. With config.lrSchedule == kAdaptiveKl, `learningRate` is only the starting α:
+/// each minibatch step after the first adapts it to that minibatch's approximate KL
+/// (adaptLearningRate()) before its Adam step, and stats.learningRate returns the final α.
+/// `adam` covers [φ, ψ] (policy then value parameters).
 /// @param data all N samples of the iteration (raw, un-normalised advantages).
 template <class Scalar>
 PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>& value,

@@ -12,6 +12,7 @@
 #include "learning/policy_export.h"
 #include "tests/learning/scratch_dir.h"
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -45,6 +46,7 @@ TrainingCheckpoint makeCheckpoint() {
   c.adamFirstMoment = random(nP + nV);
   c.adamSecondMoment = random(nP + nV).cwiseAbs();
   c.adamStepCount = 96;
+  c.adaptiveLearningRate = 2.5e-4;
   c.normalizerCount = 6144;
   c.normalizerMean = random(3);
   c.normalizerM2 = random(3).cwiseAbs();
@@ -86,6 +88,7 @@ BOOST_AUTO_TEST_CASE(checkpoint_round_trips_bit_for_bit) {
   BOOST_CHECK_EQUAL(d.iteration, 12);
   BOOST_CHECK_EQUAL(d.samplesDone, 12 * 512);
   BOOST_CHECK_EQUAL(d.adamStepCount, 96);
+  BOOST_CHECK_EQUAL(d.adaptiveLearningRate, 2.5e-4);
   BOOST_CHECK(d.precision == Precision::kFloat);
   BOOST_CHECK((d.valueHidden == std::vector<int>{5, 2}));
   BOOST_CHECK_EQUAL(d.rolloutRngStates.size(), 2u);
@@ -97,6 +100,41 @@ BOOST_AUTO_TEST_CASE(checkpoint_round_trips_bit_for_bit) {
   c2.iteration = 13;
   writeCheckpoint(c2, path);
   BOOST_CHECK_EQUAL(readCheckpoint(path).iteration, 13);
+}
+
+// A version-1 file (before "adam.rate", the adaptive learning rate) still loads: the runs of
+// trained/ were checkpointed in it. Written field by field as version 1 wrote them.
+BOOST_AUTO_TEST_CASE(version_1_checkpoints_load_without_an_adaptive_rate) {
+  const TrainingCheckpoint c = makeCheckpoint();
+  FieldWriter w("EXGCKPT\n", 1);
+  w.writeInt("precision", std::int64_t(c.precision));
+  w.writeInt("observation_size", c.observationSize);
+  w.writeInt("action_size", c.actionSize);
+  w.writeInts("policy_hidden", {4});
+  w.writeInts("value_hidden", {5, 2});
+  w.writeInt("rank_count", c.rankCount);
+  w.writeInt("iteration", c.iteration);
+  w.writeInt("samples_done", c.samplesDone);
+  w.writeDouble("wall_time_s", c.wallTime_s);
+  w.writeDoubles("policy.parameters", c.policyParameters);
+  w.writeDoubles("value.parameters", c.valueParameters);
+  w.writeDoubles("adam.m", c.adamFirstMoment);
+  w.writeDoubles("adam.v", c.adamSecondMoment);
+  w.writeInt("adam.t", c.adamStepCount);
+  w.writeDouble("normalizer.count", c.normalizerCount);
+  w.writeDoubles("normalizer.mean", c.normalizerMean);
+  w.writeDoubles("normalizer.m2", c.normalizerM2);
+  w.writeBytes("rng.update", c.updateRngState);
+  w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
+  w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
+  w.writeBytes("config", c.configToml);
+  const TrainingCheckpoint d = decodeCheckpoint(w.finish(), "v1.bin");
+  BOOST_CHECK(d.policyParameters == c.policyParameters);
+  BOOST_CHECK_EQUAL(d.adamStepCount, 96);
+  BOOST_CHECK(std::isnan(d.adaptiveLearningRate));
+  BOOST_CHECK_EQUAL(d.configToml, c.configToml);
+  // The current version writes the field: its encoding is longer by exactly that field.
+  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), w.finish().size() + (2 + 9) + 1 + 8 + 8);
 }
 
 BOOST_AUTO_TEST_CASE(corrupt_checkpoints_are_errors_naming_file_and_field) {

@@ -118,6 +118,29 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   BOOST_CHECK(contains(e5, "minibatch_size = 128") && contains(e5, "samples_per_iteration = 64"));
 }
 
+BOOST_AUTO_TEST_CASE(the_adaptive_kl_schedule_is_read_checked_and_round_trips) {
+  ScratchDir dir("config_adaptive");
+  const auto path = dir.write("adaptive.toml",
+                              "[optimizer]\nlearning_rate = 1e-4\nlr_schedule = \"adaptive_kl\"\n"
+                              "desired_kl = 0.02\nlr_min = 1e-6\nlr_max = 1e-3\n");
+  const PpoConfig c = loadPpoConfig(path);
+  BOOST_CHECK(c.lrSchedule == LrSchedule::kAdaptiveKl);
+  BOOST_CHECK_EQUAL(c.adaptiveLr.desiredKl, 0.02);
+  BOOST_CHECK_EQUAL(c.adaptiveLr.minRate, 1e-6);
+  BOOST_CHECK_EQUAL(c.adaptiveLr.maxRate, 1e-3);
+  const PpoConfig back = loadPpoConfig(dir.write("back.toml", formatPpoConfig(c)));
+  BOOST_CHECK(back.lrSchedule == LrSchedule::kAdaptiveKl);
+  BOOST_CHECK_EQUAL(back.adaptiveLr.desiredKl, 0.02);
+  BOOST_CHECK_EQUAL(back.adaptiveLr.maxRate, 1e-3);
+  const std::string e = errorOf(dir.write("outside.toml",
+                                          "[optimizer]\nlearning_rate = 1e-2\nlr_schedule = \"adaptive_kl\"\n"
+                                          "lr_max = 1e-3\n"));
+  BOOST_TEST_MESSAGE(e);
+  BOOST_CHECK(contains(e, "learning_rate = 0.01") && contains(e, "lr_max") && contains(e, "adaptive_kl"));
+  const std::string e2 = errorOf(dir.write("zero.toml", "[optimizer]\ndesired_kl = 0\n"));
+  BOOST_CHECK(contains(e2, "desired_kl = 0") && contains(e2, "(0, 1]"));
+}
+
 BOOST_AUTO_TEST_CASE(wrong_types_and_syntax_errors_are_reported) {
   ScratchDir dir("config_types");
   const std::string e = errorOf(dir.write("type.toml", "[ppo]\nepochs = \"ten\"\n"));

@@ -71,6 +71,21 @@ BOOST_AUTO_TEST_CASE(learning_rate_schedules) {
   BOOST_CHECK(isClose(calcLearningRate(LrSchedule::kLinear, 3e-4, 0.1, 5000, 1000), 3e-5, 1e-15, 0));
 }
 
+BOOST_AUTO_TEST_CASE(adaptive_learning_rate_follows_the_kl_within_its_bounds) {
+  const AdaptiveLrLimits lim{0.01, 1e-5, 1e-3};
+  BOOST_CHECK(isClose(adaptLearningRate(1e-4, 0.05, lim), 1e-4 / 1.5, 1e-15, 0));   // KL > 2 x desired
+  BOOST_CHECK(isClose(adaptLearningRate(1e-4, 0.001, lim), 1.5e-4, 1e-15, 0));      // KL < desired / 2
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-4, 0.01, lim), 1e-4);                      // inside the band
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-4, 0.02, lim), 1e-4);                      // its upper edge
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-4, 0.005, lim), 1e-4);                     // its lower edge
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-5, 1.0, lim), 1e-5);                       // clamped below
+  BOOST_CHECK_EQUAL(adaptLearningRate(9e-4, 0.0, lim), 1e-3);                       // clamped above
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-4, std::nan(""), lim), 1e-4);              // no information
+  BOOST_CHECK_EQUAL(adaptLearningRate(1e-4, -1e-3, lim), 1e-4);
+  // The schedule itself starts from the initial rate; the trainer carries the adapted one.
+  BOOST_CHECK_EQUAL(calcLearningRate(LrSchedule::kAdaptiveKl, 3e-4, 0.0, 500, 1000), 3e-4);
+}
+
 BOOST_AUTO_TEST_CASE(running_normalizer_matches_batch_statistics_and_merges) {
   std::mt19937_64 rng(9);
   std::normal_distribution<double> normal(3.0, 2.0);

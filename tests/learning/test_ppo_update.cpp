@@ -4,10 +4,14 @@
 #include <boost/test/unit_test.hpp>
 
 #include "learning/ppo_update.h"
+#include "tests/learning/tolerance.h"
+
+#include <cmath>
 
 #include <random>
 
 using namespace exoguard::learning;
+using exoguard::learning::test::isClose;
 
 namespace {
 
@@ -106,4 +110,45 @@ BOOST_FIXTURE_TEST_CASE(gradient_clipping_bounds_the_first_step, Problem) {
   BOOST_CHECK_GT(clipped.gradNorm, 1e-6);
   BOOST_CHECK(p.getParameters() != q.getParameters());
   BOOST_CHECK_LT(a.getSecondMoment().maxCoeff(), 1e-12);  // v accumulates clipped gradients only
+}
+
+BOOST_FIXTURE_TEST_CASE(adaptive_kl_rate_falls_after_big_steps_and_rises_after_small_ones, Problem) {
+  config.lrSchedule = LrSchedule::kAdaptiveKl;
+  config.adaptiveLr = AdaptiveLrLimits{1e-3, 1e-6, 1e-1};
+  // A large rate moves the policy far from the rollout policy: the KL passes 2e-3 and α falls.
+  {
+    GaussianPolicy<double> p = policy;
+    ValueNetwork<double> v = value;
+    Adam<double> adam = makeAdam();
+    std::mt19937_64 rng(1);
+    const PpoUpdateStats stats = runPpoUpdate(p, v, adam, data, config, 5e-2, rng);
+    BOOST_TEST_MESSAGE("alpha 5e-2 -> " << stats.learningRate << ", mean KL " << stats.approxKl);
+    BOOST_CHECK_LT(stats.learningRate, 5e-2 / 1.5);
+  }
+  // A tiny rate barely moves it: the KL stays under 5e-4 and α grows by 1.5 per step (19 steps
+  // after the first), up to the bound.
+  {
+    GaussianPolicy<double> p = policy;
+    ValueNetwork<double> v = value;
+    Adam<double> adam = makeAdam();
+    std::mt19937_64 rng(1);
+    config.adaptiveLr.maxRate = 1e-5;
+    const PpoUpdateStats stats = runPpoUpdate(p, v, adam, data, config, 1e-7, rng);
+    BOOST_CHECK_EQUAL(stats.learningRate, 1e-5);
+    config.adaptiveLr.maxRate = 1.0;
+    config.adaptiveLr.minRate = 1e-12;  // else 1e-9 is first raised to the bound
+    GaussianPolicy<double> q = policy;
+    ValueNetwork<double> w = value;
+    Adam<double> adam2 = makeAdam();
+    std::mt19937_64 rng2(1);
+    const PpoUpdateStats free = runPpoUpdate(q, w, adam2, data, config, 1e-9, rng2);
+    BOOST_CHECK(isClose(free.learningRate, 1e-9 * std::pow(1.5, 19), 1e-12, 0));
+  }
+  // Other schedules leave α alone.
+  config.lrSchedule = LrSchedule::kConstant;
+  GaussianPolicy<double> p = policy;
+  ValueNetwork<double> v = value;
+  Adam<double> adam = makeAdam();
+  std::mt19937_64 rng(1);
+  BOOST_CHECK_EQUAL(runPpoUpdate(p, v, adam, data, config, 5e-2, rng).learningRate, 5e-2);
 }

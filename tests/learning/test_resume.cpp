@@ -12,6 +12,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
@@ -57,6 +58,9 @@ checkpoint_every = 2
 [ppo]
 epochs = 3
 minibatch_size = 128
+[optimizer]
+learning_rate = 3e-4
+lr_schedule = "adaptive_kl"   # its rate is state: the resumed run must restore it
 [network]
 policy_hidden = [16, 16]
 value_hidden = [16, 16]
@@ -79,6 +83,7 @@ void checkSameState(const TrainingCheckpoint& a, const TrainingCheckpoint& b) {
   BOOST_CHECK(a.adamFirstMoment == b.adamFirstMoment);
   BOOST_CHECK(a.adamSecondMoment == b.adamSecondMoment);
   BOOST_CHECK_EQUAL(a.adamStepCount, b.adamStepCount);
+  BOOST_CHECK_EQUAL(a.adaptiveLearningRate, b.adaptiveLearningRate);
   BOOST_CHECK_EQUAL(a.normalizerCount, b.normalizerCount);
   BOOST_CHECK(a.normalizerMean == b.normalizerMean);
   BOOST_CHECK(a.normalizerM2 == b.normalizerM2);
@@ -101,6 +106,8 @@ BOOST_AUTO_TEST_CASE(killed_and_resumed_run_ends_with_the_same_weights) {
   const TrainingCheckpoint s = readCheckpoint(straight / "checkpoint.bin");
   BOOST_CHECK_EQUAL(s.iteration, 6);
   BOOST_CHECK_EQUAL(s.rankCount, rankCount());
+  BOOST_TEST_MESSAGE("adapted learning rate after 6 iterations: " << s.adaptiveLearningRate);
+  BOOST_CHECK(std::isfinite(s.adaptiveLearningRate) && s.adaptiveLearningRate != 3e-4);
   checkSameState(s, readCheckpoint(again / "checkpoint.bin"));  // same seed, same ranks
 
   // Killed at the end of iteration 3, one iteration after the checkpoint of iteration 2.
