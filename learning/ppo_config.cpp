@@ -167,7 +167,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   {
     SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
-                     "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl",
+                     "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
                      "normalize_advantages", "mirror_augmentation"});
     r.readInt("epochs", c.epochs, 1, 1000);
     r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
@@ -178,6 +178,8 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readDouble("entropy_coef", c.entropyCoef, 0, 1, false, false);
     r.readDouble("max_grad_norm", c.maxGradNorm, 0, 1e6, true, false);
     r.readDouble("target_kl", c.targetKl, 0, 10, false, false);
+    const int klStop = r.readChoice("kl_stop", {"epoch", "minibatch"});
+    if (klStop >= 0) c.klStop = KlStop(klStop);
     r.readBool("normalize_advantages", c.normalizeAdvantages);
     r.readBool("mirror_augmentation", c.mirrorAugmentation);
   }
@@ -251,9 +253,10 @@ std::string formatPpoConfig(const PpoConfig& c) {
                    c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery);
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
-                   "target_kl = {}\nnormalize_advantages = {}\nmirror_augmentation = {}\n\n",
+                   "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n\n",
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
+                   c.klStop == KlStop::kMinibatch ? "minibatch" : "epoch",
                    c.normalizeAdvantages, c.mirrorAugmentation);
   const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
                          : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"

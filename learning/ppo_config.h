@@ -10,6 +10,9 @@
 
 namespace exoguard::learning {
 
+/// When a PPO update checks [ppo] target_kl.
+enum class KlStop : std::uint8_t { kEpoch = 0, kMinibatch = 1 };
+
 /// Floating-point type of the networks and the optimiser.
 enum class Precision : std::uint8_t { kFloat = 0, kDouble = 1 };
 
@@ -33,7 +36,10 @@ struct PpoConfig {
   double valueLossCoef = 0.5;      ///< c_V, [0, 1000]
   double entropyCoef = 0.0;        ///< c_H, [0, 1]
   double maxGradNorm = 0.5;        ///< global gradient-norm clip, (0, 1e6]
-  double targetKl = 0.0;           ///< stop an iteration's epochs when approx KL > 1.5×; 0 = off, [0, 10]
+  double targetKl = 0.0;           ///< stop an iteration's update when approx KL > 1.5×; 0 = off, [0, 10]
+  /// Where target_kl is checked: "epoch" (the mean KL of each finished epoch) or "minibatch"
+  /// (stable-baselines3's: before each minibatch step, that minibatch's KL; the step is not taken).
+  KlStop klStop = KlStop::kEpoch;
   bool normalizeAdvantages = true; ///< standardise Â within each minibatch
   /// Learn every sample also mirrored (left/right): needs the task's mirror maps
   /// (TrainerOptions::mirrorObservation, mirrorAction). Doubles the samples of each update.

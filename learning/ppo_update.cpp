@@ -32,7 +32,9 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
   PpoUpdateStats stats;
   const bool adaptive = config.lrSchedule == LrSchedule::kAdaptiveKl;
   double rate = learningRate;
-  for (int epoch = 0; epoch < config.epochs; ++epoch) {
+  const bool stopPerMinibatch = config.targetKl > 0 && config.klStop == KlStop::kMinibatch;
+  bool stopped = false;
+  for (int epoch = 0; epoch < config.epochs && !stopped; ++epoch) {
     std::iota(order.begin(), order.end(), Eigen::Index(0));
     std::shuffle(order.begin(), order.end(), rng);
     double epochKl = 0;
@@ -60,6 +62,10 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       gradPolicy.setZero();
       gradValue.setZero();
       const PpoLossValue loss = calcPpoLoss(policy, value, mb, weights, &gradPolicy, &gradValue);
+      if (stopPerMinibatch && stats.minibatchSteps > 0 && loss.diagnostics.approxKl > 1.5 * config.targetKl) {
+        stopped = true;  // this minibatch already sees a policy too far from the rollout's
+        break;
+      }
       grad << gradPolicy, gradValue;
       const Scalar norm = clipGradientNorm<Scalar>(grad, Scalar(config.maxGradNorm));
       // The first step of an update sees the rollout policy itself (KL 0): nothing to adapt to.
@@ -80,8 +86,9 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       epochKl += loss.diagnostics.approxKl;
       ++epochSteps;
     }
+    if (stopped) break;
     ++stats.epochsDone;
-    if (config.targetKl > 0 && epochKl / epochSteps > 1.5 * config.targetKl) break;
+    if (config.targetKl > 0 && config.klStop == KlStop::kEpoch && epochKl / epochSteps > 1.5 * config.targetKl) break;
   }
   stats.learningRate = rate;
   const double s = 1.0 / stats.minibatchSteps;

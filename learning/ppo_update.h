@@ -23,7 +23,9 @@ struct PpoUpdateStats {
 /// per minibatch if config.normalizeAdvantages, L = L_clip + c_V L_V − c_H H (ppo_loss.h), the
 /// gradient over [φ, ψ] clipped to config.maxGradNorm, one Adam step with `learningRate`. If
 /// config.targetKl > 0 the update stops after the epoch whose mean approx KL exceeds
-/// 1.5 targetKl. With config.lrSchedule == kAdaptiveKl, `learningRate` is only the starting α:
+/// 1.5 targetKl (config.klStop == kEpoch), or before the first minibatch step, after the first
+/// of the update, whose minibatch's KL exceeds it (kMinibatch; that step is not taken and the
+/// unfinished epoch is not counted in epochsDone). With config.lrSchedule == kAdaptiveKl, `learningRate` is only the starting α:
 /// each minibatch step after the first adapts it to that minibatch's approximate KL
 /// (adaptLearningRate()) before its Adam step, and stats.learningRate returns the final α.
 /// `adam` covers [φ, ψ] (policy then value parameters).

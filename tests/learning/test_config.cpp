@@ -137,6 +137,12 @@ BOOST_AUTO_TEST_CASE(the_adaptive_kl_schedule_is_read_checked_and_round_trips) {
                                           "lr_max = 1e-3\n"));
   BOOST_TEST_MESSAGE(e);
   BOOST_CHECK(contains(e, "learning_rate = 0.01") && contains(e, "lr_max") && contains(e, "adaptive_kl"));
+  const PpoConfig m = loadPpoConfig(dir.write("kl.toml", "[ppo]\ntarget_kl = 0.02\nkl_stop = \"minibatch\"\n"));
+  BOOST_CHECK(m.klStop == KlStop::kMinibatch);
+  BOOST_CHECK(loadPpoConfig(dir.write("kl_back.toml", formatPpoConfig(m))).klStop == KlStop::kMinibatch);
+  BOOST_CHECK(PpoConfig{}.klStop == KlStop::kEpoch);
+  const std::string e3 = errorOf(dir.write("kl_bad.toml", "[ppo]\nkl_stop = \"update\"\n"));
+  BOOST_CHECK(contains(e3, "\"update\"") && contains(e3, "\"epoch\", \"minibatch\""));
   const std::string e2 = errorOf(dir.write("zero.toml", "[optimizer]\ndesired_kl = 0\n"));
   BOOST_CHECK(contains(e2, "desired_kl = 0") && contains(e2, "(0, 1]"));
 }

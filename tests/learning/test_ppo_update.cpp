@@ -95,6 +95,30 @@ BOOST_FIXTURE_TEST_CASE(target_kl_stops_the_epochs_early, Problem) {
   BOOST_CHECK_EQUAL(stats.minibatchSteps, 5);
 }
 
+BOOST_FIXTURE_TEST_CASE(target_kl_per_minibatch_stops_before_the_step_that_exceeds_it, Problem) {
+  config.targetKl = 1e-9;
+  config.klStop = KlStop::kMinibatch;
+  GaussianPolicy<double> p = policy;
+  ValueNetwork<double> v = value;
+  Adam<double> adam = makeAdam();
+  std::mt19937_64 rng(1);
+  const PpoUpdateStats stats = runPpoUpdate(p, v, adam, data, config, 1e-3, rng);
+  BOOST_CHECK_EQUAL(stats.minibatchSteps, 1);  // the second minibatch already sees KL > 1.5e-9
+  BOOST_CHECK_EQUAL(adam.getStepCount(), 1);
+  BOOST_CHECK_EQUAL(stats.epochsDone, 0);
+  // With a bound that one epoch of steps reaches but the first steps do not, it stops mid-update:
+  // more than one step, fewer than all 20, and the steps taken each saw KL <= 1.5 target.
+  config.targetKl = 1e-3;
+  GaussianPolicy<double> q = policy;
+  ValueNetwork<double> w = value;
+  Adam<double> adam2 = makeAdam();
+  std::mt19937_64 rng2(1);
+  const PpoUpdateStats mid = runPpoUpdate(q, w, adam2, data, config, 1e-3, rng2);
+  BOOST_TEST_MESSAGE("steps before the KL passed 1.5e-3: " << mid.minibatchSteps);
+  BOOST_CHECK(mid.minibatchSteps > 1 && mid.minibatchSteps < 20);
+  BOOST_CHECK_LE(mid.approxKl, 1.5 * config.targetKl);
+}
+
 BOOST_FIXTURE_TEST_CASE(gradient_clipping_bounds_the_first_step, Problem) {
   // With ‖g‖ clipped to a tiny bound, Adam's first step is still ±α per coordinate (it
   // normalises), so check the clip through the reported pre-clip norm and a changed trajectory.
