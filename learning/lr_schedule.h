@@ -14,8 +14,14 @@ enum class LrSchedule : std::uint8_t {
 
 /// Bounds and target of the KL-adaptive rate.
 struct AdaptiveLrLimits {
-  double desiredKl = 0.01;  ///< KL(π_old‖π) per minibatch step aimed at [nats]
+  double desiredKl = 0.01;  ///< KL(π_old‖π) aimed at [nats]
   double minRate = 1e-5, maxRate = 1e-2;
+};
+
+/// How often the KL-adaptive rate adapts.
+enum class LrAdapt : std::uint8_t {
+  kMinibatch = 0,  ///< rsl_rl's: after every minibatch step but an update's first, on its KL
+  kUpdate = 1,     ///< once per update, on the largest minibatch KL the update measured
 };
 
 /// α for the update that follows `samplesDone` collected samples out of `totalSamples`.

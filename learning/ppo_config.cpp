@@ -186,7 +186,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
                     {"learning_rate", "lr_schedule", "lr_final_fraction", "desired_kl",
-                     "lr_min", "lr_max", "adam_beta1", "adam_beta2", "adam_epsilon"});
+                     "lr_min", "lr_max", "lr_adapt", "adam_beta1", "adam_beta2", "adam_epsilon"});
     r.readDouble("learning_rate", c.learningRate, 0, 1, true, false);
     const int schedule = r.readChoice("lr_schedule", {"constant", "linear", "adaptive_kl"});
     if (schedule >= 0) c.lrSchedule = LrSchedule(schedule);
@@ -194,6 +194,8 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readDouble("desired_kl", c.adaptiveLr.desiredKl, 0, 1, true, false);
     r.readDouble("lr_min", c.adaptiveLr.minRate, 0, 1, true, false);
     r.readDouble("lr_max", c.adaptiveLr.maxRate, 0, 1, true, false);
+    const int adapt = r.readChoice("lr_adapt", {"minibatch", "update"});
+    if (adapt >= 0) c.lrAdapt = LrAdapt(adapt);
     r.readDouble("adam_beta1", c.adamBeta1, 0, 1, false, true);
     r.readDouble("adam_beta2", c.adamBeta2, 0, 1, false, true);
     r.readDouble("adam_epsilon", c.adamEpsilon, 0, 1, true, true);
@@ -262,10 +264,11 @@ std::string formatPpoConfig(const PpoConfig& c) {
                          : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
                                                                    : "constant";
   s += fmt::format("[optimizer]\nlearning_rate = {}\nlr_schedule = \"{}\"\nlr_final_fraction = {}\n"
-                   "desired_kl = {}\nlr_min = {}\nlr_max = {}\n"
+                   "desired_kl = {}\nlr_min = {}\nlr_max = {}\nlr_adapt = \"{}\"\n"
                    "adam_beta1 = {}\nadam_beta2 = {}\nadam_epsilon = {}\n\n",
                    num(c.learningRate), schedule, num(c.lrFinalFraction), num(c.adaptiveLr.desiredKl),
-                   num(c.adaptiveLr.minRate), num(c.adaptiveLr.maxRate), num(c.adamBeta1),
+                   num(c.adaptiveLr.minRate), num(c.adaptiveLr.maxRate),
+                   c.lrAdapt == LrAdapt::kUpdate ? "update" : "minibatch", num(c.adamBeta1),
                    num(c.adamBeta2), num(c.adamEpsilon));
   s += fmt::format("[network]\npolicy_hidden = {}\nvalue_hidden = {}\ninit_log_std = {}\n"
                    "precision = \"{}\"\n\n",

@@ -51,6 +51,7 @@ struct PpoConfig {
   double lrFinalFraction = 0.0;         ///< α at the end of the budget / α₀, [0, 1]
   /// "adaptive_kl": desired_kl (0, 1], lr_min and lr_max (0, 1] with lr_min ≤ learning_rate ≤ lr_max.
   AdaptiveLrLimits adaptiveLr;
+  LrAdapt lrAdapt = LrAdapt::kMinibatch;  ///< "adaptive_kl": lr_adapt = "minibatch" or "update"
   double adamBeta1 = 0.9;               ///< [0, 1)
   double adamBeta2 = 0.999;             ///< [0, 1)
   double adamEpsilon = 1e-8;            ///< (0, 1)

@@ -30,7 +30,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
   Vector params(nPolicy + nValue), grad(nPolicy + nValue);
   Vector gradPolicy(nPolicy), gradValue(nValue);
   PpoUpdateStats stats;
-  const bool adaptive = config.lrSchedule == LrSchedule::kAdaptiveKl;
+  const bool adaptive = config.lrSchedule == LrSchedule::kAdaptiveKl && config.lrAdapt == LrAdapt::kMinibatch;
   double rate = learningRate;
   const bool stopPerMinibatch = config.targetKl > 0 && config.klStop == KlStop::kMinibatch;
   bool stopped = false;
@@ -62,6 +62,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       gradPolicy.setZero();
       gradValue.setZero();
       const PpoLossValue loss = calcPpoLoss(policy, value, mb, weights, &gradPolicy, &gradValue);
+      stats.maxApproxKl = std::max(stats.maxApproxKl, loss.diagnostics.approxKl);
       if (stopPerMinibatch && stats.minibatchSteps > 0 && loss.diagnostics.approxKl > 1.5 * config.targetKl) {
         stopped = true;  // this minibatch already sees a policy too far from the rollout's
         break;

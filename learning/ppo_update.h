@@ -16,6 +16,7 @@ struct PpoUpdateStats {
   int epochsDone = 0;   ///< < config.epochs when the target KL stopped the update early
   int minibatchSteps = 0;
   double learningRate = 0;  ///< α after the update (changed only by lr_schedule = "adaptive_kl")
+  double maxApproxKl = 0;   ///< the largest minibatch KL measured, that of a kl_stop included
 };
 
 /// For each epoch: a permutation of the N samples from `rng` (std::shuffle), minibatches of

@@ -122,16 +122,18 @@ BOOST_AUTO_TEST_CASE(the_adaptive_kl_schedule_is_read_checked_and_round_trips) {
   ScratchDir dir("config_adaptive");
   const auto path = dir.write("adaptive.toml",
                               "[optimizer]\nlearning_rate = 1e-4\nlr_schedule = \"adaptive_kl\"\n"
-                              "desired_kl = 0.02\nlr_min = 1e-6\nlr_max = 1e-3\n");
+                              "desired_kl = 0.02\nlr_min = 1e-6\nlr_max = 1e-3\nlr_adapt = \"update\"\n");
   const PpoConfig c = loadPpoConfig(path);
   BOOST_CHECK(c.lrSchedule == LrSchedule::kAdaptiveKl);
   BOOST_CHECK_EQUAL(c.adaptiveLr.desiredKl, 0.02);
   BOOST_CHECK_EQUAL(c.adaptiveLr.minRate, 1e-6);
   BOOST_CHECK_EQUAL(c.adaptiveLr.maxRate, 1e-3);
+  BOOST_CHECK(c.lrAdapt == LrAdapt::kUpdate);
   const PpoConfig back = loadPpoConfig(dir.write("back.toml", formatPpoConfig(c)));
   BOOST_CHECK(back.lrSchedule == LrSchedule::kAdaptiveKl);
   BOOST_CHECK_EQUAL(back.adaptiveLr.desiredKl, 0.02);
   BOOST_CHECK_EQUAL(back.adaptiveLr.maxRate, 1e-3);
+  BOOST_CHECK(back.lrAdapt == LrAdapt::kUpdate);
   const std::string e = errorOf(dir.write("outside.toml",
                                           "[optimizer]\nlearning_rate = 1e-2\nlr_schedule = \"adaptive_kl\"\n"
                                           "lr_max = 1e-3\n"));

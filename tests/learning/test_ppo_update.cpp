@@ -106,6 +106,7 @@ BOOST_FIXTURE_TEST_CASE(target_kl_per_minibatch_stops_before_the_step_that_excee
   BOOST_CHECK_EQUAL(stats.minibatchSteps, 1);  // the second minibatch already sees KL > 1.5e-9
   BOOST_CHECK_EQUAL(adam.getStepCount(), 1);
   BOOST_CHECK_EQUAL(stats.epochsDone, 0);
+  BOOST_CHECK_GT(stats.maxApproxKl, 1.5e-9);  // the KL that stopped it is reported
   // With a bound that one epoch of steps reaches but the first steps do not, it stops mid-update:
   // more than one step, fewer than all 20, and the steps taken each saw KL <= 1.5 target.
   config.targetKl = 1e-3;
@@ -117,6 +118,7 @@ BOOST_FIXTURE_TEST_CASE(target_kl_per_minibatch_stops_before_the_step_that_excee
   BOOST_TEST_MESSAGE("steps before the KL passed 1.5e-3: " << mid.minibatchSteps);
   BOOST_CHECK(mid.minibatchSteps > 1 && mid.minibatchSteps < 20);
   BOOST_CHECK_LE(mid.approxKl, 1.5 * config.targetKl);
+  BOOST_CHECK_GT(mid.maxApproxKl, 1.5 * config.targetKl);
 }
 
 BOOST_FIXTURE_TEST_CASE(gradient_clipping_bounds_the_first_step, Problem) {

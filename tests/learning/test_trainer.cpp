@@ -12,6 +12,7 @@
 #include "tests/learning/scratch_dir.h"
 
 #include <fstream>
+#include <sstream>
 #include <random>
 
 using namespace exoguard::learning;
@@ -227,4 +228,46 @@ BOOST_AUTO_TEST_CASE(mirror_augmentation_without_the_task_maps_is_an_error) {
   } catch (const std::runtime_error& e) {
     BOOST_CHECK(contains(e.what(), "mirror_augmentation"));
   }
+}
+
+// lr_adapt = "update": one adaptation per iteration, on the update's largest minibatch KL. With a
+// desired KL no update comes near (1.0: every KL < 0.5), the rate grows by 1.5 each iteration up
+// to lr_max; with a tiny one (every KL > 2e-12) it shrinks by 1.5 each iteration to lr_min.
+BOOST_AUTO_TEST_CASE(the_update_adaptive_rate_moves_once_per_iteration) {
+  auto ratesOf = [](const PpoConfig& c, const std::filesystem::path& dir) {
+    train(c, dir);
+    std::ifstream log(PpoTrainer::getLogPath(dir));
+    std::string line;
+    std::getline(log, line);
+    std::vector<double> rates;
+    while (std::getline(log, line)) {
+      std::stringstream row(line);
+      std::string cell;
+      for (int k = 0; k < 12; ++k) std::getline(row, cell, ',');  // learning_rate is column 12
+      rates.push_back(std::stod(cell));
+    }
+    return rates;
+  };
+  {
+    std::stringstream header(TrainingLog::getHeader());
+    std::string cell;
+    for (int k = 0; k < 12; ++k) std::getline(header, cell, ',');
+    BOOST_REQUIRE_EQUAL(cell, "learning_rate");
+  }
+  PpoConfig c = smallConfig(4);
+  c.lrSchedule = LrSchedule::kAdaptiveKl;
+  c.lrAdapt = LrAdapt::kUpdate;
+  c.learningRate = 1e-4;
+  c.adaptiveLr = AdaptiveLrLimits{1.0, 1e-6, 2e-4};
+  ScratchDir up("adapt_update_up"), down("adapt_update_down");
+  const std::vector<double> rising = ratesOf(c, up.path());
+  BOOST_REQUIRE_EQUAL(rising.size(), 4u);
+  BOOST_CHECK_CLOSE(rising[0], 1e-4, 1e-6);  // percent: log.csv keeps 10 digits
+  BOOST_CHECK_CLOSE(rising[1], 1.5e-4, 1e-6);
+  BOOST_CHECK_CLOSE(rising[2], 2e-4, 1e-6);  // clamped at lr_max
+  BOOST_CHECK_CLOSE(rising[3], 2e-4, 1e-6);
+  c.adaptiveLr = AdaptiveLrLimits{1e-12, 5e-5, 1e-3};
+  const std::vector<double> falling = ratesOf(c, down.path());
+  BOOST_CHECK_CLOSE(falling[1], 1e-4 / 1.5, 1e-6);
+  BOOST_CHECK_CLOSE(falling[2], 5e-5, 1e-6);  // clamped at lr_min
 }
