@@ -23,6 +23,11 @@ void readWalkCurriculumConfig(StrictTable& t, WalkCurriculumConfig& c) {
     c.initial_assist = t.getDoubleIn("initial_assist", c.initial_assist, 0, 1, "");
     c.initial_push_scale = t.getDoubleIn("initial_push_scale", c.initial_push_scale, 0, 1, "");
     c.advance_episode_fraction = t.getDoubleIn("advance_episode_fraction", c.advance_episode_fraction, 0, 1, "");
+    c.retreat_episode_fraction = t.getDoubleIn("retreat_episode_fraction", c.retreat_episode_fraction, 0, 1, "");
+    if (c.retreat_episode_fraction > 0 && c.retreat_episode_fraction >= c.advance_episode_fraction)
+        throw InputError(fmt::format("{}: retreat_episode_fraction = {} must be below advance_episode_fraction = {}",
+                                     t.where("retreat_episode_fraction"), c.retreat_episode_fraction,
+                                     c.advance_episode_fraction));
     c.assist_step = t.getDoubleIn("assist_step", c.assist_step, 1e-6, 1, "");
     c.push_step = t.getDoubleIn("push_step", c.push_step, 1e-6, 1, "");
     t.finish();
@@ -43,6 +48,13 @@ WalkCurriculumLevel advanceCurriculum(const WalkCurriculumConfig& c, WalkCurricu
                                       double episode_seconds, double control_seconds_per_step) {
     if (!c.enabled || !std::isfinite(row.meanEpisodeLength)) return level;
     const double seconds = row.meanEpisodeLength * control_seconds_per_step;
+    if (seconds < c.retreat_episode_fraction * episode_seconds) {
+        if (level.push_scale > 0)
+            level.push_scale = std::max(0.0, level.push_scale - c.push_step);
+        else
+            level.assist = std::min(1.0, level.assist + c.assist_step);
+        return level;
+    }
     if (seconds < c.advance_episode_fraction * episode_seconds) return level;
     if (level.assist > 0)
         level.assist = std::max(0.0, level.assist - c.assist_step);

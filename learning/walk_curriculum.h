@@ -36,6 +36,12 @@ struct WalkCurriculumConfig {
     /// advances the curriculum by one step: the assist falls by assist_step, or once it is 0 the
     /// push scale rises by push_step. Shorter episodes hold it where it is.
     double advance_episode_fraction = 0.6;
+    /// An iteration whose mean episode lasts less than this fraction of episode_seconds moves the
+    /// curriculum one step back: the push scale falls by push_step, or with no pushes yet the assist
+    /// rises by assist_step (up to 1). 0 (the default) never retreats; else below
+    /// advance_episode_fraction. Like the terrain levels of legged_gym (Rudin et al. 2022), it keeps
+    /// the task where the policy copes instead of letting the assistant go faster than it learns.
+    double retreat_episode_fraction = 0.0;
     double assist_step = 0.02;
     double push_step = 0.02;
 };

@@ -76,6 +76,47 @@ BOOST_AUTO_TEST_CASE(advances_assist_first_then_pushes_and_holds_on_short_episod
     BOOST_CHECK_EQUAL(same.assist, 0.5);
 }
 
+BOOST_AUTO_TEST_CASE(short_episodes_move_the_curriculum_back_when_retreat_is_on) {
+    WalkCurriculumConfig c;
+    c.enabled = true;
+    c.advance_episode_fraction = 0.6;
+    c.retreat_episode_fraction = 0.3;  // 93.75 steps of 32 ms in a 10 s episode
+    c.assist_step = 0.25;
+    c.push_step = 0.5;
+    const double episode = 10.0, dt = 0.032;
+    WalkCurriculumLevel l{0.5, 0.0};
+    l = advanceCurriculum(c, l, rowWithEpisode(100.0), episode, dt);  // between: held
+    BOOST_CHECK_EQUAL(l.assist, 0.5);
+    l = advanceCurriculum(c, l, rowWithEpisode(90.0), episode, dt);   // short: more help
+    BOOST_CHECK_EQUAL(l.assist, 0.75);
+    for (int k = 0; k < 3; ++k) l = advanceCurriculum(c, l, rowWithEpisode(10.0), episode, dt);
+    BOOST_CHECK_EQUAL(l.assist, 1.0);  // saturates
+    // In the push stage it takes the pushes back first, and only then brings the assistant back.
+    l = {0.0, 0.5};
+    l = advanceCurriculum(c, l, rowWithEpisode(10.0), episode, dt);
+    BOOST_CHECK_EQUAL(l.push_scale, 0.0);
+    BOOST_CHECK_EQUAL(l.assist, 0.0);
+    l = advanceCurriculum(c, l, rowWithEpisode(10.0), episode, dt);
+    BOOST_CHECK_EQUAL(l.assist, 0.25);
+    c.retreat_episode_fraction = 0.0;  // off: short episodes only hold it
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, rowWithEpisode(1.0), episode, dt).assist, 0.5);
+    // A retreat threshold at or above the advance one is a config error naming both.
+    test::ScratchDir dir("curriculum_retreat");
+    const auto bad = dir.write("bad.toml", "[curriculum]\nenabled = true\nadvance_episode_fraction = 0.5\n"
+                                           "retreat_episode_fraction = 0.5\n");
+    try {
+        loadWalkCurriculumConfig(bad.string());
+        BOOST_ERROR("no error for retreat_episode_fraction = advance_episode_fraction");
+    } catch (const std::exception& e) {
+        BOOST_TEST_MESSAGE(e.what());
+        BOOST_CHECK(std::string(e.what()).find("retreat_episode_fraction = 0.5") != std::string::npos);
+        BOOST_CHECK(std::string(e.what()).find("advance_episode_fraction = 0.5") != std::string::npos);
+    }
+    const auto good = dir.write("good.toml", "[curriculum]\nenabled = true\nadvance_episode_fraction = 0.6\n"
+                                            "retreat_episode_fraction = 0.3\n");
+    BOOST_CHECK_EQUAL(loadWalkCurriculumConfig(good.string()).retreat_episode_fraction, 0.3);
+}
+
 BOOST_AUTO_TEST_CASE(history_gives_the_level_of_the_checkpoint_iteration) {
     test::ScratchDir dir("curriculum");
     CurriculumHistory h(dir.path() / "curriculum.csv");
