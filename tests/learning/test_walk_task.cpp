@@ -5,9 +5,46 @@
 
 #include "learning/walk_task.h"
 #include "model/sensors.h"
+#include "model/simulation.h"
+
+#include <random>
 
 using namespace exoguard;
 using namespace exoguard::learning;
+
+// The simulated task is left/right symmetric, so mirrored samples are samples of the same task:
+// the reference PD from phase p and from p + 1/2 (its mirror) give observations that are mirror
+// images of each other as the motion unfolds, through contact, limits and the 40 ms delay.
+BOOST_AUTO_TEST_CASE(the_closed_loop_dynamics_are_mirror_symmetric) {
+    model::ModelConfig mc;
+    model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    std::vector<Eigen::VectorXd> seen[2];
+    for (int k = 0; k < 2; ++k) {
+        const double start = (0.1 + 0.5 * k) * ref.getPeriod();
+        WalkTask task(sys, ref, WalkTaskConfig{});
+        model::Simulation sim(sys);
+        SimTK::State s = sys.makeDefaultState();
+        model::applyReferencePose(sys, ref.sample(start), s);
+        sim.initialize(s);
+        task.reset(sim.getState(), start);
+        std::vector<model::JointCommand> commands;
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kWalkActionSize);
+        for (int i = 0; i < 300; ++i) {  // 0.6 s: a heel strike and most of a step
+            task.commands(sim.getState(), zero, commands);
+            sys.setJointCommands(sim.updCommandState(), commands);
+            BOOST_REQUIRE(sim.step() == model::StepStatus::Ok);
+            task.record(sim.getState());
+            if (i % 50 == 49) seen[k].push_back(task.observe(sim.getState()));
+        }
+    }
+    for (std::size_t j = 0; j < seen[0].size(); ++j) {
+        const double mismatch = (seen[1][j] - mirrorWalkObservation(seen[0][j])).cwiseAbs().maxCoeff();
+        BOOST_TEST_MESSAGE("t = " << 0.1 * (j + 1) << " s: largest mirror mismatch " << mismatch);
+        BOOST_CHECK_SMALL(mismatch, 1e-6);
+        BOOST_CHECK_GT((seen[1][j].head(23) - seen[0][j].head(23)).cwiseAbs().maxCoeff(), 0.05);  // not trivially equal
+    }
+}
 
 BOOST_AUTO_TEST_CASE(same_seed_same_episode_bit_for_bit) {
     WalkTaskConfig c;
@@ -115,5 +152,39 @@ BOOST_AUTO_TEST_CASE(mirror_maps_are_involutions_and_take_the_reference_half_a_c
     }
     const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(kWalkActionSize, -1, 1);
     BOOST_CHECK(mirrorWalkAction(mirrorWalkAction(a)) == a);
+    // The maps fit the model itself, not only the clip: a random pose and its mirror put every
+    // body's mass centre at the other's mirror image (z -> -z, x forward, y up).
+    {
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> u(-0.4, 0.4);
+        Eigen::VectorXd q(kWalkActionSize);
+        for (int i = 0; i < kWalkActionSize; ++i) q[i] = u(rng);
+        const Eigen::VectorXd qm = mirrorWalkAction(q);
+        const double zero[kWalkActionSize] = {};
+        SimTK::State s1 = sys.makeDefaultState(), s2 = s1;
+        const SimTK::SpatialVec still(SimTK::Vec3(0), SimTK::Vec3(0));
+        sys.setHumanState(s1, SimTK::Transform(), still, q.data(), zero);
+        sys.setHumanState(s2, SimTK::Transform(), still, qm.data(), zero);
+        sys.getSystem().realize(s1, SimTK::Stage::Position);
+        sys.getSystem().realize(s2, SimTK::Stage::Position);
+        auto comOf = [&](const SimTK::State& s, int b) {
+            const SimTK::MobilizedBody& B = sys.getBody(b);
+            return B.findStationLocationInGround(s, B.getBodyMassCenterStation(s));
+        };
+        auto worstDistance = [&](const SimTK::State& other) {
+            double worst = 0;
+            for (int b = 0; b < sys.numBodies(); ++b) {
+                SimTK::Vec3 p = comOf(s1, b);
+                p[2] = -p[2];
+                double nearest = 1e9;  // its mirror partner is the body closest to the reflection
+                for (int c = 0; c < sys.numBodies(); ++c) nearest = std::min(nearest, (comOf(other, c) - p).norm());
+                worst = std::max(worst, nearest);
+            }
+            return worst;
+        };
+        BOOST_TEST_MESSAGE("largest body COM distance from its mirror image: " << worstDistance(s2) << " m");
+        BOOST_CHECK_SMALL(worstDistance(s2), 1e-9);
+        BOOST_CHECK_GT(worstDistance(s1), 0.05);  // the pose itself is not its own mirror
+    }
     BOOST_CHECK_THROW(mirrorWalkAction(Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
