@@ -12,6 +12,7 @@ add_executable(exoguard
   cmd_train.cpp
   cmd_recovery.cpp
   cmd_evaluate.cpp
+  cmd_evaluate_task.cpp
   cmd_stability.cpp
   cmd_dataset.cpp
   cmd_predictor.cpp

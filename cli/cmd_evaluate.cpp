@@ -40,7 +40,7 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--after", f->after, "Walking after the push to count as survived [s]")->capture_default_str();
     walk->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
-    return withEvaluatePredictorCommand(*cmd, [f]() {
+    return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         const WalkingPolicy walker = loadWalkingPolicy(f->policy);
         const learning::ExportedPolicy& policy = walker.policy;
@@ -96,7 +96,7 @@ Runner addEvaluateCommand(CLI::App& app) {
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));
         return 0;
-    });
+    }));
 }
 
 }  // namespace exoguard::cli

@@ -24,6 +24,8 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine);
 /// `train predictor` / `evaluate predictor` beside the existing subcommands (cmd_predictor.cpp).
 Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine, Runner other);
 Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other);
+/// `evaluate task` beside the existing subcommands (cmd_evaluate_task.cpp).
+Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other);
 Runner addTuneCommand(CLI::App& app);
 Runner addScaleCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);

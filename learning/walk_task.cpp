@@ -144,7 +144,7 @@ void WalkTask::commands(const SimTK::State& s, const Eigen::VectorXd& a, std::ve
     }
 }
 
-double WalkTask::reward(const SimTK::State& s) const {
+WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     const model::ReferencePose ref = m_reference.sample(clipTime(s));
     double q[23], tau[23];
     m_system.getCoordinateValues(s, q);
@@ -160,8 +160,13 @@ double WalkTask::reward(const SimTK::State& s) const {
     double ee = 0;
     for (int k = 0; k < 4; ++k) ee += (have.ee[k] - want.ee[k]).normSqr();
     const auto& c = m_config;
-    return c.reward_scale *
-           (c.w_q * std::exp(-c.k_q * eq) + c.w_c * std::exp(-c.k_c * ec) + c.w_e * std::exp(-c.k_e * ee) - c.w_tau * etau);
+    WalkRewardTerms t;
+    t.pose = std::exp(-c.k_q * eq);
+    t.com = std::exp(-c.k_c * ec);
+    t.end_effector = std::exp(-c.k_e * ee);
+    t.torque_sq = etau;
+    t.total = c.reward_scale * (c.w_q * t.pose + c.w_c * t.com + c.w_e * t.end_effector - c.w_tau * t.torque_sq);
+    return t;
 }
 
 double WalkTask::comDeviation(const SimTK::State& s) const {
@@ -219,6 +224,7 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     m_startTime = 0.0;
     m_sim->initialize(s);
     m_task->reset(m_sim->getState(), clipStart);
+    m_lastTerms = WalkRewardTerms{};
     schedulePushes();
     return m_task->observe(m_sim->getState());
 }
@@ -235,6 +241,7 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
         m_task->commands(m_sim->getState(), action, m_commands);
         m_system->setJointCommands(m_sim->updCommandState(), m_commands);
         if (m_sim->step() != model::StepStatus::Ok) {
+            m_lastTerms = WalkRewardTerms{};
             // A diverging simulation ends the episode as a failure; it is reported, not fatal.
             r.end = StepEnd::kTerminated;
             r.observation = m_task->observe(m_sim->getState());
@@ -249,12 +256,14 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     }
     const SimTK::State& s = m_sim->getState();
     r.observation = m_task->observe(s);
-    r.reward = m_task->reward(s);
+    m_lastTerms = m_task->calcRewardTerms(s);
+    r.reward = m_lastTerms.total;
     if (!std::isfinite(r.reward) || !r.observation.allFinite()) {
         // A state the integrator accepted but whose torques or kinematics are not finite (seen in
         // the first rollouts of a random policy on a Release Simbody): a failure, not a crash.
         r.end = StepEnd::kTerminated;
         r.reward = 0.0;
+        m_lastTerms = WalkRewardTerms{};
         r.observation = r.observation.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
         return r;
     }

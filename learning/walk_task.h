@@ -70,6 +70,15 @@ constexpr int kWalkActionSize = 23;
 Eigen::VectorXd mirrorWalkObservation(const Eigen::VectorXd& observation);
 Eigen::VectorXd mirrorWalkAction(const Eigen::VectorXd& action);
 
+/// The reward's parts for one state: each kernel's value in [0, 1] and the torque sum.
+struct WalkRewardTerms {
+    double pose = 0;          ///< exp(−k_q Σ (q − q̂)²)
+    double com = 0;           ///< exp(−k_c |c − ĉ|²)
+    double end_effector = 0;  ///< exp(−k_e Σ |e − ê|²)
+    double torque_sq = 0;     ///< Σ (τ / torque_scale)²
+    double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq)
+};
+
 /// The task's sensing and actuation around a running simulation.
 class WalkTask {
 public:
@@ -83,7 +92,9 @@ public:
     /// PD commands for the current control step: reference pose plus the (clipped) offsets.
     void commands(const SimTK::State& state, const Eigen::VectorXd& action, std::vector<model::JointCommand>& out) const;
     /// Reward of the state (after a policy step).
-    double reward(const SimTK::State& state) const;
+    double reward(const SimTK::State& state) const { return calcRewardTerms(state).total; }
+    /// The reward and its parts.
+    WalkRewardTerms calcRewardTerms(const SimTK::State& state) const;
     /// Horizontal distance of the COM from the reference COM [m].
     double comDeviation(const SimTK::State& state) const;
     double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
@@ -117,9 +128,12 @@ public:
     Eigen::VectorXd reset(std::uint64_t seed) override;
     StepResult step(const Eigen::VectorXd& action) override;
     const model::HumanExoSystem& getSystem() const { return *m_system; }
+    /// The reward terms of the last step() (zeros after reset or a diverged step).
+    const WalkRewardTerms& getLastRewardTerms() const { return m_lastTerms; }
 
 private:
     void schedulePushes();
+    WalkRewardTerms m_lastTerms;
     WalkTaskConfig m_config;
     std::unique_ptr<model::HumanExoSystem> m_system;
     std::unique_ptr<model::ReferenceMotion> m_reference;

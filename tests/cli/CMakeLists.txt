@@ -48,3 +48,9 @@ add_test(NAME cli_dataset_falls_2ranks
   COMMAND sh -c "rm -f cli_falls1.csv cli_falls2.csv; F='dataset falls --samples 4 --policy standing --push-onset 0.1 0.2 --horizon 0.4 --observe-window 0.2 --quiet'; \"$1\" $F --out cli_falls1.csv > /dev/null && \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $F --out cli_falls2.csv > o2.txt && grep -q 'on 2 ranks' o2.txt && test $(wc -l < cli_falls2.csv) -eq 7 && tail -n +3 cli_falls1.csv > falls_a.txt && tail -n +3 cli_falls2.csv > falls_b.txt && cmp falls_a.txt falls_b.txt"
   ${MPIEXEC_EXECUTABLE} ${EXO})
 set_tests_properties(cli_dataset_falls_2ranks PROPERTIES LABELS unit TIMEOUT 120)
+# exoguard evaluate task: the walking policy's mean action on its training task (episode lengths,
+# reward terms); an out-of-range assistant level exits 2.
+add_test(NAME cli_evaluate_task
+  COMMAND sh -c "\"$0\" evaluate task --policy \"$1\" --episodes 1 --json > task.json && grep -q '\"mean_episode_s\"' task.json && grep -q '\"pose\"' task.json && grep -q '\"episodes\": 1' task.json && \"$0\" evaluate task --policy \"$1\" --assist 1.5 2>task_err.txt; test $? -eq 2 && grep -q 'assist = 1.5' task_err.txt"
+  ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
+set_tests_properties(cli_evaluate_task PROPERTIES LABELS unit)

@@ -1,0 +1,104 @@
+// exoguard evaluate task: the walking policy on its own training task, at a chosen assistant level.
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/policy_setup.h"
+#include "learning/walk_curriculum.h"
+#include "learning/walk_task.h"
+#include "model/input_error.h"
+
+namespace exoguard::cli {
+
+namespace {
+struct EvaluateTaskFlags {
+    std::string policy;
+    double assist = 0.0, push_scale = 0.0;
+    int episodes = 10;
+    unsigned long long seed = 1000;
+    bool json = false;
+};
+}  // namespace
+
+Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
+    auto* sub = evaluate.add_subcommand(
+        "task", "The walking policy's mean action on its training task: episode lengths and reward terms, at an "
+                "assistant level");
+    auto f = std::make_shared<EvaluateTaskFlags>();
+    sub->add_option("--policy", f->policy, "Policy or training-run directory (policy.exgp, train_config.toml)")
+        ->required();
+    sub->add_option("--assist", f->assist, "Level of the training curriculum's pelvis assistant, 0..1 (its gains "
+                                           "from the run's [curriculum])")
+        ->capture_default_str();
+    sub->add_option("--push-scale", f->push_scale, "Pushes of [env], scaled by this, 0..1")->capture_default_str();
+    sub->add_option("--episodes", f->episodes, "Episodes; episode e starts from seed + e")->capture_default_str();
+    sub->add_option("--seed", f->seed, "Seed of the first episode (start phase and pushes)")->capture_default_str();
+    sub->add_flag("--json", f->json, "Machine-readable output on stdout");
+    Runner mine = [f]() {
+        if (!(f->assist >= 0 && f->assist <= 1)) throw InputError(fmt::format("--assist = {}: expected 0..1", f->assist));
+        if (!(f->push_scale >= 0 && f->push_scale <= 1))
+            throw InputError(fmt::format("--push-scale = {}: expected 0..1", f->push_scale));
+        if (f->episodes < 1 || f->episodes > 100000)
+            throw InputError(fmt::format("--episodes = {}: expected 1..100000", f->episodes));
+        const WalkingPolicy walker = loadWalkingPolicy(f->policy);
+        learning::WalkCurriculumConfig curriculum =
+            learning::loadWalkCurriculumConfig(f->policy + "/train_config.toml");
+        if (f->assist > 0 && !curriculum.enabled)
+            throw InputError(fmt::format("--assist = {}: {}/train_config.toml has no [curriculum] with enabled = true, so "
+                                         "no assistant gains",
+                                         f->assist, f->policy));
+        curriculum.enabled = true;
+        auto level = std::make_shared<learning::WalkCurriculumLevel>(learning::WalkCurriculumLevel{f->assist, f->push_scale});
+        learning::WalkEnv env(walker.task, curriculum, level);
+        const double stepSeconds =
+            walker.task.policy_interval_steps * env.getSystem().getConfig().integrator.control_interval;
+        std::vector<double> seconds;
+        learning::WalkRewardTerms sum;
+        long steps = 0;
+        int truncated = 0;
+        Eigen::VectorXf obs(learning::kWalkObservationSize), act(learning::kWalkActionSize);
+        for (int e = 0; e < f->episodes; ++e) {
+            Eigen::VectorXd o = env.reset(f->seed + e);
+            learning::StepResult r;
+            int n = 0;
+            do {
+                obs = o.cast<float>();
+                walker.policy.calcAction(obs.data(), act.data());
+                r = env.step(act.cast<double>());
+                const learning::WalkRewardTerms& t = env.getLastRewardTerms();
+                sum.pose += t.pose, sum.com += t.com, sum.end_effector += t.end_effector;
+                sum.torque_sq += t.torque_sq, sum.total += t.total;
+                o = r.observation;
+                ++n;
+            } while (r.end == learning::StepEnd::kContinue);
+            truncated += r.end == learning::StepEnd::kTruncated;
+            seconds.push_back(n * stepSeconds);
+            steps += n;
+        }
+        double mean = 0;
+        for (double s : seconds) mean += s / seconds.size();
+        nlohmann::json j;
+        j["policy"] = f->policy;
+        j["assist"] = f->assist;
+        j["push_scale"] = f->push_scale;
+        j["episodes"] = f->episodes;
+        j["seed"] = f->seed;
+        j["episode_seconds_max"] = walker.task.episode_seconds;
+        j["mean_episode_s"] = mean;
+        j["episodes_to_the_time_limit"] = truncated;
+        j["episode_s"] = seconds;
+        j["reward_terms_mean_per_step"] = {{"pose", sum.pose / steps},
+                                           {"com", sum.com / steps},
+                                           {"end_effector", sum.end_effector / steps},
+                                           {"torque_sq", sum.torque_sq / steps},
+                                           {"total", sum.total / steps}};
+        if (f->json) std::cout << j.dump(2) << "\n";
+        else fmt::print("{}\n", j.dump(2));
+        return 0;
+    };
+    return [sub, mine, other]() { return sub->parsed() ? mine() : other(); };
+}
+
+}  // namespace exoguard::cli
