@@ -306,10 +306,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     if (m_config.mirrorAugmentation) appendMirrored(data, normalizerOfRollout);
     const PpoUpdateStats stats =
         runPpoUpdate(m_policy, m_value, m_adam, data, m_config, row.learningRate, m_updateRng);
-    if (m_config.lrSchedule == LrSchedule::kAdaptiveKl)
-      m_adaptiveRate = m_config.lrAdapt == LrAdapt::kUpdate
-                           ? adaptLearningRate(row.learningRate, stats.maxApproxKl, m_config.adaptiveLr)
-                           : stats.learningRate;
+    if (m_config.lrSchedule == LrSchedule::kAdaptiveKl) m_adaptiveRate = stats.learningRate;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     row.episodes = episodes;
     row.meanReturn = episodes ? returnSum / double(episodes) : nan;

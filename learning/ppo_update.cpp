@@ -91,6 +91,9 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
     ++stats.epochsDone;
     if (config.targetKl > 0 && config.klStop == KlStop::kEpoch && epochKl / epochSteps > 1.5 * config.targetKl) break;
   }
+  // lr_adapt = "update": one adaptation, on the largest KL this update measured.
+  if (config.lrSchedule == LrSchedule::kAdaptiveKl && config.lrAdapt == LrAdapt::kUpdate)
+    rate = adaptLearningRate(rate, stats.maxApproxKl, config.adaptiveLr);
   stats.learningRate = rate;
   const double s = 1.0 / stats.minibatchSteps;
   stats.policyLoss *= s;

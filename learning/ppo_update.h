@@ -26,9 +26,10 @@ struct PpoUpdateStats {
 /// config.targetKl > 0 the update stops after the epoch whose mean approx KL exceeds
 /// 1.5 targetKl (config.klStop == kEpoch), or before the first minibatch step, after the first
 /// of the update, whose minibatch's KL exceeds it (kMinibatch; that step is not taken and the
-/// unfinished epoch is not counted in epochsDone). With config.lrSchedule == kAdaptiveKl, `learningRate` is only the starting α:
-/// each minibatch step after the first adapts it to that minibatch's approximate KL
-/// (adaptLearningRate()) before its Adam step, and stats.learningRate returns the final α.
+/// unfinished epoch is not counted in epochsDone). With config.lrSchedule == kAdaptiveKl,
+/// `learningRate` is only the starting α, adapted by adaptLearningRate(): with lrAdapt ==
+/// kMinibatch before each minibatch step after the first, to that minibatch's approximate KL;
+/// with kUpdate once at the end, to stats.maxApproxKl. stats.learningRate returns the final α.
 /// `adam` covers [φ, ψ] (policy then value parameters).
 /// @param data all N samples of the iteration (raw, un-normalised advantages).
 template <class Scalar>
