@@ -1,4 +1,6 @@
 // exoguard evaluate task: the walking policy on its own training task, at a chosen assistant level.
+#include <array>
+#include <cmath>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -56,6 +58,7 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
             walker.task.policy_interval_steps * env.getSystem().getConfig().integrator.control_interval;
         std::vector<double> seconds;
         learning::WalkRewardTerms sum;
+        std::array<double, learning::kWalkActionSize> poseErrorSq{};
         long steps = 0;
         int truncated = 0;
         Eigen::VectorXf obs(learning::kWalkObservationSize), act(learning::kWalkActionSize);
@@ -70,6 +73,7 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
                 const learning::WalkRewardTerms& t = env.getLastRewardTerms();
                 sum.pose += t.pose, sum.com += t.com, sum.end_effector += t.end_effector;
                 sum.torque_sq += t.torque_sq, sum.total += t.total;
+                for (int i = 0; i < learning::kWalkActionSize; ++i) poseErrorSq[i] += t.pose_error[i] * t.pose_error[i];
                 o = r.observation;
                 ++n;
             } while (r.end == learning::StepEnd::kContinue);
@@ -94,6 +98,12 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
                                            {"end_effector", sum.end_effector / steps},
                                            {"torque_sq", sum.torque_sq / steps},
                                            {"total", sum.total / steps}};
+        // Which joints the pose term pays for: RMS of q − q̂ over every control step, in degrees.
+        const std::vector<std::string> names = env.getSystem().getHuman().coordinateNames();
+        nlohmann::json rms = nlohmann::json::object();
+        for (int i = 0; i < learning::kWalkActionSize; ++i)
+            rms[names.at(i)] = std::sqrt(poseErrorSq[i] / steps) * 180.0 / M_PI;
+        j["pose_error_rms_deg_by_coordinate"] = rms;
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));
         return 0;

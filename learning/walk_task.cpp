@@ -149,9 +149,11 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     double q[23], tau[23];
     m_system.getCoordinateValues(s, q);
     m_system.calcJointTorques(s, tau);
+    WalkRewardTerms t;
     double eq = 0, etau = 0;
     for (int i = 0; i < 23; ++i) {
-        eq += (q[i] - ref.q[i]) * (q[i] - ref.q[i]);
+        t.pose_error[i] = q[i] - ref.q[i];
+        eq += t.pose_error[i] * t.pose_error[i];
         etau += (tau[i] / m_config.torque_scale) * (tau[i] / m_config.torque_scale);
     }
     model::applyReferencePose(m_system, ref, m_scratch);
@@ -160,7 +162,6 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     double ee = 0;
     for (int k = 0; k < 4; ++k) ee += (have.ee[k] - want.ee[k]).normSqr();
     const auto& c = m_config;
-    WalkRewardTerms t;
     t.pose = std::exp(-c.k_q * eq);
     t.com = std::exp(-c.k_c * ec);
     t.end_effector = std::exp(-c.k_e * ee);

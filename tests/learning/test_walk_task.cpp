@@ -110,6 +110,11 @@ BOOST_AUTO_TEST_CASE(reward_is_highest_on_the_reference) {
     off.q[3] += 0.3;  // bend a knee
     model::applyReferencePose(sys, off, s);
     BOOST_CHECK_LT(task.reward(s), onReference);
+    // The per-coordinate error names exactly that joint, and the pose term is its kernel.
+    const WalkRewardTerms t = task.calcRewardTerms(s);
+    for (int i = 0; i < kWalkActionSize; ++i) BOOST_CHECK_SMALL(t.pose_error[i] - (i == 3 ? 0.3 : 0.0), 1e-9);
+    BOOST_CHECK_CLOSE(t.pose, std::exp(-c.k_q * 0.09), 1e-6);
+    BOOST_CHECK_EQUAL(sys.getHuman().coordinateNames().size(), static_cast<size_t>(kWalkActionSize));
 }
 
 BOOST_AUTO_TEST_CASE(mirror_maps_are_involutions_and_take_the_reference_half_a_cycle_on) {
