@@ -28,6 +28,8 @@ void readWalkCurriculumConfig(StrictTable& t, WalkCurriculumConfig& c) {
         throw InputError(fmt::format("{}: retreat_episode_fraction = {} must be below advance_episode_fraction = {}",
                                      t.where("retreat_episode_fraction"), c.retreat_episode_fraction,
                                      c.advance_episode_fraction));
+    c.advance_min_reward_per_step =
+        t.getDoubleIn("advance_min_reward_per_step", c.advance_min_reward_per_step, 0, 1, "reward per control step");
     c.assist_step = t.getDoubleIn("assist_step", c.assist_step, 1e-6, 1, "");
     c.push_step = t.getDoubleIn("push_step", c.push_step, 1e-6, 1, "");
     t.finish();
@@ -56,6 +58,9 @@ WalkCurriculumLevel advanceCurriculum(const WalkCurriculumConfig& c, WalkCurricu
         return level;
     }
     if (seconds < c.advance_episode_fraction * episode_seconds) return level;
+    if (c.advance_min_reward_per_step > 0 &&
+        !(row.meanReturn / row.meanEpisodeLength >= c.advance_min_reward_per_step))
+        return level;  // long episodes, but not imitating well enough yet: hold
     if (level.assist > 0)
         level.assist = std::max(0.0, level.assist - c.assist_step);
     else

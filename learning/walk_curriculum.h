@@ -42,6 +42,12 @@ struct WalkCurriculumConfig {
     /// advance_episode_fraction. Like the terrain levels of legged_gym (Rudin et al. 2022), it keeps
     /// the task where the policy copes instead of letting the assistant go faster than it learns.
     double retreat_episode_fraction = 0.0;
+    /// An advance also needs the iteration's mean reward per step (mean return / mean episode
+    /// length of its finished episodes, in the task's units: at most 1) to reach this. 0 (the
+    /// default) does not look at it. The assistant is then withdrawn only while the policy still
+    /// imitates: without it, imitation learned under the assistant was traded for balance as the
+    /// assistant went (learning/README.md).
+    double advance_min_reward_per_step = 0.0;
     double assist_step = 0.02;
     double push_step = 0.02;
 };

@@ -117,6 +117,43 @@ BOOST_AUTO_TEST_CASE(short_episodes_move_the_curriculum_back_when_retreat_is_on)
     BOOST_CHECK_EQUAL(loadWalkCurriculumConfig(good.string()).retreat_episode_fraction, 0.3);
 }
 
+// The imitation gate: long episodes advance only if their reward per step reaches the gate.
+BOOST_AUTO_TEST_CASE(advancing_can_wait_for_the_reward_per_step) {
+    WalkCurriculumConfig c;
+    c.enabled = true;
+    c.advance_episode_fraction = 0.6;
+    c.retreat_episode_fraction = 0.3;
+    c.advance_min_reward_per_step = 0.5;
+    c.assist_step = 0.25;
+    const double episode = 10.0, dt = 0.032;
+    IterationLog r = rowWithEpisode(300.0);
+    r.meanReturn = 0.49 * 300.0;
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, r, episode, dt).assist, 0.5);   // held
+    r.meanReturn = 0.5 * 300.0;
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, r, episode, dt).assist, 0.25);  // advances
+    r.meanReturn = std::numeric_limits<double>::quiet_NaN();
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, r, episode, dt).assist, 0.5);   // no data: held
+    // The gate does not stop a retreat: short episodes still bring the assistant back.
+    IterationLog shortRow = rowWithEpisode(10.0);
+    shortRow.meanReturn = 0.9 * 10.0;
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, shortRow, episode, dt).assist, 0.75);
+    c.advance_min_reward_per_step = 0.0;  // off: the reward is not looked at
+    r.meanReturn = 0.0;
+    BOOST_CHECK_EQUAL(advanceCurriculum(c, {0.5, 0.0}, r, episode, dt).assist, 0.25);
+    // Parsed strictly, with its range.
+    test::ScratchDir dir("curriculum_gate");
+    const auto good = dir.write("good.toml", "[curriculum]\nenabled = true\nadvance_min_reward_per_step = 0.55\n");
+    BOOST_CHECK_EQUAL(loadWalkCurriculumConfig(good.string()).advance_min_reward_per_step, 0.55);
+    const auto bad = dir.write("bad.toml", "[curriculum]\nenabled = true\nadvance_min_reward_per_step = 1.5\n");
+    try {
+        loadWalkCurriculumConfig(bad.string());
+        BOOST_ERROR("no error for advance_min_reward_per_step = 1.5");
+    } catch (const std::exception& e) {
+        BOOST_TEST_MESSAGE(e.what());
+        BOOST_CHECK(std::string(e.what()).find("advance_min_reward_per_step") != std::string::npos);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(history_gives_the_level_of_the_checkpoint_iteration) {
     test::ScratchDir dir("curriculum");
     CurriculumHistory h(dir.path() / "curriculum.csv");
