@@ -158,7 +158,10 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     }
     model::applyReferencePose(m_system, ref, m_scratch);
     const Targets want = targetsOf(m_scratch), have = targetsOf(s);
-    const double ec = (have.com - want.com).normSqr();
+    SimTK::Vec3 d = have.com - want.com;
+    const double ec = d.normSqr();
+    d[1] = 0;
+    t.com_deviation = d.norm();
     double ee = 0;
     for (int k = 0; k < 4; ++k) ee += (have.ee[k] - want.ee[k]).normSqr();
     const auto& c = m_config;
@@ -268,7 +271,8 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
         r.observation = r.observation.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
         return r;
     }
-    if (r.end == StepEnd::kContinue && m_task->comDeviation(s) > m_config.max_com_deviation) r.end = StepEnd::kTerminated;
+    // The reward's own COM offset, not comDeviation(s): that would redo the reference pose's kinematics.
+    if (r.end == StepEnd::kContinue && m_lastTerms.com_deviation > m_config.max_com_deviation) r.end = StepEnd::kTerminated;
     if (r.end == StepEnd::kContinue && s.getTime() >= m_startTime + m_config.episode_seconds - 1e-9)
         r.end = StepEnd::kTruncated;
     return r;

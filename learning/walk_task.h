@@ -77,6 +77,7 @@ struct WalkRewardTerms {
     double end_effector = 0;  ///< exp(−k_e Σ |e − ê|²)
     double torque_sq = 0;     ///< Σ (τ / torque_scale)²
     double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq)
+    double com_deviation = 0; ///< horizontal |c − ĉ| [m], what ends an episode (WalkTask::comDeviation)
     /// q − q̂ per actuated coordinate (the model's order) [rad]: which joints the pose term pays for.
     std::array<double, kWalkActionSize> pose_error{};
 };

@@ -5,7 +5,9 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <string>
 
 #include "learning/walk_curriculum.h"
 #include "learning/walk_task.h"
@@ -20,6 +22,18 @@ IterationLog rowWithEpisode(double steps) {
     IterationLog r;
     r.meanEpisodeLength = steps;
     return r;
+}
+
+// The message of the error that loading `path` throws ("" and a test error if none).
+std::string loadErrorOf(const std::filesystem::path& path) {
+    try {
+        loadWalkCurriculumConfig(path.string());
+    } catch (const std::exception& e) {
+        BOOST_TEST_MESSAGE(e.what());
+        return e.what();
+    }
+    BOOST_ERROR("no error loading " << path);
+    return "";
 }
 
 WalkCurriculumConfig enabledConfig() {
@@ -104,14 +118,9 @@ BOOST_AUTO_TEST_CASE(short_episodes_move_the_curriculum_back_when_retreat_is_on)
     test::ScratchDir dir("curriculum_retreat");
     const auto bad = dir.write("bad.toml", "[curriculum]\nenabled = true\nadvance_episode_fraction = 0.5\n"
                                            "retreat_episode_fraction = 0.5\n");
-    try {
-        loadWalkCurriculumConfig(bad.string());
-        BOOST_ERROR("no error for retreat_episode_fraction = advance_episode_fraction");
-    } catch (const std::exception& e) {
-        BOOST_TEST_MESSAGE(e.what());
-        BOOST_CHECK(std::string(e.what()).find("retreat_episode_fraction = 0.5") != std::string::npos);
-        BOOST_CHECK(std::string(e.what()).find("advance_episode_fraction = 0.5") != std::string::npos);
-    }
+    const std::string equalError = loadErrorOf(bad);
+    BOOST_CHECK(equalError.find("retreat_episode_fraction = 0.5") != std::string::npos);
+    BOOST_CHECK(equalError.find("advance_episode_fraction = 0.5") != std::string::npos);
     const auto good = dir.write("good.toml", "[curriculum]\nenabled = true\nadvance_episode_fraction = 0.6\n"
                                             "retreat_episode_fraction = 0.3\n");
     BOOST_CHECK_EQUAL(loadWalkCurriculumConfig(good.string()).retreat_episode_fraction, 0.3);
@@ -145,13 +154,7 @@ BOOST_AUTO_TEST_CASE(advancing_can_wait_for_the_reward_per_step) {
     const auto good = dir.write("good.toml", "[curriculum]\nenabled = true\nadvance_min_reward_per_step = 0.55\n");
     BOOST_CHECK_EQUAL(loadWalkCurriculumConfig(good.string()).advance_min_reward_per_step, 0.55);
     const auto bad = dir.write("bad.toml", "[curriculum]\nenabled = true\nadvance_min_reward_per_step = 1.5\n");
-    try {
-        loadWalkCurriculumConfig(bad.string());
-        BOOST_ERROR("no error for advance_min_reward_per_step = 1.5");
-    } catch (const std::exception& e) {
-        BOOST_TEST_MESSAGE(e.what());
-        BOOST_CHECK(std::string(e.what()).find("advance_min_reward_per_step") != std::string::npos);
-    }
+    BOOST_CHECK(loadErrorOf(bad).find("advance_min_reward_per_step") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(history_gives_the_level_of_the_checkpoint_iteration) {
