@@ -1,7 +1,10 @@
 // exoguard validate: the validation suites and their report.
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/clip_trial.h"
 #include "cli/commands.h"
@@ -14,6 +17,7 @@
 #include "model/input_error.h"
 #include "validation/experiment_suites.h"
 #include "validation/gait_suites.h"
+#include "validation/trial_summary.h"
 
 namespace exoguard::cli {
 
@@ -22,15 +26,109 @@ struct ValidateFlags {
     std::string motion, policy, model_file, out = "validation_report";
     std::vector<std::string> suites;
     bool no_figures = false;
+    int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
 };
+
+// 20 s of the policy walking from `start_phase` (fraction of the clip's cycle), with four sagittal
+// pushes of different magnitudes, alternately forward and backward, 4 s apart: the foot-placement
+// suite compares the steps after each with the reference model (issue 5).
+validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::string& dir, const WalkingPolicy& loaded,
+                                     double start_phase, std::string& motion) {
+    const learning::ExportedPolicy& policy = loaded.policy;
+    const learning::WalkTaskConfig& task = loaded.task;
+    model::ModelConfig mc;
+    mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+    model::HumanExoSystem sys(model::loadHumanDescription(humanFile), mc);
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    const double start = start_phase * ref.getPeriod();
+    SimTK::State s = sys.makeDefaultState();
+    model::applyReferencePose(sys, ref.sample(start), s);
+    learning::WalkPolicyController ctrl(sys, ref, policy, task, start);
+    model::Simulation sim(sys);
+    sim.initialize(s);
+    controllers::RolloutOptions ro;
+    ro.duration = 20.0;
+    const double kMagnitudes[4] = {75.0, 150.0, 225.0, 300.0};
+    for (int k = 0; k < 4; ++k) {
+        model::Push p;
+        p.magnitude = kMagnitudes[k];
+        p.direction = k % 2 == 0 ? 0.0 : SimTK::Pi;
+        p.start = 4.0 + 4.0 * k;
+        p.duration = 0.050;
+        ro.pushes.push_back(p);
+    }
+    const auto r = controllers::runRollout(sim, ctrl, nullptr, ro);
+    const std::string from = start_phase == 0 ? std::string("the clip's first frame")
+                                              : fmt::format("{:.0f} % of the clip's cycle", 100 * start_phase);
+    if (r.fell)
+        std::cerr << fmt::format("note: the policy started at {} fell at {:.2f} s ({}); validating what it walked\n",
+                                 from, r.fall_time, r.fall_reason);
+    motion = fmt::format("walking policy {} (20 s from {}; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N "
+                         "forward at 12 s, 300 N backward at 16 s, 50 ms each)",
+                         dir, from);
+    return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
+}
+
+// --trials N: the policy's trial from N start phases k/N of the clip's cycle. The first is the main
+// report in --out (with the experiment suites, if selected: they do not depend on the trial); the
+// others run the selected gait suites into --out/trials/phase_PP. Then the spread of every check.
+int validateTrials(const ValidateFlags& f, const std::string& humanFile, const WalkingPolicy& loaded,
+                   validation::ValidateOptions opt, const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
+    std::vector<std::string> gaitSuites;
+    for (const std::string& name : f.suites) {
+        const bool isExperiment = std::any_of(experiments.begin(), experiments.end(),
+                                              [&](const auto& e) { return e->getName() == name; });
+        if (!isExperiment) gaitSuites.push_back(name);
+    }
+    if (!f.suites.empty() && gaitSuites.empty()) {
+        std::cerr << fmt::format("exoguard validate: error: --trials {}: the selected suites ({}) are experiments, "
+                                 "which do not depend on the start phase; select a gait suite or use --trials 1\n",
+                                 f.trials, fmt::join(f.suites, ", "));
+        return 2;
+    }
+    std::vector<std::string> labels;
+    std::vector<std::vector<validation::CheckOutcome>> outcomes;
+    int worst = 0;
+    for (int k = 0; k < f.trials; ++k) {
+        const double phase = static_cast<double>(k) / f.trials;
+        const std::string label = fmt::format("phase_{:02.0f}", 100 * phase);
+        validation::ValidateOptions o = opt;
+        std::string motion;
+        const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, phase, motion);
+        o.motion = motion;
+        std::cout << fmt::format("\n== trial {} of {}: start at {:.0f} % of the clip's cycle ==\n", k + 1, f.trials,
+                                 100 * phase);
+        int rc;
+        if (k == 0) {
+            rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, experiments);
+        } else {
+            o.out_dir = std::filesystem::path(opt.out_dir) / "trials" / label;
+            o.suites = gaitSuites;
+            rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, {});
+        }
+        if (rc == 2) return 2;
+        worst = std::max(worst, rc);
+        labels.push_back(label);
+        outcomes.push_back(validation::readCheckOutcomes(o.out_dir / "metrics.json"));
+    }
+    const validation::TrialSummary summary = validation::summarizeTrials(labels, outcomes);
+    validation::writeTrialSummary(summary, opt.out_dir, std::cout);
+    return summary.passed && worst == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 Runner addValidateCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
     auto f = std::make_shared<ValidateFlags>();
     auto* motion = cmd->add_option("--motion", f->motion, "A GaitTrial CSV (validation/gait_trial.h) to validate");
-    cmd->add_option("--policy", f->policy, "A trained walking policy directory")->excludes(motion);
+    auto* policy = cmd->add_option("--policy", f->policy, "A trained walking policy directory")->excludes(motion);
+    cmd->add_option("--trials", f->trials,
+                    "Validate the policy's trial from this many start phases k/N of the clip's cycle and report "
+                    "the spread of every check (trials_summary.json); 1: from the first frame only")
+        ->needs(policy)
+        ->capture_default_str();
     cmd->add_option("--suite", f->suites, "Run only this suite (repeatable); default: all");
     cmd->add_option("--out", f->out, "Report directory")->capture_default_str();
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
@@ -65,6 +163,8 @@ Runner addValidateCommand(CLI::App& app) {
         opt.make_figures = !f->no_figures;
         validation::ExperimentSuiteOptions ex = f->experiments;
         if (!f->policy.empty()) ex.walk_policy = f->policy;
+        if (f->trials < 1 || f->trials > 20)
+            throw InputError(fmt::format("--trials = {}: expected 1..20", f->trials));
         if (ex.torque_trials < 1 || ex.torque_trials > 10000)
             throw InputError(fmt::format("--torque-trials = {}: expected 1..10000", ex.torque_trials));
         const auto experiments = validation::makeExperimentSuites(ex);
@@ -81,38 +181,14 @@ Runner addValidateCommand(CLI::App& app) {
             return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
         }
         if (!f->policy.empty()) {
-            // 20 s of the policy walking from the clip's first frame, with four sagittal pushes of
-            // different magnitudes, alternately forward and backward, 4 s apart: the foot-placement
-            // suite compares the steps after each with the reference model (issue 5).
             const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
-            const learning::ExportedPolicy& policy = loaded.policy;
-            const learning::WalkTaskConfig& task = loaded.task;
-            model::ModelConfig mc;
-            mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
-            model::HumanExoSystem sys(model::loadHumanDescription(humanFile), mc);
-            const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
-            SimTK::State s = sys.makeDefaultState();
-            model::applyReferencePose(sys, ref.sample(0.0), s);
-            learning::WalkPolicyController ctrl(sys, ref, policy, task);
-            model::Simulation sim(sys);
-            sim.initialize(s);
-            controllers::RolloutOptions ro;
-            ro.duration = 20.0;
-            const double kMagnitudes[4] = {75.0, 150.0, 225.0, 300.0};
-            for (int k = 0; k < 4; ++k) {
-                model::Push p;
-                p.magnitude = kMagnitudes[k];
-                p.direction = k % 2 == 0 ? 0.0 : SimTK::Pi;
-                p.start = 4.0 + 4.0 * k;
-                p.duration = 0.050;
-                ro.pushes.push_back(p);
+            if (f->trials == 1) {
+                std::string motion;
+                const validation::GaitTrial trial = runPolicyTrial(humanFile, f->policy, loaded, 0.0, motion);
+                opt.motion = motion;
+                return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
             }
-            const auto r = controllers::runRollout(sim, ctrl, nullptr, ro);
-            if (r.fell) std::cerr << fmt::format("note: the policy fell at {:.2f} s ({}); validating what it walked\n",
-                                                 r.fall_time, r.fall_reason);
-            opt.motion = "walking policy " + f->policy + " (20 s from the clip's first frame; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N forward at 12 s, 300 N backward at 16 s, 50 ms each)";
-            return validation::validateGaitTrial(makeRolloutGaitTrial(sys, r, ro.pushes, opt.motion), opt, std::cout, std::cerr,
-                                               experiments);
+            return validateTrials(*f, humanFile, loaded, opt, experiments);
         }
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
         model::ModelConfig cfg;

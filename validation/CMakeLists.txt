@@ -14,6 +14,7 @@ exoguard_library(validation
     thresholds.cpp
     report.cpp
     gait_suites.cpp
+    trial_summary.cpp
     stability_region.cpp
     bounded_optimizer.cpp
     fixed_point.cpp

@@ -54,3 +54,9 @@ add_test(NAME cli_evaluate_task
   COMMAND sh -c "\"$0\" evaluate task --policy \"$1\" --episodes 1 --json > task.json && grep -q '\"mean_episode_s\"' task.json && grep -q '\"pose\"' task.json && grep -q '\"pose_error_rms_deg_by_coordinate\"' task.json && grep -q '\"knee_flexion_l\"' task.json && grep -q '\"episodes\": 1' task.json && \"$0\" evaluate task --policy \"$1\" --assist 1.5 2>task_err.txt; test $? -eq 2 && grep -q 'assist = 1.5' task_err.txt"
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
 set_tests_properties(cli_evaluate_task PROPERTIES LABELS unit)
+# exoguard validate --trials (issue 5): the policy's trial from several start phases, the spread of
+# every check in trials_summary.json; bad counts and experiment-only selections exit 2.
+add_test(NAME cli_validate_trials
+  COMMAND sh -c "rm -rf cli_val_trials; \"$0\" validate --policy \"$1\" --trials 2 --suite gait_cycle --no-figures --out cli_val_trials > vt.txt 2>&1; rc=$?; test $rc -le 1 || { cat vt.txt; exit 1; }; grep -q '\"num_trials\": 2' cli_val_trials/trials_summary.json && test -s cli_val_trials/metrics.json && test -s cli_val_trials/trials/phase_50/metrics.json && grep -q 'gait_cycle.left.strides' cli_val_trials/trials_summary.csv && \"$0\" validate --policy \"$1\" --trials 0 --out cli_val_bad 2>vt_err.txt; test $? -eq 2 && grep -q 'trials = 0' vt_err.txt && test ! -e cli_val_bad && \"$0\" validate --policy \"$1\" --trials 2 --suite stability --out cli_val_bad 2>vt_err.txt; test $? -eq 2 && grep -q 'experiments' vt_err.txt && test ! -e cli_val_bad"
+  ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
+set_tests_properties(cli_validate_trials PROPERTIES LABELS unit TIMEOUT 300)

@@ -35,3 +35,8 @@ exoguard_add_test(validation_tune SOURCES test_tune.cpp LABELS unit DEPS exoguar
 exoguard_add_test(validation_ik SOURCES test_ik.cpp LABELS unit DEPS exoguard::validation_model)
 exoguard_add_test(validation_floquet SOURCES test_floquet.cpp LABELS unit DEPS exoguard::validation_model)
 exoguard_add_test(validation_stability_experiment SOURCES test_stability_experiment.cpp LABELS unit DEPS exoguard::validation_experiments)
+
+exoguard_add_test(validation_trial_summary
+  SOURCES test_trial_summary.cpp
+  LABELS unit
+  DEPS exoguard::validation)

@@ -1,0 +1,201 @@
+// Unit tests of the multi-trial summary (validation/trial_summary.h): the spread of each check over
+// trials, a check missing from a trial counting against it, NaN values left out of the statistics,
+// the round trip from a report that runValidation wrote, and errors that name the file and field.
+#define BOOST_TEST_MODULE validation_trial_summary
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "test_paths.h"
+#include "validation/errors.h"
+#include "validation/report.h"
+#include "validation/trial_summary.h"
+
+namespace ev = exoguard::validation;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+ev::CheckOutcome outcome(const std::string& name, double value, bool pass) {
+  ev::CheckOutcome o;
+  o.name = name;
+  o.value = value;
+  o.pass = pass;
+  o.unit = "deg";
+  o.comparison = "<=";
+  o.threshold = "6";
+  return o;
+}
+
+std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
+  const auto p = ev::test::scratchPath(name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+template <class F>
+void expectInputError(F f, const std::vector<std::string>& fragments) {
+  try {
+    f();
+    BOOST_ERROR("expected an InputError containing '" + fragments.front() + "'");
+  } catch (const ev::InputError& e) {
+    const std::string m = e.what();
+    for (const auto& s : fragments) BOOST_CHECK_MESSAGE(m.find(s) != std::string::npos, "'" + s + "' not in: " + m);
+  }
+}
+
+// A suite that returns the checks it is given, to have runValidation write a real metrics.json.
+class FixedSuite : public ev::Suite {
+ public:
+  explicit FixedSuite(std::vector<ev::Check> checks) : m_checks(std::move(checks)) {}
+  std::string getName() const override { return "fixed"; }
+  std::string getDescription() const override { return "fixed checks"; }
+  ev::SuiteResult run(const ev::Thresholds&) const override {
+    ev::SuiteResult r;
+    ev::Section s;
+    s.id = "fixed";
+    s.title = "Fixed";
+    s.checks = m_checks;
+    r.sections.push_back(s);
+    return r;
+  }
+
+ private:
+  std::vector<ev::Check> m_checks;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(spread_over_trials_median_min_max_and_pass_counts) {
+  const std::vector<std::vector<ev::CheckOutcome>> trials = {
+      {outcome("a", 1.0, true), outcome("b", 10.0, false)},
+      {outcome("a", 4.0, true), outcome("b", 2.0, true)},
+      {outcome("a", 3.0, true), outcome("b", 7.0, false)},
+      {outcome("a", 2.0, true), outcome("b", 1.0, true)}};
+  const ev::TrialSummary s = ev::summarizeTrials({"t0", "t1", "t2", "t3"}, trials);
+  BOOST_REQUIRE_EQUAL(s.checks.size(), 2u);
+  const ev::CheckSpread& a = s.checks[0];
+  BOOST_CHECK_EQUAL(a.name, "a");
+  BOOST_CHECK_EQUAL(a.trials_evaluated, 4);
+  BOOST_CHECK_EQUAL(a.trials_passed, 4);
+  BOOST_CHECK_EQUAL(a.min, 1.0);
+  BOOST_CHECK_EQUAL(a.max, 4.0);
+  BOOST_CHECK_EQUAL(a.median, 2.5);  // even count: the mean of the middle two
+  const ev::CheckSpread& b = s.checks[1];
+  BOOST_CHECK_EQUAL(b.trials_passed, 2);
+  BOOST_CHECK_EQUAL(b.median, 4.5);
+  BOOST_CHECK_EQUAL(s.trials_all_passed, 2);  // t1 and t3
+  BOOST_CHECK(!s.passed);
+
+  const ev::TrialSummary odd = ev::summarizeTrials({"t0", "t1", "t2"}, {trials[0], trials[1], trials[2]});
+  BOOST_CHECK_EQUAL(odd.checks[0].median, 3.0);  // odd count: the middle value
+}
+
+BOOST_AUTO_TEST_CASE(every_check_passing_in_every_trial_passes) {
+  const ev::TrialSummary s = ev::summarizeTrials(
+      {"x", "y"}, {{outcome("a", 1.0, true), outcome("b", 2.0, true)}, {outcome("b", 3.0, true), outcome("a", 0.5, true)}});
+  BOOST_CHECK(s.passed);
+  BOOST_CHECK_EQUAL(s.trials_all_passed, 2);
+  BOOST_CHECK_EQUAL(s.checks[0].name, "a");  // order of first appearance
+}
+
+BOOST_AUTO_TEST_CASE(a_check_missing_from_a_trial_counts_against_the_summary) {
+  // The second trial fell before enough strides: its report has no "b".
+  const ev::TrialSummary s =
+      ev::summarizeTrials({"x", "y"}, {{outcome("a", 1.0, true), outcome("b", 2.0, true)}, {outcome("a", 1.5, true)}});
+  BOOST_CHECK_EQUAL(s.checks[1].trials_evaluated, 1);
+  BOOST_CHECK_EQUAL(s.checks[1].trials_passed, 1);
+  BOOST_CHECK_EQUAL(s.trials_all_passed, 2);  // each trial passed what it had
+  BOOST_CHECK(!s.passed);                     // but "b" was not shown in every trial
+}
+
+BOOST_AUTO_TEST_CASE(nan_values_are_left_out_of_the_statistics) {
+  const ev::TrialSummary s = ev::summarizeTrials(
+      {"x", "y", "z"}, {{outcome("a", kNaN, false)}, {outcome("a", 5.0, true)}, {outcome("a", 1.0, true)}});
+  BOOST_CHECK_EQUAL(s.checks[0].trials_evaluated, 3);
+  BOOST_CHECK_EQUAL(s.checks[0].median, 3.0);
+  BOOST_CHECK_EQUAL(s.checks[0].min, 1.0);
+  const ev::TrialSummary none = ev::summarizeTrials({"x"}, {{outcome("a", kNaN, false)}});
+  BOOST_CHECK(std::isnan(none.checks[0].median));
+}
+
+BOOST_AUTO_TEST_CASE(bad_trial_lists_are_input_errors) {
+  expectInputError([] { ev::summarizeTrials({}, {}); }, {"no trials"});
+  expectInputError([] { ev::summarizeTrials({"x", "y"}, {{outcome("a", 1, true)}}); }, {"2 labels", "1 trials"});
+  expectInputError([] { ev::summarizeTrials({"x"}, {{outcome("a", 1, true), outcome("a", 2, true)}}); },
+                   {"'a'", "twice", "'x'"});
+}
+
+BOOST_AUTO_TEST_CASE(reads_back_the_checks_that_run_validation_wrote) {
+  ev::Check lo;
+  lo.name = "fixed.lower";
+  lo.threshold = "some_threshold";
+  lo.value = 0.97;
+  lo.min = 0.95;
+  lo.unit = "1";
+  lo.pass = true;
+  ev::Check band = lo;
+  band.name = "fixed.band";
+  band.value = kNaN;  // could not be computed: written as null, read back as NaN
+  band.min = -25.0;
+  band.max = 25.0;
+  band.unit = "%";
+  band.pass = false;
+  ev::ValidateOptions o;
+  o.out_dir = ev::test::scratchPath("trial_summary_report");
+  o.make_figures = false;
+  std::ostringstream out, err;
+  const int rc = ev::runValidation(o, {std::make_shared<FixedSuite>(std::vector<ev::Check>{lo, band})}, out, err);
+  BOOST_CHECK_EQUAL(rc, 1);
+  const std::vector<ev::CheckOutcome> got = ev::readCheckOutcomes(o.out_dir / "metrics.json");
+  BOOST_REQUIRE_EQUAL(got.size(), 2u);
+  BOOST_CHECK_EQUAL(got[0].name, "fixed.lower");
+  BOOST_CHECK_EQUAL(got[0].value, 0.97);
+  BOOST_CHECK(got[0].pass);
+  BOOST_CHECK_EQUAL(got[0].comparison, ">=");
+  BOOST_CHECK_EQUAL(got[0].threshold, "0.95");
+  BOOST_CHECK_EQUAL(got[1].name, "fixed.band");
+  BOOST_CHECK(std::isnan(got[1].value));
+  BOOST_CHECK(!got[1].pass);
+  BOOST_CHECK_EQUAL(got[1].comparison, "within");
+  BOOST_CHECK_EQUAL(got[1].threshold, "[-25, 25]");
+  BOOST_CHECK_EQUAL(got[1].unit, "%");
+}
+
+BOOST_AUTO_TEST_CASE(writes_json_and_csv_and_leaves_no_temporary_files) {
+  const ev::TrialSummary s = ev::summarizeTrials(
+      {"phase_00", "phase_50"}, {{outcome("a", 1.0, true)}, {outcome("a", 3.0, false)}});
+  const auto dir = ev::test::scratchPath("trial_summary_out");
+  std::ostringstream table;
+  ev::writeTrialSummary(s, dir, table);
+  std::ifstream in(dir / "trials_summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  BOOST_CHECK_EQUAL(j["num_trials"].get<int>(), 2);
+  BOOST_CHECK_EQUAL(j["trials_all_passed"].get<int>(), 1);
+  BOOST_CHECK_EQUAL(j["passed"].get<bool>(), false);
+  BOOST_CHECK_EQUAL(j["checks"][0]["median"].get<double>(), 2.0);
+  BOOST_CHECK_EQUAL(j["checks"][0]["trials_passed"].get<int>(), 1);
+  BOOST_CHECK(std::filesystem::exists(dir / "trials_summary.csv"));
+  BOOST_CHECK(!std::filesystem::exists(dir / "trials_summary.json.tmp"));
+  BOOST_CHECK(!std::filesystem::exists(dir / "trials_summary.csv.tmp"));
+  BOOST_CHECK(table.str().find("1 of 2 trials passed every check") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(bad_metrics_files_are_input_errors_naming_the_file_and_field) {
+  const auto missing = ev::test::scratchPath("no_such_metrics.json");
+  expectInputError([&] { ev::readCheckOutcomes(missing); }, {missing.string(), "cannot be read"});
+  const auto notJson = writeTemp("not_json.json", "{checks: [");
+  expectInputError([&] { ev::readCheckOutcomes(notJson); }, {notJson.string(), "not JSON"});
+  const auto noChecks = writeTemp("no_checks.json", "{\"metrics\": []}");
+  expectInputError([&] { ev::readCheckOutcomes(noChecks); }, {noChecks.string(), "\"checks\""});
+  const auto badPass = writeTemp("bad_pass.json", "{\"checks\": [{\"name\": \"c1\", \"value\": 1, \"pass\": \"yes\"}]}");
+  expectInputError([&] { ev::readCheckOutcomes(badPass); }, {badPass.string(), "checks[0]", "c1", "\"pass\""});
+  const auto badValue = writeTemp("bad_value.json", "{\"checks\": [{\"name\": \"c2\", \"value\": \"x\", \"pass\": true}]}");
+  expectInputError([&] { ev::readCheckOutcomes(badValue); }, {badValue.string(), "c2", "\"value\""});
+}
