@@ -61,7 +61,9 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         std::array<double, learning::kWalkActionSize> poseErrorSq{};
         long steps = 0;
         int truncated = 0;
+        double asymmetrySq = 0;  // Σ ‖μ(o) − M_a μ(M_o o)‖² over the control steps
         Eigen::VectorXf obs(learning::kWalkObservationSize), act(learning::kWalkActionSize);
+        Eigen::VectorXf obsMirrored(learning::kWalkObservationSize), actMirrored(learning::kWalkActionSize);
         for (int e = 0; e < f->episodes; ++e) {
             Eigen::VectorXd o = env.reset(f->seed + e);
             learning::StepResult r;
@@ -69,6 +71,9 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
             do {
                 obs = o.cast<float>();
                 walker.policy.calcAction(obs.data(), act.data());
+                obsMirrored = learning::mirrorWalkObservation(o).cast<float>();
+                walker.policy.calcAction(obsMirrored.data(), actMirrored.data());
+                asymmetrySq += (act.cast<double>() - learning::mirrorWalkAction(actMirrored.cast<double>())).squaredNorm();
                 r = env.step(act.cast<double>());
                 const learning::WalkRewardTerms& t = env.getLastRewardTerms();
                 sum.pose += t.pose, sum.com += t.com, sum.end_effector += t.end_effector;
@@ -104,6 +109,10 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         for (int i = 0; i < learning::kWalkActionSize; ++i)
             rms[names.at(i)] = std::sqrt(poseErrorSq[i] / steps) * 180.0 / M_PI;
         j["pose_error_rms_deg_by_coordinate"] = rms;
+        // How far the policy is from its own mirror image on the states it visits: the RMS over
+        // steps and the 23 actions of μ(o) − M_a μ(M_o o), the quantity the [ppo]
+        // mirror_loss_weight term minimises (learning/ppo_loss.h). 0 for a symmetric policy.
+        j["mirror_asymmetry_rms_deg"] = std::sqrt(asymmetrySq / (double(steps) * learning::kWalkActionSize)) * 180.0 / M_PI;
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));
         return 0;

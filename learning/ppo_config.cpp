@@ -168,7 +168,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
                      "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
-                     "normalize_advantages", "mirror_augmentation"});
+                     "normalize_advantages", "mirror_augmentation", "mirror_loss_weight"});
     r.readInt("epochs", c.epochs, 1, 1000);
     r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
     r.readDouble("gamma", c.gamma, 0, 1, false, false);
@@ -182,6 +182,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     if (klStop >= 0) c.klStop = KlStop(klStop);
     r.readBool("normalize_advantages", c.normalizeAdvantages);
     r.readBool("mirror_augmentation", c.mirrorAugmentation);
+    r.readDouble("mirror_loss_weight", c.mirrorLossWeight, 0, 1e4, false, false);
   }
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
@@ -255,11 +256,12 @@ std::string formatPpoConfig(const PpoConfig& c) {
                    c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery);
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
-                   "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n\n",
+                   "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"
+                   "mirror_loss_weight = {}\n\n",
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
                    c.klStop == KlStop::kMinibatch ? "minibatch" : "epoch",
-                   c.normalizeAdvantages, c.mirrorAugmentation);
+                   c.normalizeAdvantages, c.mirrorAugmentation, num(c.mirrorLossWeight));
   const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
                          : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
                                                                    : "constant";

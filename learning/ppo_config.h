@@ -44,6 +44,9 @@ struct PpoConfig {
   /// Learn every sample also mirrored (left/right): needs the task's mirror maps
   /// (TrainerOptions::mirrorObservation, mirrorAction). Doubles the samples of each update.
   bool mirrorAugmentation = false;
+  /// w of the mirror symmetry loss w·L_sym on the policy mean (ppo_loss.h, Yu, Turk & Liu 2018):
+  /// needs the task's mirror maps, with an action mirror that is linear. 0 = off, [0, 1e4].
+  double mirrorLossWeight = 0.0;
 
   // [optimizer]
   double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]

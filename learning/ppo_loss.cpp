@@ -62,6 +62,29 @@ Scalar calcEntropy(const GaussianPolicy<Scalar>& policy, typename Mlp<Scalar>::V
 }
 
 template <class Scalar>
+Scalar calcMirrorLoss(const GaussianPolicy<Scalar>& policy, const PpoMinibatch<Scalar>& batch,
+                      typename Mlp<Scalar>::Vector* gradient) {
+  using Matrix = typename Mlp<Scalar>::Matrix;
+  const Eigen::Index B = batch.observations.cols(), k = policy.getActionSize();
+  if (B == 0 || batch.mirroredObservations.cols() != B ||
+      batch.mirroredObservations.rows() != batch.observations.rows() || batch.actionMirror.rows() != k ||
+      batch.actionMirror.cols() != k)
+    throw std::invalid_argument("calcMirrorLoss: expected mirroredObservations of the observations' shape and a k x k "
+                                "actionMirror");
+  typename Mlp<Scalar>::Cache cache, cacheMirrored;
+  const Matrix mean = policy.calcMean(batch.observations, gradient ? &cache : nullptr);
+  const Matrix meanMirrored = policy.calcMean(batch.mirroredObservations, gradient ? &cacheMirrored : nullptr);
+  const Matrix d = mean - batch.actionMirror * meanMirrored;
+  if (gradient) {
+    const Eigen::Index nTheta = policy.getMeanNetwork().getParameterCount();
+    const Matrix g = (Scalar(2) / Scalar(B)) * d;
+    policy.getMeanNetwork().calcBackward(cache, g, gradient->head(nTheta));
+    policy.getMeanNetwork().calcBackward(cacheMirrored, -(batch.actionMirror.transpose() * g), gradient->head(nTheta));
+  }
+  return Scalar(d.squaredNorm() / double(B));
+}
+
+template <class Scalar>
 PpoLossValue calcPpoLoss(const GaussianPolicy<Scalar>& policy, const ValueNetwork<Scalar>& value,
                          const PpoMinibatch<Scalar>& batch, const PpoLossWeights& weights,
                          typename Mlp<Scalar>::Vector* policyGradient,
@@ -80,7 +103,14 @@ PpoLossValue calcPpoLoss(const GaussianPolicy<Scalar>& policy, const ValueNetwor
   if (policyGradient && weights.entropyCoef != 0)
     policyGradient->tail(policy.getActionSize()) -=
         Scalar(weights.entropyCoef) * entropyGrad.tail(policy.getActionSize());
-  out.total = out.policy + weights.valueLossCoef * out.value - weights.entropyCoef * out.entropy;
+  if (weights.mirrorLossWeight > 0) {
+    Vector mirrorGrad;
+    if (policyGradient) mirrorGrad = Vector::Zero(policy.getParameterCount());
+    out.mirror = calcMirrorLoss(policy, batch, policyGradient ? &mirrorGrad : nullptr);
+    if (policyGradient) *policyGradient += Scalar(weights.mirrorLossWeight) * mirrorGrad;
+  }
+  out.total = out.policy + weights.valueLossCoef * out.value - weights.entropyCoef * out.entropy +
+              weights.mirrorLossWeight * out.mirror;
   return out;
 }
 
@@ -89,6 +119,7 @@ PpoLossValue calcPpoLoss(const GaussianPolicy<Scalar>& policy, const ValueNetwor
                                          Mlp<S>::Vector*, SurrogateDiagnostics*);             \
   template S calcValueLoss<S>(const ValueNetwork<S>&, const PpoMinibatch<S>&, Mlp<S>::Vector*); \
   template S calcEntropy<S>(const GaussianPolicy<S>&, Mlp<S>::Vector*);                       \
+  template S calcMirrorLoss<S>(const GaussianPolicy<S>&, const PpoMinibatch<S>&, Mlp<S>::Vector*); \
   template PpoLossValue calcPpoLoss<S>(const GaussianPolicy<S>&, const ValueNetwork<S>&,      \
                                        const PpoMinibatch<S>&, const PpoLossWeights&,         \
                                        Mlp<S>::Vector*, Mlp<S>::Vector*);

@@ -14,6 +14,11 @@ struct PpoMinibatch {
   typename Mlp<Scalar>::Vector logProbOld;    ///< log π_old(a|õ) (B)
   typename Mlp<Scalar>::Vector advantages;    ///< Â (B), normalised or not (the caller decides)
   typename Mlp<Scalar>::Vector returns;       ///< R = Â_raw + V_old, value targets (B)
+  /// For the mirror symmetry loss only (PpoLossWeights::mirrorLossWeight > 0), else empty:
+  /// õ' (n × B), the normalised mirror image of each sample's raw observation, and P (k × k),
+  /// the action mirror as a matrix (its own inverse).
+  typename Mlp<Scalar>::Matrix mirroredObservations;
+  typename Mlp<Scalar>::Matrix actionMirror;
 };
 
 /// Diagnostics of the policy term, for the logs.
@@ -44,16 +49,30 @@ Scalar calcValueLoss(const ValueNetwork<Scalar>& value, const PpoMinibatch<Scala
 template <class Scalar>
 Scalar calcEntropy(const GaussianPolicy<Scalar>& policy, typename Mlp<Scalar>::Vector* gradient);
 
-/// Weights of the total loss L = L_clip + c_V L_V − c_H H [Schulman 2017, Eq. 9].
+/// Mirror symmetry loss [Yu, Turk & Liu 2018, "Learning symmetric and low-energy locomotion",
+/// ACM TOG 37(4), Eq. 4], to be minimised:
+///   L_sym = (1/B) Σ_i ‖μ(õ_i) − P μ(õ'_i)‖²
+/// (unweighted: calcPpoLoss applies w). Unlike mirror augmentation it adds no off-policy samples:
+/// it pulls the policy's mean toward its own mirror image on the states the policy visits.
+/// Gradient through both evaluations of μ: ∂L/∂μ(õ_i) = 2 d_i / B, ∂L/∂μ(õ'_i) = −2 Pᵀ d_i / B,
+/// d_i = μ(õ_i) − P μ(õ'_i). @param gradient if not null, ∂L_sym/∂φ is ADDED to it.
+/// @throws std::invalid_argument if batch.mirroredObservations or batch.actionMirror has the wrong shape.
+template <class Scalar>
+Scalar calcMirrorLoss(const GaussianPolicy<Scalar>& policy, const PpoMinibatch<Scalar>& batch,
+                      typename Mlp<Scalar>::Vector* gradient);
+
+/// Weights of the total loss L = L_clip + c_V L_V − c_H H + w L_sym [Schulman 2017, Eq. 9; Yu 2018].
 struct PpoLossWeights {
-  double clipRatio = 0.2;      ///< ε
-  double valueLossCoef = 0.5;  ///< c_V
-  double entropyCoef = 0.0;    ///< c_H
+  double clipRatio = 0.2;         ///< ε
+  double valueLossCoef = 0.5;     ///< c_V
+  double entropyCoef = 0.0;       ///< c_H
+  double mirrorLossWeight = 0.0;  ///< w; 0 = no symmetry loss (and no mirrored observations needed)
 };
 
 /// Values of the terms of one evaluation of the total loss.
 struct PpoLossValue {
   double total = 0, policy = 0, value = 0, entropy = 0;
+  double mirror = 0;  ///< L_sym (unweighted); 0 when mirrorLossWeight is 0
   SurrogateDiagnostics diagnostics;
 };
 

@@ -75,6 +75,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
       throw std::runtime_error(
           "PpoTrainer: [ppo] mirror_augmentation = true, but this task has no mirror maps; "
           "expected mirror_augmentation = false");
+    if (m_config.mirrorLossWeight > 0 && (!m_options.mirrorObservation || !m_options.mirrorAction))
+      throw std::runtime_error(fmt::format(
+          "PpoTrainer: [ppo] mirror_loss_weight = {}, but this task has no mirror maps; expected 0",
+          m_config.mirrorLossWeight));
     if (m_config.samplesPerIteration < m_mpi.getSize())
       throw std::runtime_error(fmt::format(
           "PpoTrainer: [training] samples_per_iteration = {} is less than the {} MPI ranks; "
@@ -90,6 +94,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     throwIfAnyRankFailed("building the environment", error);
     m_worker = std::make_unique<RolloutWorker<Scalar>>(*m_env);
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
+    if (m_config.mirrorLossWeight > 0) m_actionMirror = makeActionMirror(k);
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
     m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
     std::mt19937_64 initRng = makeRng(m_config.seed, 1, 0);
@@ -304,6 +309,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
       episodes += std::int64_t(E);
     }
     if (m_config.mirrorAugmentation) appendMirrored(data, normalizerOfRollout);
+    if (m_config.mirrorLossWeight > 0) {
+      data.mirroredObservations = mirrorObservations(data.observations, normalizerOfRollout);
+      data.actionMirror = m_actionMirror;
+    }
     const PpoUpdateStats stats =
         runPpoUpdate(m_policy, m_value, m_adam, data, m_config, row.learningRate, m_updateRng);
     if (m_config.lrSchedule == LrSchedule::kAdaptiveKl) m_adaptiveRate = stats.learningRate;
@@ -319,21 +328,53 @@ class TrainerImpl final : public PpoTrainer::Impl {
     row.gradNorm = stats.gradNorm;
   }
 
+  // The mirror image of each normalised observation, through the normaliser that normalised it.
+  Matrix mirrorObservations(const Matrix& observations, const RunningNormalizer& normalizer) const {
+    const Eigen::Index N = observations.cols();
+    const int n = int(observations.rows());
+    Matrix obs(n, N);
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const Eigen::VectorXd o = observations.col(j).template cast<double>();
+      const Eigen::VectorXd raw = m_config.normalizeObservations ? normalizer.denormalize(o) : o;
+      const Eigen::VectorXd mirrored = m_options.mirrorObservation(raw);
+      if (mirrored.size() != n)
+        throw std::runtime_error(fmt::format("PpoTrainer: the observation mirror returned {} entries, expected {}",
+                                             mirrored.size(), n));
+      obs.col(j) = (m_config.normalizeObservations ? normalizer.normalize(mirrored) : mirrored).template cast<Scalar>();
+    }
+    return obs;
+  }
+
+  // The action mirror as a k x k matrix P (column i = mirror of the i-th unit vector), for the
+  // symmetry loss, which needs it linear: checked on a fixed non-trivial vector, and P P = I.
+  Matrix makeActionMirror(int k) const {
+    Eigen::MatrixXd P(k, k);
+    for (int i = 0; i < k; ++i) {
+      const Eigen::VectorXd m = m_options.mirrorAction(Eigen::VectorXd::Unit(k, i));
+      if (m.size() != k)
+        throw std::runtime_error(fmt::format("PpoTrainer: the action mirror returned {} entries, expected {}", m.size(), k));
+      P.col(i) = m;
+    }
+    Eigen::VectorXd v(k);
+    for (int i = 0; i < k; ++i) v(i) = 0.37 * (i + 1) - 0.11 * i * i;
+    if ((m_options.mirrorAction(v) - P * v).norm() > 1e-9 * (1 + v.norm()) ||
+        (P * P - Eigen::MatrixXd::Identity(k, k)).norm() > 1e-9)
+      throw std::runtime_error("PpoTrainer: [ppo] mirror_loss_weight > 0 needs a linear action mirror that is its own "
+                               "inverse; this task's is not");
+    return P.template cast<Scalar>();
+  }
+
   // Doubles `data`: each sample's mirror image, observed through the normaliser that normalised
   // the rollout, with its log π_old under the current (not yet updated) policy.
   void appendMirrored(PpoMinibatch<Scalar>& data, const RunningNormalizer& normalizer) const {
     const Eigen::Index N = data.observations.cols();
     const int n = int(data.observations.rows()), k = int(data.actions.rows());
-    Matrix obs(n, N), act(k, N);
+    const Matrix obs = mirrorObservations(data.observations, normalizer);
+    Matrix act(k, N);
     for (Eigen::Index j = 0; j < N; ++j) {
-      const Eigen::VectorXd o = data.observations.col(j).template cast<double>();
-      const Eigen::VectorXd raw = m_config.normalizeObservations ? normalizer.denormalize(o) : o;
-      const Eigen::VectorXd mirrored = m_options.mirrorObservation(raw);
       const Eigen::VectorXd a = m_options.mirrorAction(data.actions.col(j).template cast<double>());
-      if (mirrored.size() != n || a.size() != k)
-        throw std::runtime_error(fmt::format("PpoTrainer: the mirror maps returned {} and {} entries, expected {} and {}",
-                                             mirrored.size(), a.size(), n, k));
-      obs.col(j) = (m_config.normalizeObservations ? normalizer.normalize(mirrored) : mirrored).template cast<Scalar>();
+      if (a.size() != k)
+        throw std::runtime_error(fmt::format("PpoTrainer: the action mirror returned {} entries, expected {}", a.size(), k));
       act.col(j) = a.template cast<Scalar>();
     }
     const Vector logProb = m_policy.calcLogProbs(m_policy.calcMean(obs, nullptr), act);
@@ -500,6 +541,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
   ValueNetwork<Scalar> m_value;
   Adam<Scalar> m_adam;
   RunningNormalizer m_normalizer;
+  Matrix m_actionMirror;  // P for [ppo] mirror_loss_weight > 0 (makeActionMirror)
   std::mt19937_64 m_rolloutRng, m_updateRng;
   std::int64_t m_iteration = 0, m_samplesDone = 0;
   double m_wallTime_s = 0;

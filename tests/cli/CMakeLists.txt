@@ -51,7 +51,7 @@ set_tests_properties(cli_dataset_falls_2ranks PROPERTIES LABELS unit TIMEOUT 120
 # exoguard evaluate task: the walking policy's mean action on its training task (episode lengths,
 # reward terms); an out-of-range assistant level exits 2.
 add_test(NAME cli_evaluate_task
-  COMMAND sh -c "\"$0\" evaluate task --policy \"$1\" --episodes 1 --json > task.json && grep -q '\"mean_episode_s\"' task.json && grep -q '\"pose\"' task.json && grep -q '\"pose_error_rms_deg_by_coordinate\"' task.json && grep -q '\"knee_flexion_l\"' task.json && grep -q '\"episodes\": 1' task.json && \"$0\" evaluate task --policy \"$1\" --assist 1.5 2>task_err.txt; test $? -eq 2 && grep -q 'assist = 1.5' task_err.txt"
+  COMMAND sh -c "\"$0\" evaluate task --policy \"$1\" --episodes 1 --json > task.json && grep -q '\"mean_episode_s\"' task.json && grep -q '\"pose\"' task.json && grep -q '\"pose_error_rms_deg_by_coordinate\"' task.json && grep -q '\"mirror_asymmetry_rms_deg\"' task.json && grep -q '\"knee_flexion_l\"' task.json && grep -q '\"episodes\": 1' task.json && \"$0\" evaluate task --policy \"$1\" --assist 1.5 2>task_err.txt; test $? -eq 2 && grep -q 'assist = 1.5' task_err.txt"
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
 set_tests_properties(cli_evaluate_task PROPERTIES LABELS unit)
 # exoguard validate --trials (issue 5): the policy's trial from several start phases, the spread of

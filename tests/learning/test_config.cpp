@@ -39,6 +39,7 @@ entropy_coef = 0.001
 max_grad_norm = 1.0
 target_kl = 0.02
 normalize_advantages = false
+mirror_loss_weight = 2.5
 [optimizer]
 learning_rate = 1e-3
 lr_schedule = "constant"
@@ -60,6 +61,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(c.valueLossCoef, 1.0);  // an integer is accepted for a real
   BOOST_CHECK_EQUAL(c.clipRatio, 0.15);
   BOOST_CHECK(!c.normalizeAdvantages);
+  BOOST_CHECK_EQUAL(c.mirrorLossWeight, 2.5);
   BOOST_CHECK(c.lrSchedule == LrSchedule::kConstant);
   BOOST_CHECK((c.valueHidden == std::vector<int>{64, 64, 32}));
   BOOST_CHECK(c.precision == Precision::kFloat);
@@ -71,6 +73,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(formatPpoConfig(back), formatPpoConfig(c));
   BOOST_CHECK_EQUAL(back.adamEpsilon, c.adamEpsilon);
   BOOST_CHECK_EQUAL(back.entropyCoef, c.entropyCoef);
+  BOOST_CHECK_EQUAL(back.mirrorLossWeight, 2.5);
 }
 
 BOOST_AUTO_TEST_CASE(an_empty_file_gives_the_defaults) {

@@ -180,6 +180,75 @@ BOOST_FIXTURE_TEST_CASE(total_ppo_loss_gradient_equals_central_differences, Fixt
   BOOST_CHECK_EQUAL(countGradientMismatches(lossValue, value.getParameters(), gv, "dL/dψ"), 0);
 }
 
+namespace {
+// A permutation with signs, its own inverse, as the walking task's action mirror is: swaps
+// actions 0 and 1 and flips the sign of action 2.
+Eigen::MatrixXd swapAndFlip() {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(3, 3);
+  P(0, 1) = P(1, 0) = 1;
+  P(2, 2) = -1;
+  return P;
+}
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(mirror_loss_gradient_equals_central_differences, Fixture) {
+  batch.mirroredObservations = randomMatrix(n, B, rng);
+  batch.actionMirror = swapAndFlip();
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(policy.getParameterCount());
+  const double l = calcMirrorLoss(policy, batch, &grad);
+  BOOST_CHECK(l > 1e-3);
+  BOOST_CHECK(grad.norm() > 1e-3);
+  // σ does not enter the loss: its gradient entries stay exactly zero.
+  BOOST_CHECK_EQUAL(grad.tail(k).cwiseAbs().maxCoeff(), 0.0);
+  auto loss = [&](const Eigen::VectorXd& phi) {
+    GaussianPolicy<double> p = policy;
+    p.setParameters(phi);
+    return calcMirrorLoss(p, batch, nullptr);
+  };
+  BOOST_CHECK_EQUAL(countGradientMismatches(loss, policy.getParameters(), grad, "dLsym/dφ"), 0);
+}
+
+BOOST_FIXTURE_TEST_CASE(mirror_loss_matches_its_definition_and_vanishes_for_a_symmetric_pair, Fixture) {
+  batch.mirroredObservations = randomMatrix(n, B, rng);
+  batch.actionMirror = swapAndFlip();
+  const Eigen::MatrixXd mu = policy.calcMean(batch.observations, nullptr);
+  const Eigen::MatrixXd muM = policy.calcMean(batch.mirroredObservations, nullptr);
+  double expected = 0;
+  for (int i = 0; i < B; ++i) {
+    const Eigen::Vector3d m = muM.col(i);
+    const Eigen::Vector3d pm(m(1), m(0), -m(2));  // P μ(õ'), written out
+    expected += (Eigen::Vector3d(mu.col(i)) - pm).squaredNorm();
+  }
+  BOOST_CHECK(isClose(calcMirrorLoss(policy, batch, nullptr), expected / B, 1e-13, 1e-13, "Lsym"));
+  // With P = I and õ' = õ the policy is its own mirror: L_sym = 0 and so is its gradient.
+  batch.mirroredObservations = batch.observations;
+  batch.actionMirror = Eigen::MatrixXd::Identity(k, k);
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(policy.getParameterCount());
+  BOOST_CHECK_EQUAL(calcMirrorLoss(policy, batch, &grad), 0.0);
+  BOOST_CHECK_LT(grad.norm(), 1e-14);
+}
+
+BOOST_FIXTURE_TEST_CASE(total_loss_adds_the_weighted_mirror_loss_and_its_gradient, Fixture) {
+  batch.mirroredObservations = randomMatrix(n, B, rng);
+  batch.actionMirror = swapAndFlip();
+  const PpoLossWeights w{0.2, 0.7, 0.05, 3.0};
+  Eigen::VectorXd gp = Eigen::VectorXd::Zero(policy.getParameterCount());
+  const PpoLossValue total = calcPpoLoss(policy, value, batch, w, &gp, nullptr);
+  BOOST_CHECK(total.mirror > 0);
+  BOOST_CHECK(isClose(total.total, total.policy + 0.7 * total.value - 0.05 * total.entropy + 3.0 * total.mirror,
+                      1e-14, 1e-14, "L"));
+  auto lossPolicy = [&](const Eigen::VectorXd& phi) {
+    GaussianPolicy<double> p = policy;
+    p.setParameters(phi);
+    return calcPpoLoss(p, value, batch, w, nullptr, nullptr).total;
+  };
+  BOOST_CHECK_EQUAL(countGradientMismatches(lossPolicy, policy.getParameters(), gp, "dL/dφ with Lsym"), 0);
+  // Without mirrored observations the loss refuses rather than reading past the batch.
+  batch.mirroredObservations.resize(n, B - 1);
+  BOOST_CHECK_EXCEPTION(calcPpoLoss(policy, value, batch, w, &gp, nullptr), std::invalid_argument,
+                        [](const std::exception& e) { return std::string(e.what()).find("mirroredObservations") != std::string::npos; });
+}
+
 BOOST_AUTO_TEST_CASE(float_network_agrees_with_double) {
   std::mt19937_64 rng(3);
   Mlp<double> md({53, 128, 128, 23});

@@ -186,15 +186,16 @@ double meanActionAt(const std::filesystem::path& dir, double o) {
   return double(p.calcAction(Eigen::VectorXf::Constant(1, float(o)))[0]);
 }
 
-double trainOneSided(const std::filesystem::path& dir, bool mirror) {
+double trainOneSided(const std::filesystem::path& dir, bool mirror, double mirrorLossWeight = 0) {
   PpoConfig c = smallConfig(11);
   c.totalSamples = 40 * 512;
   c.learningRate = 3e-3;
   c.mirrorAugmentation = mirror;
+  c.mirrorLossWeight = mirrorLossWeight;
   TrainerOptions options;
   options.outputDir = dir;
   options.progress = ProgressOutput::kSilent;
-  if (mirror) {
+  if (mirror || mirrorLossWeight > 0) {
     options.mirrorObservation = [](const Eigen::VectorXd& o) -> Eigen::VectorXd { return -o; };
     options.mirrorAction = [](const Eigen::VectorXd& a) -> Eigen::VectorXd { return -a; };
   }
@@ -213,6 +214,40 @@ BOOST_AUTO_TEST_CASE(mirror_augmentation_teaches_the_mirrored_states_it_never_vi
   BOOST_CHECK_CLOSE(meanActionAt(with.path(), 1.0), 1.0, 15.0);  // the visited side is learned
   BOOST_CHECK_SMALL(mirrored + 1.0, 0.15);                      // and its mirror image
   BOOST_CHECK_GT(std::abs(plain + 1.0), 0.5);                   // which plain PPO does not learn
+}
+
+// The symmetry loss (Yu, Turk & Liu 2018) reaches the unvisited mirror states through the policy
+// mean alone: no mirrored samples enter the surrogate.
+BOOST_AUTO_TEST_CASE(mirror_loss_teaches_the_mirrored_states_it_never_visits) {
+  ScratchDir with("mirror_loss_on");
+  const double mirrored = trainOneSided(with.path(), false, 1.0);
+  BOOST_TEST_MESSAGE("mean action at o = -1 with the mirror loss: " << mirrored);
+  BOOST_CHECK_CLOSE(meanActionAt(with.path(), 1.0), 1.0, 15.0);
+  BOOST_CHECK_SMALL(mirrored + 1.0, 0.15);
+  // The same run without the loss: see mirror_augmentation_teaches_... (|μ(-1) + 1| > 0.5).
+}
+
+BOOST_AUTO_TEST_CASE(mirror_loss_needs_maps_and_a_linear_action_mirror) {
+  ScratchDir dir("mirror_loss_bad");
+  PpoConfig c = smallConfig(1);
+  c.mirrorLossWeight = 0.5;
+  TrainerOptions options;
+  options.outputDir = dir.path();
+  options.progress = ProgressOutput::kSilent;
+  try {
+    PpoTrainer trainer(cartPole(), c, options);
+    BOOST_ERROR("no error without maps");
+  } catch (const std::runtime_error& e) {
+    BOOST_CHECK(contains(e.what(), "mirror_loss_weight"));
+  }
+  options.mirrorObservation = [](const Eigen::VectorXd& o) -> Eigen::VectorXd { return -o; };
+  options.mirrorAction = [](const Eigen::VectorXd& a) -> Eigen::VectorXd { return -a.array().cube().matrix(); };
+  try {
+    PpoTrainer trainer([](int) { return std::make_unique<OneSidedTargetEnv>(); }, c, options);
+    BOOST_ERROR("no error with a non-linear action mirror");
+  } catch (const std::runtime_error& e) {
+    BOOST_CHECK(contains(e.what(), "linear action mirror"));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(mirror_augmentation_without_the_task_maps_is_an_error) {
