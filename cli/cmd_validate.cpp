@@ -87,7 +87,7 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const W
                                  f.trials, fmt::join(f.suites, ", "));
         return 2;
     }
-    std::vector<std::string> labels;
+    std::vector<std::string> labels, links;
     std::vector<std::vector<validation::CheckOutcome>> outcomes;
     int worst = 0;
     for (int k = 0; k < f.trials; ++k) {
@@ -110,10 +110,11 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const W
         if (rc == 2) return 2;
         worst = std::max(worst, rc);
         labels.push_back(label);
+        links.push_back(k == 0 ? "index.html" : "trials/" + label + "/index.html");
         outcomes.push_back(validation::readCheckOutcomes(o.out_dir / "metrics.json"));
     }
     const validation::TrialSummary summary = validation::summarizeTrials(labels, outcomes);
-    validation::writeTrialSummary(summary, opt.out_dir, std::cout);
+    validation::writeTrialSummary(summary, opt.out_dir, std::cout, links);
     return summary.passed && worst == 0 ? 0 : 1;
 }
 

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "validation/errors.h"
+#include "validation/report.h"
 
 namespace exoguard::validation {
 
@@ -54,6 +55,29 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
     if (!f) throw InputError(fmt::format("{}: cannot be written", tmp.string()));
   }
   std::filesystem::rename(tmp, path);
+}
+
+// One table: a row per check, with its pass count over the trials and the spread of its value.
+std::string formatHtml(const TrialSummary& s, const std::vector<std::string>& links) {
+  const int n = static_cast<int>(s.trial_labels.size());
+  std::string h = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>ExoGuard validation: trials</title>\n"
+                  "<style>body{font-family:sans-serif;max-width:70em;margin:auto}td,th{padding:2px 8px}"
+                  "td.n{text-align:right}.pass{color:#070}.fail{color:#b00}</style></head><body>\n";
+  h += fmt::format("<h1>Validation over {} trials <span class=\"{}\">{}</span></h1>\n", n, s.passed ? "pass" : "fail",
+                   s.passed ? "PASS" : "FAIL");
+  h += fmt::format("<p>{} of {} trials passed every check. Trials:", s.trials_all_passed, n);
+  for (int k = 0; k < n; ++k)
+    h += links.empty() ? " " + escapeHtml(s.trial_labels[k])
+                       : fmt::format(" <a href=\"{}\">{}</a>", escapeHtml(links[k]), escapeHtml(s.trial_labels[k]));
+  h += "</p>\n<table>\n<tr><th>check</th><th>passed</th><th>min</th><th>median</th><th>max</th><th>threshold</th></tr>\n";
+  for (const CheckSpread& c : s.checks) {
+    const bool all = c.trials_evaluated == n && c.trials_passed == n;
+    h += fmt::format("<tr><td>{}</td><td class=\"n {}\">{}/{}</td><td class=\"n\">{:.4g}</td><td class=\"n\">{:.4g}</td>"
+                     "<td class=\"n\">{:.4g}</td><td>{} {} {}</td></tr>\n",
+                     escapeHtml(c.name), all ? "pass" : "fail", c.trials_passed, n, c.min, c.median, c.max,
+                     escapeHtml(c.comparison), escapeHtml(c.threshold), escapeHtml(c.unit == "1" ? "" : c.unit));
+  }
+  return h + "</table>\n</body></html>\n";
 }
 
 }  // namespace
@@ -139,7 +163,11 @@ TrialSummary summarizeTrials(const std::vector<std::string>& labels,
   return s;
 }
 
-void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, std::ostream& out) {
+void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, std::ostream& out,
+                       const std::vector<std::string>& report_links) {
+  if (!report_links.empty() && report_links.size() != s.trial_labels.size())
+    throw InputError(fmt::format("trial summary: {} report links for {} trials", report_links.size(),
+                                 s.trial_labels.size()));
   std::filesystem::create_directories(dir);
   const int n = static_cast<int>(s.trial_labels.size());
   nlohmann::ordered_json j;
@@ -166,6 +194,7 @@ void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, 
   }
   writeAtomically(dir / "trials_summary.json", j.dump(2) + "\n");
   writeAtomically(dir / "trials_summary.csv", csv);
+  writeAtomically(dir / "trials_summary.html", formatHtml(s, report_links));
 
   out << fmt::format("\nOver {} trials ({}):\n", n, fmt::join(s.trial_labels, ", "));
   out << fmt::format("{:<46} {:>7} {:>10} {:>10} {:>10}  {}\n", "check", "passed", "min", "median", "max", "threshold");

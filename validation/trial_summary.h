@@ -10,6 +10,7 @@
 ///   DIR/trials_summary.json  {"trials": [...], "checks": [{name, trials_evaluated, trials_passed,
 ///                            min, median, max, ...}], "trials_all_passed": k, "passed": bool}
 ///   DIR/trials_summary.csv   one row per check
+///   DIR/trials_summary.html  the same table, linked to each trial's report
 /// and prints a table.
 
 #include <filesystem>
@@ -56,8 +57,11 @@ struct TrialSummary {
 TrialSummary summarizeTrials(const std::vector<std::string>& labels,
                              const std::vector<std::vector<CheckOutcome>>& trials);
 
-/// Writes trials_summary.json and trials_summary.csv into @p out_dir (each to a temporary file
-/// first, then renamed) and prints the table to @p out.
-void writeTrialSummary(const TrialSummary& summary, const std::filesystem::path& out_dir, std::ostream& out);
+/// Writes trials_summary.json, .csv and .html into @p out_dir (each to a temporary file first,
+/// then renamed) and prints the table to @p out. @p report_links: empty, or for each trial the
+/// path of its index.html relative to @p out_dir, for the HTML table.
+/// @throws InputError if report_links is neither empty nor one per trial.
+void writeTrialSummary(const TrialSummary& summary, const std::filesystem::path& out_dir, std::ostream& out,
+                       const std::vector<std::string>& report_links = {});
 
 }  // namespace exoguard::validation

@@ -173,7 +173,7 @@ BOOST_AUTO_TEST_CASE(writes_json_and_csv_and_leaves_no_temporary_files) {
       {"phase_00", "phase_50"}, {{outcome("a", 1.0, true)}, {outcome("a", 3.0, false)}});
   const auto dir = ev::test::scratchPath("trial_summary_out");
   std::ostringstream table;
-  ev::writeTrialSummary(s, dir, table);
+  ev::writeTrialSummary(s, dir, table, {"index.html", "trials/phase_50/index.html"});
   std::ifstream in(dir / "trials_summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   BOOST_CHECK_EQUAL(j["num_trials"].get<int>(), 2);
@@ -182,6 +182,11 @@ BOOST_AUTO_TEST_CASE(writes_json_and_csv_and_leaves_no_temporary_files) {
   BOOST_CHECK_EQUAL(j["checks"][0]["median"].get<double>(), 2.0);
   BOOST_CHECK_EQUAL(j["checks"][0]["trials_passed"].get<int>(), 1);
   BOOST_CHECK(std::filesystem::exists(dir / "trials_summary.csv"));
+  std::ifstream html(dir / "trials_summary.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  BOOST_CHECK(page.find("<a href=\"trials/phase_50/index.html\">phase_50</a>") != std::string::npos);
+  BOOST_CHECK(page.find("1/2") != std::string::npos);
+  BOOST_CHECK_THROW(ev::writeTrialSummary(s, dir, table, {"only_one.html"}), ev::InputError);
   BOOST_CHECK(!std::filesystem::exists(dir / "trials_summary.json.tmp"));
   BOOST_CHECK(!std::filesystem::exists(dir / "trials_summary.csv.tmp"));
   BOOST_CHECK(table.str().find("1 of 2 trials passed every check") != std::string::npos);
