@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "input_error_checks.h"
 #include "test_paths.h"
 #include "validation/csv_table.h"
 #include "validation/errors.h"
@@ -24,23 +25,8 @@ std::string readFile(const std::filesystem::path& p) {
   return ss.str();
 }
 
-std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto p = exoguard::validation::test::scratchPath(name);
-  std::ofstream(p) << text;
-  return p;
-}
-
-// Runs f, expects an InputError whose message contains every one of the fragments.
-template <class F>
-void expectInputError(F f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    BOOST_ERROR("expected an InputError containing '" + fragments.front() + "'");
-  } catch (const ev::InputError& e) {
-    const std::string m = e.what();
-    for (const auto& s : fragments) BOOST_TEST(m.find(s) != std::string::npos, "'" << s << "' not in: " << m);
-  }
-}
+using exoguard::validation::test::expectInputError;
+using exoguard::validation::test::writeTemp;
 
 std::string replaceOnce(std::string s, const std::string& from, const std::string& to) {
   const auto i = s.find(from);

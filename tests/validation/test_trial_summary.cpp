@@ -11,12 +11,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input_error_checks.h"
 #include "test_paths.h"
 #include "validation/errors.h"
 #include "validation/report.h"
 #include "validation/trial_summary.h"
 
 namespace ev = exoguard::validation;
+using exoguard::validation::test::expectInputError;
+using exoguard::validation::test::writeTemp;
 
 namespace {
 
@@ -31,23 +34,6 @@ ev::CheckOutcome outcome(const std::string& name, double value, bool pass) {
   o.comparison = "<=";
   o.threshold = "6";
   return o;
-}
-
-std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto p = ev::test::scratchPath(name);
-  std::ofstream(p) << text;
-  return p;
-}
-
-template <class F>
-void expectInputError(F f, const std::vector<std::string>& fragments) {
-  try {
-    f();
-    BOOST_ERROR("expected an InputError containing '" + fragments.front() + "'");
-  } catch (const ev::InputError& e) {
-    const std::string m = e.what();
-    for (const auto& s : fragments) BOOST_CHECK_MESSAGE(m.find(s) != std::string::npos, "'" + s + "' not in: " + m);
-  }
 }
 
 // A suite that returns the checks it is given, to have runValidation write a real metrics.json.
