@@ -23,8 +23,8 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
                                 std::to_string(nPolicy + nValue));
   if (N == 0) throw std::invalid_argument("runPpoUpdate: no samples");
   const PpoLossWeights weights{config.clipRatio, config.valueLossCoef, config.entropyCoef, config.mirrorLossWeight};
-  const bool mirrorLoss = config.mirrorLossWeight > 0;
-  if (mirrorLoss && data.mirroredObservations.cols() != N)
+  const bool withMirrorLoss = config.mirrorLossWeight > 0;
+  if (withMirrorLoss && data.mirroredObservations.cols() != N)
     throw std::invalid_argument("runPpoUpdate: [ppo] mirror_loss_weight > 0 needs the mirrored observation of every sample");
   const Eigen::Index M = std::min<Eigen::Index>(config.minibatchSize, N);
 
@@ -49,7 +49,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       mb.logProbOld.resize(B);
       mb.advantages.resize(B);
       mb.returns.resize(B);
-      if (mirrorLoss) {
+      if (withMirrorLoss) {
         mb.mirroredObservations.resize(data.mirroredObservations.rows(), B);
         mb.actionMirror = data.actionMirror;
       }
@@ -60,7 +60,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
         mb.logProbOld(i) = data.logProbOld(j);
         mb.advantages(i) = data.advantages(j);
         mb.returns(i) = data.returns(j);
-        if (mirrorLoss) mb.mirroredObservations.col(i) = data.mirroredObservations.col(j);
+        if (withMirrorLoss) mb.mirroredObservations.col(i) = data.mirroredObservations.col(j);
       }
       if (config.normalizeAdvantages) {
         const Scalar mean = mb.advantages.mean();
@@ -88,7 +88,6 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       stats.policyLoss += loss.policy;
       stats.valueLoss += loss.value;
       stats.entropy += loss.entropy;
-      stats.mirrorLoss += loss.mirror;
       stats.approxKl += loss.diagnostics.approxKl;
       stats.clipFraction += loss.diagnostics.clipFraction;
       stats.gradNorm += double(norm);
@@ -108,7 +107,6 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
   stats.policyLoss *= s;
   stats.valueLoss *= s;
   stats.entropy *= s;
-  stats.mirrorLoss *= s;
   stats.approxKl *= s;
   stats.clipFraction *= s;
   stats.gradNorm *= s;

@@ -17,7 +17,6 @@ struct PpoUpdateStats {
   int minibatchSteps = 0;
   double learningRate = 0;  ///< α after the update (changed only by lr_schedule = "adaptive_kl")
   double maxApproxKl = 0;   ///< the largest minibatch KL measured, that of a kl_stop included
-  double mirrorLoss = 0;    ///< mean L_sym (unweighted); 0 without [ppo] mirror_loss_weight
 };
 
 /// For each epoch: a permutation of the N samples from `rng` (std::shuffle), minibatches of
