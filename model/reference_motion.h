@@ -14,7 +14,9 @@ namespace exoguard::model {
 /// One pose of the reference: pelvis pose and velocity in G, 23 coordinates and speeds.
 struct ReferencePose {
     SimTK::Transform X_GP;
-    SimTK::SpatialVec V_GP;                 ///< (w_GP_G, v_GP_G)
+    // Zero, not SimTK's default: a Release Simbody leaves a default Vec uninitialised (a debug one
+    // NaN), and a pose read before its velocities are differentiated is applied to a State.
+    SimTK::SpatialVec V_GP{SimTK::Vec3(0), SimTK::Vec3(0)};  ///< (w_GP_G, v_GP_G)
     std::array<double, HumanExoSystem::kNumActuated> q{}, u{};
 };
 

@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE reference_motion
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "model/reference_motion.h"
@@ -48,5 +49,29 @@ BOOST_AUTO_TEST_CASE(shipped_table_matches_a_fresh_retarget) {
         const ReferencePose a = fresh.sample(t), b = table.sample(t);
         for (int k = 0; k < 23; ++k) BOOST_CHECK_SMALL(a.q[k] - b.q[k], 1e-7);
         BOOST_CHECK_SMALL((a.X_GP.p() - b.X_GP.p()).norm(), 1e-7);
+    }
+}
+
+// Regression: ReferenceMotion::finish applied each pose to a State before the poses' velocities were
+// differentiated; V_GP was SimTK's default Vec (uninitialised in a Release Simbody, NaN in Debian's),
+// so with an exo attached the State's projection saw garbage speeds and threw at random (session 7).
+BOOST_AUTO_TEST_CASE(a_default_pose_has_zero_pelvis_velocity) {
+    const ReferencePose p;
+    for (int k = 0; k < 2; ++k)
+        for (int i = 0; i < 3; ++i) BOOST_CHECK_EQUAL(p.V_GP[k][i], 0.0);
+    for (double q : p.q) BOOST_CHECK_EQUAL(q, 0.0);
+    for (double u : p.u) BOOST_CHECK_EQUAL(u, 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(the_table_loads_onto_every_exo_variant) {
+    for (ExoVariant v : {ExoVariant::Sagittal, ExoVariant::SagittalFrontal}) {
+        auto sys = test::makeSystem(test::withExo(v));
+        const ReferenceMotion table = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);
+        BOOST_CHECK_GT(table.getPeriod(), 1.0);
+        for (double t : {0.0, 0.5}) {
+            const ReferencePose p = table.sample(t);
+            for (int k = 0; k < 2; ++k)
+                for (int i = 0; i < 3; ++i) BOOST_CHECK(std::isfinite(p.V_GP[k][i]));
+        }
     }
 }
