@@ -46,7 +46,9 @@ Runner addSimulateCommand(CLI::App& app) {
     cmd->add_option("--controller", f->controller,
                     "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
                     "the standing pose with ankle balance")->capture_default_str();
-    cmd->add_option("--policy", f->policy, "A trained walking policy directory (policy.exgp, train_config.toml)");
+    cmd->add_option("--policy", f->policy,
+                    "A trained walking policy directory (policy.exgp, train_config.toml); --exo defaults to the "
+                    "exo it was trained wearing ([env] exo)");
     cmd->add_option("--device", f->device,
                     "A trained recovery device directory (policy.exgp, device.toml): the exo runs it; "
                     "--exo defaults to its actuation");
@@ -71,14 +73,19 @@ Runner addSimulateCommand(CLI::App& app) {
                                              f->model.exo, f->device, device->config.actuation));
             opt.sensors.delay = device->config.sensor_delay;
         }
+        std::unique_ptr<WalkingPolicy> walker;
+        if (!f->policy.empty()) {
+            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+            // A walker trained wearing the device walks wearing it unless told otherwise (a device
+            // given with --device has already set its actuation).
+            if (exoOption->count() == 0 && !device) f->model.exo = walker->task.exo;
+        }
         auto sys = f->model.build();
         model::Simulation sim(*sys);
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
         std::unique_ptr<model::ReferenceMotion> ref;
-        std::unique_ptr<WalkingPolicy> walker;
-        if (!f->policy.empty()) {
-            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+        if (walker) {
             const learning::ExportedPolicy& policy = walker->policy;
             const learning::WalkTaskConfig& task = walker->task;
             ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
