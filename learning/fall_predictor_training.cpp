@@ -148,6 +148,10 @@ BinaryMetrics binaryMetrics(const std::vector<double>& p, const std::vector<int>
     m.accuracy = m.n ? static_cast<double>(ok) / m.n : NAN;
     m.precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : NAN;
     m.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : NAN;
+    const int negatives = m.n - (tp + fn), tn = negatives - fp;
+    m.specificity = negatives ? static_cast<double>(tn) / negatives : NAN;
+    m.balanced_accuracy = (m.recall + m.specificity) / 2;  // NaN if a class is missing
+    m.majority_class_accuracy = m.n ? static_cast<double>(std::max(tp + fn, negatives)) / m.n : NAN;
     // AUC = P(p_pos > p_neg) + P(tie) / 2, from average ranks.
     std::vector<std::size_t> idx(y.size());
     std::iota(idx.begin(), idx.end(), 0);
@@ -278,6 +282,9 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
     j["cv_accuracy"] = nullIfNan(cv.accuracy);
     j["precision"] = nullIfNan(cv.precision);
     j["recall"] = nullIfNan(cv.recall);
+    j["specificity"] = nullIfNan(cv.specificity);
+    j["balanced_accuracy"] = nullIfNan(cv.balanced_accuracy);
+    j["majority_class_accuracy"] = nullIfNan(cv.majority_class_accuracy);
     j["roc_auc"] = nullIfNan(cv.roc_auc);
     // Held-out push condition: train on directions below the limit, test on those at or above it.
     {

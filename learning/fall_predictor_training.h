@@ -44,6 +44,11 @@ PredictorTrainResult trainFallPredictor(const FallDataset& data, const Predictor
 
 struct BinaryMetrics {
     double accuracy = 0, precision = 0, recall = 0, roc_auc = 0;
+    double specificity = 0;        ///< true negatives / negatives
+    double balanced_accuracy = 0;  ///< (recall + specificity) / 2: 0.5 for a constant answer
+    /// The accuracy of always answering the commoner label: a walker that rarely falls makes a
+    /// high accuracy cheap, so the accuracy means something only against this.
+    double majority_class_accuracy = 0;
     int n = 0, positives = 0;
 };
 /// At threshold 0.5; ROC AUC by the rank statistic (ties count one half).

@@ -327,11 +327,40 @@ void HumanExoSystem::assembleExo(State& s) const {
         if (m_config.exo.variant == ExoVariant::SagittalFrontal) m_exoLinks[side].setOneQ(s, 1, angles[side][1]);
     }
     m_system.realize(s, Stage::Position);
-    m_system.project(s, m_config.integrator.constraint_tolerance * 0.1);
+    m_system.projectQ(s, m_config.integrator.constraint_tolerance * 0.1);
+    // Speeds: the exo follows the human, whose speeds are as given. A plain projectU would not do:
+    // it is a least-squares change of all speeds, so exo speeds left at zero would slow the person
+    // (a 0.97 m/s walking start began at 0.28 m/s, and the walkers fell in 1.1 s; session 7).
+    m_system.realize(s, Stage::Velocity);
     if (m_config.exo.anchor == PelvisAnchor::WeldConstraint)
         m_exoFrame.setUToFitVelocity(s, getPelvis().getBodyVelocity(s));
+    solveExoLinkSpeeds(s);
+    m_system.projectU(s, m_config.integrator.constraint_tolerance * 0.1);  // round-off only
     m_system.realize(s, Stage::Velocity);
-    m_system.project(s, m_config.integrator.constraint_tolerance * 0.1);
+}
+
+void HumanExoSystem::solveExoLinkSpeeds(State& s) const {
+    // The velocity constraint errors are linear in the link speeds x, e(x) = e0 + J x: columns of
+    // J by unit speeds, then the least-squares x (J is full column rank: each link DoF has its cuff
+    // equation).
+    std::vector<std::pair<const MobilizedBody*, int>> linkU;
+    for (const MobilizedBody& link : m_exoLinks)
+        for (int k = 0; k < link.getNumU(s); ++k) linkU.emplace_back(&link, k);
+    auto errors = [&]() {
+        m_system.realize(s, Stage::Velocity);
+        return Vector(s.getUErr());
+    };
+    for (const auto& [mb, k] : linkU) mb->setOneU(s, k, 0.0);
+    const Vector e0 = errors();
+    SimTK::Matrix J(e0.size(), static_cast<int>(linkU.size()));
+    for (int j = 0; j < static_cast<int>(linkU.size()); ++j) {
+        linkU[j].first->setOneU(s, linkU[j].second, 1.0);
+        J(j) = errors() - e0;
+        linkU[j].first->setOneU(s, linkU[j].second, 0.0);
+    }
+    Vector x;
+    SimTK::FactorQTZ(J).solve(Vector(-e0), x);
+    for (int j = 0; j < static_cast<int>(linkU.size()); ++j) linkU[j].first->setOneU(s, linkU[j].second, x[j]);
     m_system.realize(s, Stage::Velocity);
 }
 

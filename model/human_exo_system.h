@@ -132,6 +132,7 @@ public:
     SimTK::Vec3 calcHumanComAngularVelocity(const SimTK::State& s) const;
 
 private:
+    void solveExoLinkSpeeds(SimTK::State& s) const;  // exo link speeds that follow the thighs
     class ServoImpl;
     struct ContactSphere {
         SimTK::Force force;  // empty when contact is disabled

@@ -133,6 +133,22 @@ BOOST_AUTO_TEST_CASE(metrics_by_hand) {
     // Pairs (pos, neg) with pos above: (0.9,0.8) (0.9,0.2) (0.7,0.2) = 3 of 6.
     BOOST_CHECK_CLOSE(m.roc_auc, 3.0 / 6, 1e-12);
     BOOST_CHECK_CLOSE(binaryMetrics({0.5, 0.5}, {1, 0}).roc_auc, 0.5, 1e-12);  // a tie counts one half
+    BOOST_CHECK_CLOSE(m.specificity, 1.0 / 2, 1e-12);                 // TN 1 of 2 negatives
+    BOOST_CHECK_CLOSE(m.balanced_accuracy, (2.0 / 3 + 1.0 / 2) / 2, 1e-12);
+    BOOST_CHECK_CLOSE(m.majority_class_accuracy, 3.0 / 5, 1e-12);     // 3 falls of 5
+}
+
+BOOST_AUTO_TEST_CASE(a_constant_answer_on_rare_falls_scores_high_accuracy_and_half_balanced) {
+    // 19 recovered, 1 fall, the predictor always says "recovered": accuracy 0.95 means nothing.
+    std::vector<double> p(20, 0.1);
+    std::vector<int> y(20, 0);
+    y[7] = 1;
+    const BinaryMetrics m = binaryMetrics(p, y);
+    BOOST_CHECK_CLOSE(m.accuracy, 0.95, 1e-12);
+    BOOST_CHECK_CLOSE(m.majority_class_accuracy, 0.95, 1e-12);
+    BOOST_CHECK_CLOSE(m.balanced_accuracy, 0.5, 1e-12);
+    BOOST_CHECK_EQUAL(m.recall, 0.0);
+    BOOST_CHECK_EQUAL(m.specificity, 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(missing_files_are_errors) {

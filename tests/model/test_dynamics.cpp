@@ -107,6 +107,33 @@ BOOST_AUTO_TEST_CASE(attachment_constraints_hold_during_motion) {
     }
 }
 
+// Regression (session 7): assembling the exo projected all speeds by least squares with the exo's
+// left at zero, so the person lost most of the given velocity (a 0.97 m/s walking start began at
+// 0.28 m/s) and every walker fell in 1.1 s once it wore the exo. The exo must follow the person.
+BOOST_AUTO_TEST_CASE(assembling_the_exo_keeps_the_persons_speeds) {
+    for (ExoVariant v : {ExoVariant::Sagittal, ExoVariant::SagittalFrontal}) {
+        auto sys = test::makeSystem(freeFloating(v));
+        SimTK::State s = sys->makeDefaultState();
+        std::array<double, 23> q{}, u{};
+        for (int k = 0; k < 23; ++k) {
+            q[k] = 0.2 * std::sin(1.0 + k);
+            u[k] = 1.5 * std::cos(2.0 + k);
+        }
+        const SimTK::SpatialVec V_GP(SimTK::Vec3(0.3, -0.4, 0.2), SimTK::Vec3(1.1, 0.1, -0.2));
+        sys->setHumanState(s, SimTK::Transform(SimTK::Rotation(0.2, SimTK::YAxis), SimTK::Vec3(0, 1, 0)), V_GP,
+                           q.data(), u.data());
+        std::array<double, 23> uOut{};
+        sys->getCoordinateSpeeds(s, uOut.data());
+        BOOST_TEST_INFO(toString(v));
+        for (int k = 0; k < 23; ++k) BOOST_CHECK_SMALL(uOut[k] - u[k], 1e-9);
+        const SimTK::SpatialVec V = sys->getPelvis().getBodyVelocity(s);
+        BOOST_CHECK_SMALL((V[0] - V_GP[0]).norm(), 1e-9);
+        BOOST_CHECK_SMALL((V[1] - V_GP[1]).norm(), 1e-9);
+        BOOST_CHECK_LT(s.getUErr().normInf(), 1e-9);  // the exo moves with the person
+        BOOST_CHECK_LT(sys->calcConstraintViolation(s), 1e-8);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(exo_torque_clamp_holds_whatever_is_asked) {
     auto sys = test::makeSystem(test::withExo(ExoVariant::SagittalFrontal));
     SimTK::State s = sys->makeDefaultState();
