@@ -27,10 +27,7 @@ std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& p
     return learning::makePolicyWalker(w.policy, w.task, policy);
 }
 
-std::string defaultFallPolicy() {
-    const std::string shipped = dataPath("trained/walk");
-    return std::filesystem::exists(shipped + "/policy.exgp") ? shipped : "";
-}
+std::string defaultFallPolicy() { return shippedWalkingPolicy(); }
 
 namespace {
 struct DatasetFlags {
@@ -40,6 +37,7 @@ struct DatasetFlags {
     std::string out;
     double horizon = 2.0, window = 1.0, delay = 0.040;
     int chunk = 4;
+    int per_push = 4;
     std::vector<double> onset;
     bool quiet = false;
 };
@@ -63,12 +61,16 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         ->capture_default_str();
     falls->add_option("--observe-window", f->window, "Observed instant uniform in [onset, onset + window] [s]")
         ->capture_default_str();
+    falls->add_option("--observations-per-push", f->per_push,
+                      "Observed instants per pushed rollout, each a sample with its own label (they share the walk "
+                      "and the push: cross-validation keeps them in one fold); --samples must be a multiple")
+        ->capture_default_str();
     falls->add_option("--delay", f->delay, "The device's sensor latency [s]")->capture_default_str();
     falls->add_option("--push-onset", f->onset,
                       "Push onset uniform in [MIN, MAX] after walking starts [s]; default: the walking policy's "
                       "training distribution (first push)")
         ->expected(2);
-    falls->add_option("--chunk", f->chunk, "Samples per rank between writes")->capture_default_str();
+    falls->add_option("--chunk", f->chunk, "Rollouts per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
     return [f, commandLine]() {
         if (f->policy.empty())
@@ -81,6 +83,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         opt.samples = f->samples;
         opt.horizon = f->horizon;
         opt.observe_window = f->window;
+        opt.observations_per_rollout = f->per_push;
         opt.sensors.delay = f->delay;
         opt.chunk = f->chunk;
         opt.progress = !f->quiet;

@@ -43,9 +43,10 @@ Runner addSimulateCommand(CLI::App& app) {
     f->model.add(*cmd);
     cmd->add_option("--duration", f->duration, "Simulated time [s]")->capture_default_str();
     cmd->add_option("--push", f->pushes, "A push: magnitude=N,direction=DEG,start=S,duration=S (repeatable)");
-    cmd->add_option("--controller", f->controller,
+    auto* controllerOption = cmd->add_option("--controller", f->controller,
                     "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
-                    "the standing pose with ankle balance")->capture_default_str();
+                    "the standing pose with ankle balance; default: the shipped walking policy trained/walk "
+                    "when it exists, else clip")->capture_default_str();
     cmd->add_option("--policy", f->policy,
                     "A trained walking policy directory (policy.exgp, train_config.toml); --exo defaults to the "
                     "exo it was trained wearing ([env] exo)");
@@ -55,7 +56,8 @@ Runner addSimulateCommand(CLI::App& app) {
     auto* exoOption = cmd->get_option("--exo");
     cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
-    return [f, exoOption]() {
+    cmd->get_option("--policy")->excludes(controllerOption);
+    return [f, exoOption, controllerOption]() {
         // Check all input before building or writing anything.
         if (!(f->duration > 0 && f->duration <= 3600))
             throw InputError(fmt::format("--duration = {} s: expected a value in (0, 3600] s", f->duration));
@@ -73,6 +75,7 @@ Runner addSimulateCommand(CLI::App& app) {
                                              f->model.exo, f->device, device->config.actuation));
             opt.sensors.delay = device->config.sensor_delay;
         }
+        if (f->policy.empty() && controllerOption->count() == 0) f->policy = shippedWalkingPolicy();
         std::unique_ptr<WalkingPolicy> walker;
         if (!f->policy.empty()) {
             walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));

@@ -26,6 +26,7 @@ struct ValidateFlags {
     std::string motion, policy, model_file, out = "validation_report";
     std::vector<std::string> suites;
     bool no_figures = false;
+    bool clip = false;  // the retargeted clip instead of the shipped walker
     int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
 };
@@ -124,11 +125,17 @@ Runner addValidateCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
     auto f = std::make_shared<ValidateFlags>();
     auto* motion = cmd->add_option("--motion", f->motion, "A GaitTrial CSV (validation/gait_trial.h) to validate");
-    auto* policy = cmd->add_option("--policy", f->policy, "A trained walking policy directory")->excludes(motion);
+    auto* policy = cmd->add_option("--policy", f->policy,
+                                   "A trained walking policy directory; default: the shipped trained/walk when it "
+                                   "exists, else the clip (--clip)")
+                       ->excludes(motion);
+    cmd->add_flag("--clip", f->clip,
+                  "Validate the retargeted DeepMimic clip (joint moments by inverse dynamics) instead of a walker")
+        ->excludes(motion)
+        ->excludes(policy);
     cmd->add_option("--trials", f->trials,
                     "Validate the policy's trial from this many start phases k/N of the clip's cycle and report "
                     "the spread of every check (trials_summary.json); 1: from the first frame only")
-        ->needs(policy)
         ->capture_default_str();
     cmd->add_option("--suite", f->suites, "Run only this suite (repeatable); default: all");
     cmd->add_option("--out", f->out, "Report directory")->capture_default_str();
@@ -136,8 +143,8 @@ Runner addValidateCommand(CLI::App& app) {
     // Only with --policy: the clip's table is retargeted to the default model's dimensions, so its
     // pelvis path floats or sinks on another model and its gait events (hence every curve) shift.
     cmd->add_option("--model", f->model_file,
-                    "Human model description (TOML, e.g. from exoguard scale) that the --policy walks; default: the kima port")
-        ->needs("--policy");
+                    "Human model description (TOML, e.g. from exoguard scale) that the walking policy walks; default: "
+                    "the kima port");
     // The paper's experiments (validation/experiment_suites.h); --policy is their walking policy too.
     auto& ex = f->experiments;
     ex.region.threads = 2;
@@ -157,6 +164,14 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel")->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
+        // The shipped walker is what `exoguard validate` validates unless told otherwise.
+        if (f->motion.empty() && f->policy.empty() && !f->clip) f->policy = shippedWalkingPolicy();
+        if (f->policy.empty() && f->trials != 1)
+            throw InputError(fmt::format("--trials = {}: needs a walking policy (--policy DIR, or a shipped "
+                                         "trained/walk); a motion or the clip is one trial", f->trials));
+        if (f->policy.empty() && !f->model_file.empty())
+            throw InputError(fmt::format("--model {}: needs a walking policy (--policy DIR, or a shipped trained/walk): "
+                                         "the clip's table is retargeted to the default model", f->model_file));
         const std::string humanFile = humanDescriptionFile(f->model_file);
         validation::ValidateOptions opt;
         opt.out_dir = f->out;

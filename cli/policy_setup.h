@@ -16,4 +16,8 @@ struct WalkingPolicy {
 /// @throws InputError naming `dir` and what is wrong with its files.
 WalkingPolicy loadWalkingPolicy(const std::string& dir);
 
+/// The shipped walking policy, trained/walk under the data root, if one is there (its policy.exgp
+/// exists), else "": the default walker of simulate, validate, evaluate, dataset and stability.
+std::string shippedWalkingPolicy();
+
 }  // namespace exoguard::cli

@@ -1,5 +1,6 @@
 #include "learning/fall_dataset.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,14 +154,19 @@ void fillSample(FallSample& out, const StepRecord& r) {
     out.v_GCom = r.v_GCom;
 }
 
-std::optional<FallSample> labelPushedStateImpl(const FallDatasetWalker& walker, const FallDatasetOptions& opt,
-                                               double phaseU, const model::Push& push, double observeAfter,
-                                               double refallU) {
+/// The pushed rollout of one draw and its observations: observation j is `observeAfter[j]` after
+/// the push onset, or, if the person falls sooner, at `refallU[j]` of the way from the onset to
+/// the fall (a state on the ground is no sample). Runs to the last observation + horizon or the
+/// fall. nullopt: the walker fell before the push or the simulation diverged.
+std::optional<std::vector<FallSample>> labelPushedRollout(const FallDatasetWalker& walker,
+                                                          const FallDatasetOptions& opt, double phaseU,
+                                                          const model::Push& push,
+                                                          const std::vector<double>& observeAfter,
+                                                          const std::vector<double>& refallU) {
     const model::HumanExoSystem& sys = walker.getSystem();
     SimTK::State s0;
-    FallSample out;
-    std::unique_ptr<controllers::HumanController> ctrl = walker.start(phaseU, s0, out.phase);
-    out.push = push;
+    double phase = 0;
+    std::unique_ptr<controllers::HumanController> ctrl = walker.start(phaseU, s0, phase);
     model::Simulation sim(sys);
     sim.initialize(s0);
     sim.setPushes({push});
@@ -170,36 +176,47 @@ std::optional<FallSample> labelPushedStateImpl(const FallDatasetWalker& walker, 
     ctrl->reset(sys, sim.getState());
     // Step k ends at k dt. Records are kept from the first step ending at or after the onset.
     const long long kPush = std::max(1LL, static_cast<long long>(std::ceil(push.start / dt - 1e-9)));
-    const long long kObs = std::max(kPush, std::llround((push.start + observeAfter) / dt));
-    const long long kEnd = kObs + std::llround(opt.horizon / dt);
+    const long long kHorizon = std::llround(opt.horizon / dt);
+    std::vector<long long> kObs(observeAfter.size());
+    for (std::size_t j = 0; j < kObs.size(); ++j)
+        kObs[j] = std::max(kPush, std::llround((push.start + observeAfter[j]) / dt));
+    const long long kObsLast = *std::max_element(kObs.begin(), kObs.end());
+    const long long kEnd = kObsLast + kHorizon;
     std::vector<StepRecord> window;
-    window.reserve(static_cast<std::size_t>(kObs - kPush + 1));
+    window.reserve(static_cast<std::size_t>(kObsLast - kPush + 1));
     std::vector<model::JointCommand> commands;
+    long long kFall = -1;
+    double tFall = 0;
     for (long long k = 1; k <= kEnd; ++k) {
         ctrl->compute(sys, sim.getState(), commands);
         sys.setJointCommands(sim.updCommandState(), commands);
         if (sim.step() != model::StepStatus::Ok) return std::nullopt;
         const SimTK::State& s = sim.getState();
         const model::DeviceReading& delayed = sensors.update(s);
-        if (k >= kPush && k <= kObs) window.push_back(recordStep(sys, s, delayed));
+        if (k >= kPush && k <= kObsLast) window.push_back(recordStep(sys, s, delayed));
         if (model::checkFall(sys, s).fell) {
             if (k <= kPush) return std::nullopt;  // fell before (or as) the push began: not its outcome
-            out.fell = true;
-            if (k <= kObs) {
-                // Observe between the onset and the fall instead (a state on the ground is no sample).
-                const long long span = k - kPush;  // records kPush .. k-1 are before the fall
-                const long long j = std::min(span - 1, static_cast<long long>(std::floor(refallU * span)));
-                fillSample(out, window[static_cast<std::size_t>(j)]);
-            } else {
-                fillSample(out, window.back());
-            }
-            out.time_to_fall = s.getTime() - out.observe_time;
-            return out;
+            kFall = k;
+            tFall = s.getTime();
+            break;
         }
     }
-    fillSample(out, window.back());
-    out.fell = false;
-    out.time_to_fall = -1;
+    std::vector<FallSample> out(kObs.size());
+    for (std::size_t j = 0; j < kObs.size(); ++j) {
+        FallSample& x = out[j];
+        x.phase = phase;
+        x.push = push;
+        if (kFall >= 0 && kFall <= kObs[j]) {
+            // Records kPush .. kFall-1 are before the fall: observe one of them instead.
+            const long long span = kFall - kPush;
+            const long long i = std::min(span - 1, static_cast<long long>(std::floor(refallU[j] * span)));
+            fillSample(x, window[static_cast<std::size_t>(i)]);
+        } else {
+            fillSample(x, window[static_cast<std::size_t>(kObs[j] - kPush)]);
+        }
+        x.fell = kFall >= 0 && kFall - kObs[j] <= kHorizon;
+        x.time_to_fall = x.fell ? tFall - x.observe_time : -1;
+    }
     return out;
 }
 
@@ -316,7 +333,8 @@ FallSample parseLine(const std::string& line, const std::string& path, long long
 }
 
 /// Rank 0: prepares `path` (new header, or a checked resume) and returns the samples already in it.
-long long prepareFile(const std::string& path, const nlohmann::json& header, const nlohmann::json& definition) {
+long long prepareFile(const std::string& path, const nlohmann::json& header, const nlohmann::json& definition,
+                      int perRollout) {
     namespace fs = std::filesystem;
     if (!fs::exists(path) || fs::file_size(path) == 0) {
         if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
@@ -337,8 +355,10 @@ long long prepareFile(const std::string& path, const nlohmann::json& header, con
             "or the same flags)",
             path, h.json.value("definition", nlohmann::json()).dump(), definition.dump()));
     // Complete lines only: a run killed mid-write leaves a partial last line, dropped here.
-    std::size_t pos = h.dataOffset;
-    long long count = 0;
+    // Whole rollouts only: a run killed mid-write leaves a partial line, or part of a rollout's
+    // lines; both are dropped here and simulated again.
+    std::size_t pos = h.dataOffset, keep = pos;
+    long long count = 0, kept = 0;
     while (true) {
         const std::size_t e = text.find('\n', pos);
         if (e == std::string::npos) break;
@@ -348,9 +368,13 @@ long long prepareFile(const std::string& path, const nlohmann::json& header, con
             throw InputError(fmt::format("{}: data line {}: expected sample {} first", path, count + 1, count));
         ++count;
         pos = e + 1;
+        if (count % perRollout == 0) {
+            keep = pos;
+            kept = count;
+        }
     }
-    if (pos < text.size()) fs::resize_file(path, pos);
-    return count;
+    if (keep < text.size()) fs::resize_file(path, keep);
+    return kept;
 }
 
 std::string progressBar(long long done, long long total, double rate, double eta) {
@@ -397,6 +421,7 @@ nlohmann::json FallDatasetOptions::definition(const FallDatasetWalker& walker) c
             {"walker", walker.describe()},
             {"horizon_s", horizon},
             {"observe_window_s", observe_window},
+            {"observations_per_rollout", observations_per_rollout},
             {"max_attempts", max_attempts},
             {"pushes", pushes.toJson()},
             {"sensor_delay_s", sensors.delay},
@@ -425,15 +450,17 @@ std::vector<std::string> fallDatasetColumns() {
 
 FallSample labelPushedState(const FallDatasetWalker& walker, const FallDatasetOptions& options, double phaseU,
                             const model::Push& push, double observeAfter, double refallU) {
-    const auto s = labelPushedStateImpl(walker, options, phaseU, push, observeAfter, refallU);
+    const auto s = labelPushedRollout(walker, options, phaseU, push, {observeAfter}, {refallU});
     if (!s) throw InputError(fmt::format("the walker fell before the push at {} s or the simulation diverged", push.start));
-    return *s;
+    return s->front();
 }
 
-FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDatasetOptions& opt, long long index) {
+std::vector<FallSample> simulateFallRollout(const FallDatasetWalker& walker, const FallDatasetOptions& opt,
+                                            long long rollout) {
     const FallPushDistribution& d = opt.pushes;
+    const int K = opt.observations_per_rollout;
     for (int attempt = 0; attempt < opt.max_attempts; ++attempt) {
-        std::mt19937_64 rng(sampleSeed(opt.seed, index, attempt));
+        std::mt19937_64 rng(sampleSeed(opt.seed, rollout, attempt));
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         const double uPhase = u01(rng);
         model::Push p;
@@ -441,18 +468,37 @@ FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDataset
         p.direction = (2 * u01(rng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
         p.start = d.start_min + (d.start_max - d.start_min) * u01(rng);
         p.duration = d.duration;
-        const double observeAfter = opt.observe_window * u01(rng);
-        const double refallU = u01(rng);
-        auto s = labelPushedStateImpl(walker, opt, uPhase, p, observeAfter, refallU);
+        std::vector<double> observeAfter(static_cast<std::size_t>(K)), refallU(static_cast<std::size_t>(K));
+        for (int j = 0; j < K; ++j) {
+            observeAfter[static_cast<std::size_t>(j)] = opt.observe_window * u01(rng);
+            refallU[static_cast<std::size_t>(j)] = u01(rng);
+        }
+        auto s = labelPushedRollout(walker, opt, uPhase, p, observeAfter, refallU);
         if (s) {
-            s->index = index;
-            s->attempt = attempt;
+            for (int j = 0; j < K; ++j) {
+                (*s)[static_cast<std::size_t>(j)].index = rollout * K + j;
+                (*s)[static_cast<std::size_t>(j)].attempt = attempt;
+            }
             return *s;
         }
     }
-    throw InputError(fmt::format("sample {}: the walker ({}) fell before the push or diverged in all {} attempts: it "
+    throw InputError(fmt::format("rollout {}: the walker ({}) fell before the push or diverged in all {} attempts: it "
                                  "cannot walk to the push onsets {}..{} s",
-                                 index, walker.describe().dump(), opt.max_attempts, d.start_min, d.start_max));
+                                 rollout, walker.describe().dump(), opt.max_attempts, d.start_min, d.start_max));
+}
+
+FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDatasetOptions& opt, long long index) {
+    const long long K = opt.observations_per_rollout;
+    return simulateFallRollout(walker, opt, index / K)[static_cast<std::size_t>(index % K)];
+}
+
+std::vector<long long> fallRolloutGroups(const FallDataset& data) {
+    const nlohmann::json def = data.header.value("definition", nlohmann::json::object());
+    const long long K = def.value("observations_per_rollout", 1LL);
+    std::vector<long long> g;
+    g.reserve(data.samples.size());
+    for (const FallSample& x : data.samples) g.push_back(x.index / std::max(1LL, K));
+    return g;
 }
 
 FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const FallDatasetOptions& opt,
@@ -464,6 +510,12 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
         throw InputError(fmt::format("--observe-window = {} s: expected [0, horizon = {} s]", opt.observe_window,
                                      opt.horizon));
     if (opt.chunk < 1) throw InputError(fmt::format("chunk = {}: expected >= 1", opt.chunk));
+    const int K = opt.observations_per_rollout;
+    if (K < 1 || K > 100)
+        throw InputError(fmt::format("--observations-per-push = {}: expected 1..100", K));
+    if (opt.samples % K != 0)
+        throw InputError(fmt::format("--samples = {}: expected a multiple of --observations-per-push = {} (whole "
+                                     "rollouts)", opt.samples, K));
     const auto wall0 = std::chrono::steady_clock::now();
     const MpiContext& mpi = MpiContext::get();
     const nlohmann::json definition = opt.definition(walker);
@@ -481,7 +533,7 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
     std::vector<double> start{0.0};
     if (mpi.isRoot()) {
         try {
-            start[0] = static_cast<double>(prepareFile(path, header, definition));
+            start[0] = static_cast<double>(prepareFile(path, header, definition, K));
         } catch (const InputError& e) {
             message = e.what();
         }
@@ -492,15 +544,21 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
     FallDatasetSummary sum;
     sum.skipped = static_cast<long long>(start[0]);
     long long done = sum.skipped;
-    const long long target = opt.stop_after >= 0 ? std::min(opt.samples, done + opt.stop_after) : opt.samples;
+    // stop_after is rounded up to whole rollouts.
+    const long long target =
+        opt.stop_after >= 0 ? std::min(opt.samples, done + (opt.stop_after + K - 1) / K * K) : opt.samples;
     std::ofstream out;
     if (mpi.isRoot()) out.open(path, std::ios::binary | std::ios::app);
     const int ranks = mpi.getSize(), rank = mpi.getRank();
     while (done < target) {
-        const long long batch = std::min<long long>(static_cast<long long>(ranks) * opt.chunk, target - done);
+        // A batch is whole rollouts: rank r simulates rollouts r, r + ranks, ... of it.
+        const long long rollouts = std::min<long long>(static_cast<long long>(ranks) * opt.chunk, (target - done) / K);
+        const long long batch = rollouts * K;
+        const long long first = done / K;
         std::string local;
         try {
-            for (long long i = done + rank; i < done + batch; i += ranks) local += formatLine(simulateFallSample(walker, opt, i));
+            for (long long r = first + rank; r < first + rollouts; r += ranks)
+                for (const FallSample& x : simulateFallRollout(walker, opt, r)) local += formatLine(x);
         } catch (const InputError& e) {
             local = std::string("\x01") + e.what();
         }
@@ -510,12 +568,12 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
             for (const auto& a : all)
                 if (!a.empty() && a[0] == '\x01' && error.empty()) error = a.substr(1);
             if (error.empty()) {
-                // Interleave: rank r's k-th line is sample done + r + k ranks.
+                // Interleave: rollout first + b is rank (b mod ranks)'s next K lines.
                 std::vector<std::istringstream> streams;
                 for (const auto& a : all) streams.emplace_back(a);
                 std::string line;
                 for (long long i = 0; i < batch; ++i) {
-                    std::getline(streams[static_cast<std::size_t>(i % ranks)], line);
+                    std::getline(streams[static_cast<std::size_t>((i / K) % ranks)], line);
                     out << line << '\n';
                     const std::vector<std::string> cells = splitCsv(line);
                     sum.fell += cells.size() > 8 && cells[8] == "1";

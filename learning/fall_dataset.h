@@ -65,6 +65,12 @@ struct FallDatasetOptions {
     /// The observed instant is uniform in [push onset, onset + window], and before the fall if the
     /// person falls sooner (then uniform between the onset and the fall) [s]. <= horizon.
     double observe_window = 1.0;
+    /// Observed instants per pushed rollout (K): sample i is observation i mod K of rollout i / K,
+    /// each at its own instant of the window with its own label. K > 1 shares the walk to the push,
+    /// the push and the horizon among K samples (about K times fewer simulated seconds per sample);
+    /// such samples are correlated, so cross-validation keeps a rollout's samples in one fold
+    /// (fallRolloutGroups). `samples` must be a multiple of K.
+    int observations_per_rollout = 1;
     /// A walker that falls before the push or a simulation that diverges redraws the sample
     /// (attempt 1, 2, ...) up to this many attempts.
     int max_attempts = 20;
@@ -99,8 +105,12 @@ struct FallSample {
 /// The pushed rollout of one draw: deterministic in (walker, options, phase, push, observe_after).
 FallSample labelPushedState(const FallDatasetWalker& walker, const FallDatasetOptions& options, double phase_u01,
                             const model::Push& push, double observe_after, double refall_u01 = 0.5);
-/// Sample `index` of a dataset (its own seed from options.seed and index; redraws on failure).
+/// The K = options.observations_per_rollout samples of rollout `rollout` (samples rollout K ..
+/// rollout K + K - 1): its own seed from options.seed and the rollout; redraws on failure.
 /// @throws InputError if every attempt fell before the push or diverged (a walker that cannot walk).
+std::vector<FallSample> simulateFallRollout(const FallDatasetWalker& walker, const FallDatasetOptions& options,
+                                            long long rollout);
+/// Sample `index` of a dataset (simulates its whole rollout).
 FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDatasetOptions& options, long long index);
 
 struct FallDatasetSummary {
@@ -123,6 +133,9 @@ struct FallDataset {
 };
 /// @throws InputError naming the file, line and column of what is wrong.
 FallDataset readFallDataset(const std::string& path);
+/// The rollout of each sample (index / observations_per_rollout of the header; 1 if absent):
+/// samples of one rollout share a push, so they belong in one cross-validation fold.
+std::vector<long long> fallRolloutGroups(const FallDataset& data);
 
 /// Column names of the data lines.
 std::vector<std::string> fallDatasetColumns();

@@ -188,8 +188,11 @@ PredictorTrainResult trainFallPredictor(const FallDataset& data, const Predictor
     const std::vector<std::size_t> gridIdx = randomSubset(xs.size(), opt.grid_samples, opt.seed + 1);
     const std::vector<int> yGrid = pick(y, gridIdx);
     requireBothClasses(yGrid, "the grid-search subset of --data " + opt.data_path);
-    const SvmProblem gridProblem(pick(xs, gridIdx), yGrid);
-    const std::vector<GridPoint> grid = gridSearch(gridProblem, opt.C_grid, opt.gamma_grid, opt.folds, opt.seed);
+    // Folds of whole rollouts: a rollout's observations share its push (fallRolloutGroups).
+    const std::vector<long long> groups = pick(fallRolloutGroups(data), trainIdx);
+    const std::vector<int> gridFolds = groupedFolds(pick(groups, gridIdx), opt.folds, opt.seed);
+    const std::vector<GridPoint> grid =
+        gridSearch(pick(xs, gridIdx), yGrid, gridFolds, opt.C_grid, opt.gamma_grid, opt.seed);
     const GridPoint best = *std::max_element(grid.begin(), grid.end(), [](const GridPoint& a, const GridPoint& b) {
         return a.cv_accuracy < b.cv_accuracy;  // the first of equals: the smaller C, then gamma
     });
@@ -223,7 +226,8 @@ PredictorTrainResult trainFallPredictor(const FallDataset& data, const Predictor
     m["cv_accuracy"] = best.cv_accuracy;
     m["grid"] = nlohmann::json::array();
     for (const GridPoint& g : grid) m["grid"].push_back({{"C", g.C}, {"gamma", g.gamma}, {"cv_accuracy", g.cv_accuracy}});
-    m["grid_samples"] = gridProblem.size();
+    m["grid_samples"] = gridIdx.size();
+    m["cv_folds_by"] = "rollout (samples of one pushed rollout share a fold)";
     m["train_samples"] = r.train_samples;
     m["train_falls"] = std::count(y.begin(), y.end(), 1);
     m["support_vectors"] = r.support_vectors;
@@ -262,12 +266,8 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
     const std::vector<std::size_t> sub = randomSubset(xAll.size(), opt.max_samples, seed);
     const auto x = pick(xAll, sub);
     const auto y = pick(yAll, sub);
-    std::vector<std::size_t> order(x.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937_64 rng(seed);
-    std::shuffle(order.begin(), order.end(), rng);
-    std::vector<int> fold(x.size());
-    for (std::size_t i = 0; i < order.size(); ++i) fold[order[i]] = static_cast<int>(i % opt.folds);
+    // Folds of whole rollouts: a rollout's observations share its push (fallRolloutGroups).
+    const std::vector<int> fold = groupedFolds(pick(fallRolloutGroups(data), sub), opt.folds, seed);
     std::vector<double> prob(x.size(), NAN);
     for (int f = 0; f < opt.folds; ++f) {
         std::vector<std::size_t> tr, te;
@@ -277,6 +277,7 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
     }
     const BinaryMetrics cv = binaryMetrics(prob, y);
     j["cv_folds"] = opt.folds;
+    j["cv_folds_by"] = "rollout";
     j["cv_samples"] = cv.n;
     j["cv_falls"] = cv.positives;
     j["cv_accuracy"] = nullIfNan(cv.accuracy);

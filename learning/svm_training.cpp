@@ -1,6 +1,9 @@
 #include "learning/svm_training.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <random>
+#include <unordered_map>
 #include <mutex>
 #include <stdexcept>
 
@@ -108,16 +111,66 @@ void saveSvmModel(const svm_model& model, const std::string& path) {
     if (svm_save_model(path.c_str(), &model) != 0) throw std::runtime_error(fmt::format("{}: cannot save the SVM model", path));
 }
 
-std::vector<GridPoint> gridSearch(const SvmProblem& problem, const std::vector<double>& Cs,
-                                  const std::vector<double>& gammas, int folds, unsigned seed) {
+double crossValidationAccuracy(const std::vector<std::vector<double>>& x, const std::vector<int>& y,
+                               const std::vector<int>& fold, const SvmParams& params, unsigned seed) {
+    if (fold.size() != x.size() || y.size() != x.size())
+        throw std::invalid_argument("crossValidationAccuracy: features, labels and folds differ in count");
+    const int folds = fold.empty() ? 0 : *std::max_element(fold.begin(), fold.end()) + 1;
+    SvmParams p = params;
+    p.probability = false;
+    std::size_t ok = 0;
+    for (int f = 0; f < folds; ++f) {
+        std::vector<std::vector<double>> xTr;
+        std::vector<int> yTr;
+        std::vector<std::size_t> te;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            if (fold[i] == f) {
+                te.push_back(i);
+            } else {
+                xTr.push_back(x[i]);
+                yTr.push_back(y[i]);
+            }
+        }
+        if (te.empty() || xTr.empty()) throw std::invalid_argument(fmt::format("crossValidationAccuracy: fold {} is empty or all", f));
+        const SvmProblem problem(xTr, yTr);
+        const SvmModelPtr model = trainSvm(problem, p, seed);
+        std::vector<svm_node> nodes;
+        for (std::size_t i : te) {
+            nodes.resize(x[i].size() + 1);
+            for (std::size_t k = 0; k < x[i].size(); ++k) nodes[k] = {static_cast<int>(k + 1), x[i][k]};
+            nodes[x[i].size()] = {-1, 0.0};
+            ok += static_cast<int>(svm_predict(model.get(), nodes.data())) == y[i];
+        }
+    }
+    return x.empty() ? 0.0 : static_cast<double>(ok) / x.size();
+}
+
+std::vector<GridPoint> gridSearch(const std::vector<std::vector<double>>& x, const std::vector<int>& y,
+                                  const std::vector<int>& fold, const std::vector<double>& Cs,
+                                  const std::vector<double>& gammas, unsigned seed) {
     std::vector<GridPoint> out;
     for (double C : Cs)
         for (double g : gammas) {
             SvmParams p;
             p.C = C;
             p.gamma = g;
-            out.push_back({C, g, crossValidationAccuracy(problem, p, folds, seed)});
+            out.push_back({C, g, crossValidationAccuracy(x, y, fold, p, seed)});
         }
+    return out;
+}
+
+std::vector<int> groupedFolds(const std::vector<long long>& groups, int folds, unsigned seed) {
+    if (folds < 1) throw std::invalid_argument("groupedFolds: folds < 1");
+    std::vector<long long> distinct = groups;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    std::mt19937_64 rng(seed);
+    std::shuffle(distinct.begin(), distinct.end(), rng);
+    std::unordered_map<long long, int> foldOf;
+    for (std::size_t i = 0; i < distinct.size(); ++i) foldOf[distinct[i]] = static_cast<int>(i % folds);
+    std::vector<int> out;
+    out.reserve(groups.size());
+    for (long long g : groups) out.push_back(foldOf.at(g));
     return out;
 }
 

@@ -53,11 +53,22 @@ double libsvmProbabilityOfOne(const svm_model& model, const std::vector<double>&
 /// Saves with svm_save_model. @throws std::runtime_error if it fails.
 void saveSvmModel(const svm_model& model, const std::string& path);
 
+/// Cross-validation accuracy (labels, no probabilities) on folds given per sample (0..k-1): for
+/// data whose correlated samples must share a fold, which libsvm's own random folds cannot do.
+/// @throws std::invalid_argument if `fold` has another size than `x` or a fold is empty.
+double crossValidationAccuracy(const std::vector<std::vector<double>>& x, const std::vector<int>& y,
+                               const std::vector<int>& fold, const SvmParams& params, unsigned seed);
+
 struct GridPoint {
     double C, gamma, cv_accuracy;
 };
-/// Every (C, gamma) pair, k-fold CV accuracy each (same seed: same folds for all).
-std::vector<GridPoint> gridSearch(const SvmProblem& problem, const std::vector<double>& Cs,
-                                  const std::vector<double>& gammas, int folds, unsigned seed);
+/// Every (C, gamma) pair, the CV accuracy of each on the same given folds.
+std::vector<GridPoint> gridSearch(const std::vector<std::vector<double>>& x, const std::vector<int>& y,
+                                  const std::vector<int>& fold, const std::vector<double>& Cs,
+                                  const std::vector<double>& gammas, unsigned seed);
+
+/// The fold (0..folds-1) of each sample when whole groups go to one fold: the distinct groups
+/// are shuffled with `seed` and dealt round-robin, so folds differ by at most one group.
+std::vector<int> groupedFolds(const std::vector<long long>& groups, int folds, unsigned seed);
 
 }  // namespace exoguard::learning

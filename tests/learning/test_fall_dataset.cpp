@@ -111,6 +111,81 @@ BOOST_AUTO_TEST_CASE(resume_equals_an_uninterrupted_run) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(a_rollouts_observations_share_its_push_and_each_has_its_own_label) {
+    FallDatasetOptions o = quickOptions();
+    o.observations_per_rollout = 5;
+    o.horizon = 1.0;
+    o.observe_window = 0.4;
+    // Rollouts 0..5: both outcomes among them (pushes up to 3000 N on a standing person).
+    int falls = 0, recoveries = 0;
+    for (long long r = 0; r < 6; ++r) {
+        const std::vector<FallSample> xs = simulateFallRollout(standing(), o, r);
+        BOOST_REQUIRE_EQUAL(xs.size(), 5u);
+        for (int j = 0; j < 5; ++j) {
+            const FallSample& x = xs[static_cast<std::size_t>(j)];
+            BOOST_CHECK_EQUAL(x.index, r * 5 + j);
+            BOOST_CHECK_EQUAL(x.push.magnitude, xs[0].push.magnitude);
+            BOOST_CHECK_EQUAL(x.push.start, xs[0].push.start);
+            BOOST_CHECK(x.observe_time >= x.push.start - 1e-9 && x.observe_time <= x.push.start + 0.4 + 1e-9);
+            if (x.fell) {
+                BOOST_CHECK(x.time_to_fall > 0 && x.time_to_fall <= o.horizon + 1e-9);
+            } else {
+                BOOST_CHECK_EQUAL(x.time_to_fall, -1);
+            }
+            // Labels agree with one fall time: fell iff it comes within the horizon.
+            for (const FallSample& other : xs)
+                if (x.fell && other.fell)
+                    BOOST_CHECK_CLOSE(x.observe_time + x.time_to_fall, other.observe_time + other.time_to_fall, 1e-9);
+            falls += x.fell;
+            recoveries += !x.fell;
+        }
+        // Sample i alone is the same as in its rollout.
+        const FallSample one = simulateFallSample(standing(), o, r * 5 + 3);
+        BOOST_CHECK_EQUAL(one.observe_time, xs[3].observe_time);
+        BOOST_CHECK_EQUAL(one.fell, xs[3].fell);
+    }
+    BOOST_CHECK_GT(falls, 0);
+    BOOST_CHECK_GT(recoveries, 0);
+    // One observation per rollout is the same draw as sample i of a K = 1 dataset.
+    FallDatasetOptions k1 = quickOptions();
+    const FallSample a = simulateFallSample(standing(), k1, 2), b = simulateFallRollout(standing(), k1, 2).front();
+    BOOST_CHECK_EQUAL(a.observe_time, b.observe_time);
+    BOOST_CHECK_EQUAL(a.push.magnitude, b.push.magnitude);
+}
+
+BOOST_AUTO_TEST_CASE(a_resume_keeps_whole_rollouts) {
+    ScratchDir dir("resume_rollouts");
+    FallDatasetOptions o = quickOptions();
+    o.observations_per_rollout = 2;
+    o.samples = 6;
+    o.chunk = 1;
+    const auto whole = (dir.path() / "whole.csv").string(), cut = (dir.path() / "cut.csv").string();
+    generateFallDataset(standing(), o, whole);
+    const FallDataset w = readFallDataset(whole);
+    BOOST_REQUIRE_EQUAL(w.samples.size(), 6u);
+    BOOST_CHECK(fallRolloutGroups(w) == (std::vector<long long>{0, 0, 1, 1, 2, 2}));
+    FallDatasetOptions first = o;
+    first.stop_after = 1;  // rounds up to the whole first rollout
+    BOOST_CHECK_EQUAL(generateFallDataset(standing(), first, cut).total, 2);
+    {  // killed after the first line of the next rollout (sample 2), in the middle of its second
+        const std::string text = readWholeFile(whole);
+        std::size_t s2 = text.find("\n2,") + 1, e2 = text.find('\n', s2) + 1;
+        std::ofstream(cut, std::ios::trunc | std::ios::binary) << text.substr(0, e2) << "3,0,0.1";
+    }
+    const FallDatasetSummary s = generateFallDataset(standing(), o, cut);
+    BOOST_CHECK_EQUAL(s.skipped, 2);  // sample 2 alone is half a rollout: dropped and redone
+    BOOST_CHECK_EQUAL(s.written, 4);
+    BOOST_CHECK(readWholeFile(whole) == readWholeFile(cut));
+    FallDatasetOptions odd = o;
+    odd.samples = 5;
+    try {
+        generateFallDataset(standing(), odd, (dir.path() / "odd.csv").string());
+        BOOST_FAIL("accepted 5 samples of 2-observation rollouts");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "multiple"));
+    }
+}
+
 BOOST_AUTO_TEST_CASE(bad_files_are_errors) {
     ScratchDir dir("bad");
     BOOST_CHECK_THROW(readFallDataset((dir.path() / "none.csv").string()), InputError);

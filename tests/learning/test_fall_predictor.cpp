@@ -115,6 +115,58 @@ BOOST_AUTO_TEST_CASE(separable_set_is_learned_perfectly) {
     BOOST_CHECK_THROW(p.fallProbability(std::vector<double>(3, 0.0)), InputError);
 }
 
+BOOST_AUTO_TEST_CASE(grouped_folds_keep_each_group_whole_and_balance_the_folds) {
+    // 40 rollouts of 4 observations each, two rollouts of one: 162 samples.
+    std::vector<long long> groups;
+    for (long long g = 0; g < 40; ++g)
+        for (int j = 0; j < 4; ++j) groups.push_back(g);
+    groups.push_back(40);
+    groups.push_back(41);
+    const std::vector<int> fold = groupedFolds(groups, 6, 3);
+    BOOST_REQUIRE_EQUAL(fold.size(), groups.size());
+    std::vector<int> groupsPerFold(6, 0);
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+        BOOST_REQUIRE(fold[i] >= 0 && fold[i] < 6);
+        if (i > 0 && groups[i] == groups[i - 1]) BOOST_CHECK_EQUAL(fold[i], fold[i - 1]);
+        if (i == 0 || groups[i] != groups[i - 1]) ++groupsPerFold[static_cast<std::size_t>(fold[i])];
+    }
+    // 42 groups over 6 folds: 7 each.
+    for (int n : groupsPerFold) BOOST_CHECK_EQUAL(n, 7);
+    BOOST_CHECK(groupedFolds(groups, 6, 3) == fold);  // deterministic for a seed
+    BOOST_CHECK(groupedFolds(groups, 6, 4) != fold);
+    BOOST_CHECK_THROW(groupedFolds(groups, 0, 3), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(grouped_cross_validation_does_not_leak_a_group_into_its_own_test_fold) {
+    // Labels are random per group and carry no signal, but a group's samples are near copies:
+    // random folds would find each test sample's twin in training (accuracy near 1); folds of
+    // whole groups leave chance (near 0.5).
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<std::vector<double>> x;
+    std::vector<int> y;
+    std::vector<long long> groups;
+    for (long long g = 0; g < 120; ++g) {
+        const std::vector<double> centre = {3 * u(rng), 3 * u(rng), 3 * u(rng)};
+        const int label = u(rng) > 0;
+        for (int j = 0; j < 5; ++j) {
+            x.push_back({centre[0] + 1e-3 * u(rng), centre[1] + 1e-3 * u(rng), centre[2] + 1e-3 * u(rng)});
+            y.push_back(label);
+            groups.push_back(g);
+        }
+    }
+    SvmParams p;
+    p.C = 1000;
+    p.gamma = 30;
+    std::vector<long long> each(x.size());
+    for (std::size_t i = 0; i < each.size(); ++i) each[i] = static_cast<long long>(i);
+    const double leaky = crossValidationAccuracy(x, y, groupedFolds(each, 6, 1), p, 1);
+    const double grouped = crossValidationAccuracy(x, y, groupedFolds(groups, 6, 1), p, 1);
+    BOOST_CHECK_GT(leaky, 0.95);
+    BOOST_CHECK_LT(grouped, 0.7);
+    BOOST_CHECK_THROW(crossValidationAccuracy(x, y, std::vector<int>(3, 0), p, 1), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(one_class_is_an_error) {
     ScratchDir dir("oneclass");
     FallDataset data;
