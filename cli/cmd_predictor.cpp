@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/policy_setup.h"
 #include "cli/source_commit.h"
 #include "learning/fall_dataset.h"
 #include "learning/fall_predictor_training.h"
@@ -111,10 +112,7 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
         const std::string dataPath = f->data.empty() ? meta.at("data").at("path").get<std::string>() : f->data;
         const learning::FallDataset data = learning::readFallDataset(dataPath);
         std::string policy = f->policy;
-        if (policy.empty()) {
-            const auto walker = data.header.at("definition").at("walker");
-            policy = walker.at("kind") == "standing" ? "standing" : walker.at("policy_dir").get<std::string>();
-        }
+        if (policy.empty()) policy = learning::findDatasetWalker(data, {shippedWalkingPolicy()});
         if (f->folds < 2 || f->folds > 20) throw InputError(fmt::format("--folds = {}: expected 2..20", f->folds));
         if (f->trials < 0 || !(f->walk_seconds > 0))
             throw InputError(fmt::format("--trials = {}, --walk-seconds = {}: expected >= 0 and > 0", f->trials,

@@ -416,9 +416,12 @@ std::unique_ptr<FallDatasetWalker> makePolicyWalker(const ExportedPolicy& policy
 
 nlohmann::json FallDatasetOptions::definition(const FallDatasetWalker& walker) const {
     const model::FallConfig& fall = walker.getSystem().getConfig().fall;
+    // The walker is its files' checksums, not where they are: a clone elsewhere resumes the file.
+    nlohmann::json who = walker.describe();
+    who.erase("policy_dir");
     return {{"format_version", kFormatVersion},
             {"seed", seed},
-            {"walker", walker.describe()},
+            {"walker", who},
             {"horizon_s", horizon},
             {"observe_window_s", observe_window},
             {"observations_per_rollout", observations_per_rollout},
@@ -492,6 +495,26 @@ FallSample simulateFallSample(const FallDatasetWalker& walker, const FallDataset
     return simulateFallRollout(walker, opt, index / K)[static_cast<std::size_t>(index % K)];
 }
 
+std::string findDatasetWalker(const FallDataset& data, const std::vector<std::string>& candidates) {
+    const nlohmann::json def = data.header.value("definition", nlohmann::json::object());
+    const nlohmann::json who = def.value("walker", nlohmann::json::object());
+    if (who.value("kind", "") == "standing") return "standing";
+    const std::string want = who.value("policy_fnv1a64", "");
+    std::vector<std::string> places;
+    if (data.header.contains("walker")) places.push_back(data.header["walker"].value("policy_dir", ""));
+    if (who.contains("policy_dir")) places.push_back(who.value("policy_dir", ""));  // files of before
+    places.insert(places.end(), candidates.begin(), candidates.end());
+    std::string looked;
+    for (const std::string& dir : places) {
+        if (dir.empty()) continue;
+        if (!want.empty() && fileChecksum(dir + "/policy.exgp") == want) return dir;
+        looked += (looked.empty() ? "" : ", ") + dir;
+    }
+    throw InputError(fmt::format("the dataset's walking policy (policy.exgp with FNV-1a {}) is in none of: {}; give "
+                                 "it with --policy DIR",
+                                 want.empty() ? "unrecorded" : want, looked.empty() ? "(no candidates)" : looked));
+}
+
 std::vector<long long> fallRolloutGroups(const FallDataset& data) {
     const nlohmann::json def = data.header.value("definition", nlohmann::json::object());
     const long long K = def.value("observations_per_rollout", 1LL);
@@ -524,6 +547,7 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
     header["command"] = opt.command;
     header["commit"] = opt.commit;
     header["definition"] = definition;
+    header["walker"] = walker.describe();  // with the policy's directory as given
     header["label"] = "fell = 1 if the person falls (fall criterion) within horizon_s after observe_time_s; "
                       "time_to_fall_s = fall time - observe_time_s, -1 if no fall within the horizon";
     header["features"] = "dev_* = the device's sensors at observe_time_s, delayed by sensor_delay_s; the rest is "
@@ -599,7 +623,11 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
 }
 
 FallDataset readFallDataset(const std::string& path) {
-    if (!std::filesystem::exists(path)) throw InputError(fmt::format("--data {}: no such file", path));
+    if (!std::filesystem::exists(path))
+        throw InputError(fmt::format("--data {}: no such file{}", path,
+                                     std::filesystem::exists(path + ".gz")
+                                         ? fmt::format(" ({}.gz is there: gunzip -k it first)", path)
+                                         : std::string()));
     const std::string text = readWholeFile(path);
     const ParsedHeader h = parseHeader(text, path);
     FallDataset d;

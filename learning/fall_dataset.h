@@ -137,6 +137,13 @@ FallDataset readFallDataset(const std::string& path);
 /// samples of one rollout share a push, so they belong in one cross-validation fold.
 std::vector<long long> fallRolloutGroups(const FallDataset& data);
 
+/// The directory of the walking policy that made `data` ("standing" for the standing walker):
+/// the directory the header names if its policy.exgp has the recorded checksum, else the first of
+/// `candidates` (e.g. the shipped trained/walk of this checkout) that has it. A dataset made in
+/// another clone thus finds its walker here.
+/// @throws InputError if none matches (naming the checksum and where it looked).
+std::string findDatasetWalker(const FallDataset& data, const std::vector<std::string>& candidates);
+
 /// Column names of the data lines.
 std::vector<std::string> fallDatasetColumns();
 

@@ -7,6 +7,9 @@
 
 #include "learning/fall_dataset.h"
 #include "learning/atomic_file.h"
+#include "learning/binary_io.h"
+#include "model/data_paths.h"
+#include <fmt/format.h>
 #include "model/input_error.h"
 #include "scratch_dir.h"
 
@@ -196,4 +199,27 @@ BOOST_AUTO_TEST_CASE(bad_files_are_errors) {
     } catch (const InputError& e) {
         BOOST_CHECK(test::contains(e.what(), "line 1"));
     }
+}
+
+BOOST_AUTO_TEST_CASE(a_dataset_finds_its_walker_by_checksum_when_its_directory_moved) {
+    const std::string walker = dataPath("tests/data/interim_walker");
+    const std::string bytes = readWholeFile(walker + "/policy.exgp");
+    const std::string sum = fmt::format("{:016x}", calcFnv1a64(bytes.data(), bytes.size()));
+    FallDataset d;
+    d.header = {{"definition", {{"walker", {{"kind", "policy"}, {"policy_fnv1a64", sum}}}}},
+                {"walker", {{"kind", "policy"}, {"policy_dir", "/nonexistent/clone/trained/walk"}}}};
+    BOOST_CHECK_EQUAL(findDatasetWalker(d, {"/nonexistent/other", walker}), walker);
+    d.header["walker"]["policy_dir"] = walker;
+    BOOST_CHECK_EQUAL(findDatasetWalker(d, {}), walker);
+    d.header["definition"]["walker"]["policy_fnv1a64"] = "0000000000000000";
+    try {
+        findDatasetWalker(d, {walker});
+        BOOST_FAIL("took a policy with another checksum");
+    } catch (const InputError& e) {
+        BOOST_CHECK(test::contains(e.what(), "0000000000000000"));
+        BOOST_CHECK(test::contains(e.what(), "--policy"));
+    }
+    FallDataset standingData;
+    standingData.header = {{"definition", {{"walker", {{"kind", "standing"}}}}}};
+    BOOST_CHECK_EQUAL(findDatasetWalker(standingData, {}), "standing");
 }
