@@ -35,7 +35,7 @@ struct DatasetFlags {
     unsigned long long seed = 1;
     std::string policy = defaultFallPolicy();
     std::string out;
-    double horizon = 2.0, window = 1.0, delay = 0.040;
+    double horizon = 1.5, window = 3.0, delay = 0.040;
     int chunk = 4;
     int per_push = 4;
     std::vector<double> onset;

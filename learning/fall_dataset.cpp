@@ -206,15 +206,16 @@ std::optional<std::vector<FallSample>> labelPushedRollout(const FallDatasetWalke
         FallSample& x = out[j];
         x.phase = phase;
         x.push = push;
-        if (kFall >= 0 && kFall <= kObs[j]) {
+        long long k = kObs[j];  // the step observed
+        if (kFall >= 0 && kFall <= k) {
             // Records kPush .. kFall-1 are before the fall: observe one of them instead.
             const long long span = kFall - kPush;
-            const long long i = std::min(span - 1, static_cast<long long>(std::floor(refallU[j] * span)));
-            fillSample(x, window[static_cast<std::size_t>(i)]);
-        } else {
-            fillSample(x, window[static_cast<std::size_t>(kObs[j] - kPush)]);
+            k = kPush + std::min(span - 1, static_cast<long long>(std::floor(refallU[j] * span)));
         }
-        x.fell = kFall >= 0 && kFall - kObs[j] <= kHorizon;
+        fillSample(x, window[static_cast<std::size_t>(k - kPush)]);
+        // The label of the instant observed: a window longer than the horizon can put a redrawn
+        // instant more than a horizon before the fall.
+        x.fell = kFall >= 0 && kFall - k <= kHorizon;
         x.time_to_fall = x.fell ? tFall - x.observe_time : -1;
     }
     return out;
@@ -529,9 +530,8 @@ FallDatasetSummary generateFallDataset(const FallDatasetWalker& walker, const Fa
     if (opt.samples < 0) throw InputError(fmt::format("--samples = {}: expected >= 0", opt.samples));
     if (!(opt.horizon > 0 && opt.horizon <= 60))
         throw InputError(fmt::format("--horizon = {} s: expected (0, 60]", opt.horizon));
-    if (!(opt.observe_window >= 0 && opt.observe_window <= opt.horizon))
-        throw InputError(fmt::format("--observe-window = {} s: expected [0, horizon = {} s]", opt.observe_window,
-                                     opt.horizon));
+    if (!(opt.observe_window >= 0 && opt.observe_window <= 10))
+        throw InputError(fmt::format("--observe-window = {} s: expected [0, 10] s", opt.observe_window));
     if (opt.chunk < 1) throw InputError(fmt::format("chunk = {}: expected >= 1", opt.chunk));
     const int K = opt.observations_per_rollout;
     if (K < 1 || K > 100)

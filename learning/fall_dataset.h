@@ -61,10 +61,10 @@ struct FallDatasetOptions {
     std::uint64_t seed = 1;
     long long samples = 0;
     /// Label: "fell" if the person falls within `horizon` after the observed instant [s].
-    double horizon = 2.0;
+    double horizon = 1.5;
     /// The observed instant is uniform in [push onset, onset + window], and before the fall if the
-    /// person falls sooner (then uniform between the onset and the fall) [s]. <= horizon.
-    double observe_window = 1.0;
+    /// person falls sooner (then uniform between the onset and the fall) [s]. At most 10 s.
+    double observe_window = 3.0;
     /// Observed instants per pushed rollout (K): sample i is observation i mod K of rollout i / K,
     /// each at its own instant of the window with its own label. K > 1 shares the walk to the push,
     /// the push and the horizon among K samples (about K times fewer simulated seconds per sample);

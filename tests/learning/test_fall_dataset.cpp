@@ -117,8 +117,8 @@ BOOST_AUTO_TEST_CASE(resume_equals_an_uninterrupted_run) {
 BOOST_AUTO_TEST_CASE(a_rollouts_observations_share_its_push_and_each_has_its_own_label) {
     FallDatasetOptions o = quickOptions();
     o.observations_per_rollout = 5;
-    o.horizon = 1.0;
-    o.observe_window = 0.4;
+    o.horizon = 0.6;
+    o.observe_window = 1.0;  // longer than the horizon: an early instant of a late fall is "recovered"
     // Rollouts 0..5: both outcomes among them (pushes up to 3000 N on a standing person).
     int falls = 0, recoveries = 0;
     for (long long r = 0; r < 6; ++r) {
@@ -129,7 +129,7 @@ BOOST_AUTO_TEST_CASE(a_rollouts_observations_share_its_push_and_each_has_its_own
             BOOST_CHECK_EQUAL(x.index, r * 5 + j);
             BOOST_CHECK_EQUAL(x.push.magnitude, xs[0].push.magnitude);
             BOOST_CHECK_EQUAL(x.push.start, xs[0].push.start);
-            BOOST_CHECK(x.observe_time >= x.push.start - 1e-9 && x.observe_time <= x.push.start + 0.4 + 1e-9);
+            BOOST_CHECK(x.observe_time >= x.push.start - 1e-9 && x.observe_time <= x.push.start + 1.0 + 1e-9);
             if (x.fell) {
                 BOOST_CHECK(x.time_to_fall > 0 && x.time_to_fall <= o.horizon + 1e-9);
             } else {
