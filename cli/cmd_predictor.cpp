@@ -110,7 +110,11 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
             throw InputError(fmt::format("{}: {}", metaPath, e.what()));
         }
         const std::string dataPath = f->data.empty() ? meta.at("data").at("path").get<std::string>() : f->data;
-        const learning::FallDataset data = learning::readFallDataset(dataPath);
+        learning::FallDataset data = learning::readFallDataset(dataPath);
+        // A dataset resumed after training has grown at its end (samples are written in index
+        // order): by default evaluate on the samples the predictor was trained on, its prefix.
+        const std::size_t trainedOn = meta.at("data").value("samples", std::size_t{0});
+        if (f->data.empty() && trainedOn > 0 && data.samples.size() > trainedOn) data.samples.resize(trainedOn);
         std::string policy = f->policy;
         if (policy.empty()) policy = learning::findDatasetWalker(data, {shippedWalkingPolicy()});
         if (f->folds < 2 || f->folds > 20) throw InputError(fmt::format("--folds = {}: expected 2..20", f->folds));
@@ -128,6 +132,7 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
         opt.heldout_direction_min_deg = f->heldout_min_deg;
         nlohmann::ordered_json j = learning::evaluateFallPredictor(f->dir, data, walker.get(), opt);
         j["data"] = dataPath;
+        j["data_samples"] = data.samples.size();
         j["walker"] = policy;
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));

@@ -133,12 +133,34 @@ void fallFeatures(const std::vector<FallSample>& samples, model::SensorSet set, 
     }
 }
 
-BinaryMetrics binaryMetrics(const std::vector<double>& p, const std::vector<int>& y) {
+double balancedAccuracyThreshold(const std::vector<double>& p, const std::vector<int>& y) {
+    const long long pos = std::count(y.begin(), y.end(), 1), neg = static_cast<long long>(y.size()) - pos;
+    if (pos == 0 || neg == 0) return NAN;
+    // Sweep the thresholds from high to low: at each distinct p, everything >= p is predicted a fall.
+    std::vector<std::size_t> idx(y.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return p[a] > p[b]; });
+    long long tp = 0, fp = 0;
+    double best = -1, at = NAN;
+    for (std::size_t i = 0; i < idx.size();) {
+        std::size_t j = i;
+        for (; j < idx.size() && p[idx[j]] == p[idx[i]]; ++j) (y[idx[j]] == 1 ? tp : fp) += 1;
+        const double bal = 0.5 * (static_cast<double>(tp) / pos + 1.0 - static_cast<double>(fp) / neg);
+        if (bal > best) {
+            best = bal;
+            at = p[idx[i]];
+        }
+        i = j;
+    }
+    return at;
+}
+
+BinaryMetrics binaryMetrics(const std::vector<double>& p, const std::vector<int>& y, double threshold) {
     BinaryMetrics m;
     m.n = static_cast<int>(y.size());
     int tp = 0, fp = 0, fn = 0, ok = 0;
     for (std::size_t i = 0; i < y.size(); ++i) {
-        const bool pred = p[i] >= 0.5;
+        const bool pred = p[i] >= threshold;
         tp += pred && y[i] == 1;
         fp += pred && y[i] == 0;
         fn += !pred && y[i] == 1;
@@ -287,6 +309,18 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
     j["balanced_accuracy"] = nullIfNan(cv.balanced_accuracy);
     j["majority_class_accuracy"] = nullIfNan(cv.majority_class_accuracy);
     j["roc_auc"] = nullIfNan(cv.roc_auc);
+    // On rare falls 0.5 favours the majority; the threshold of the best balanced accuracy shows
+    // what the ranking allows. Chosen on these same out-of-fold probabilities: optimistic.
+    {
+        const double t = balancedAccuracyThreshold(prob, y);
+        const BinaryMetrics b = binaryMetrics(prob, y, std::isfinite(t) ? t : 0.5);
+        j["balanced_threshold"] = nullIfNan(t);
+        j["at_balanced_threshold"] = {{"note", "threshold chosen on the same out-of-fold probabilities"},
+                                      {"recall", nullIfNan(b.recall)},
+                                      {"specificity", nullIfNan(b.specificity)},
+                                      {"precision", nullIfNan(b.precision)},
+                                      {"balanced_accuracy", nullIfNan(b.balanced_accuracy)}};
+    }
     // Held-out push condition: train on directions below the limit, test on those at or above it.
     {
         std::vector<std::size_t> tr, te;

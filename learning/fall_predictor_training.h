@@ -51,8 +51,13 @@ struct BinaryMetrics {
     double majority_class_accuracy = 0;
     int n = 0, positives = 0;
 };
-/// At threshold 0.5; ROC AUC by the rank statistic (ties count one half).
-BinaryMetrics binaryMetrics(const std::vector<double>& probability, const std::vector<int>& label);
+/// At `threshold` (a fall is predicted at P >= threshold); ROC AUC by the rank statistic (ties
+/// count one half).
+BinaryMetrics binaryMetrics(const std::vector<double>& probability, const std::vector<int>& label,
+                            double threshold = 0.5);
+/// The threshold, among the given probabilities, of the highest balanced accuracy (Youden's J);
+/// on rare falls it lies well below 0.5. NaN without both classes.
+double balancedAccuracyThreshold(const std::vector<double>& probability, const std::vector<int>& label);
 
 struct PredictorEvaluationOptions {
     int folds = 6;

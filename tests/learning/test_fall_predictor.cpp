@@ -167,6 +167,23 @@ BOOST_AUTO_TEST_CASE(grouped_cross_validation_does_not_leak_a_group_into_its_own
     BOOST_CHECK_THROW(crossValidationAccuracy(x, y, std::vector<int>(3, 0), p, 1), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(the_balanced_threshold_by_hand) {
+    // Falls rank above recoveries but below 0.5: the best balanced accuracy is at 0.3.
+    const std::vector<double> p = {0.05, 0.1, 0.2, 0.3, 0.35, 0.4, 0.1, 0.25};
+    const std::vector<int> y = {0, 0, 0, 1, 1, 1, 0, 0};
+    BOOST_CHECK_EQUAL(binaryMetrics(p, y).recall, 0.0);
+    BOOST_CHECK_EQUAL(balancedAccuracyThreshold(p, y), 0.3);
+    const BinaryMetrics m = binaryMetrics(p, y, 0.3);
+    BOOST_CHECK_EQUAL(m.recall, 1.0);
+    BOOST_CHECK_EQUAL(m.specificity, 1.0);
+    // One recovery above a fall: 0.3 keeps all falls at one false alarm (4/5 specificity) and
+    // beats 0.35 (2/3 recall, 1 specificity): (1 + 0.8) / 2 > (0.667 + 1) / 2.
+    std::vector<double> q = p;
+    q[7] = 0.32;
+    BOOST_CHECK_EQUAL(balancedAccuracyThreshold(q, y), 0.3);
+    BOOST_CHECK(std::isnan(balancedAccuracyThreshold(p, std::vector<int>(8, 0))));
+}
+
 BOOST_AUTO_TEST_CASE(one_class_is_an_error) {
     ScratchDir dir("oneclass");
     FallDataset data;
