@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numeric>
 #include <random>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -108,6 +109,18 @@ double monitor(const FallDatasetWalker& walker, const FallPredictor& predictor, 
 }
 
 }  // namespace
+
+std::vector<std::size_t> persistentAlarmOnsets(const std::vector<char>& alarm, std::size_t from, int persistSteps) {
+    if (persistSteps < 1) throw std::invalid_argument(fmt::format("persistentAlarmOnsets: persistSteps = {}: expected >= 1", persistSteps));
+    std::vector<std::size_t> onsets;
+    long long run = 0;
+    for (std::size_t i = 0; i < alarm.size(); ++i) {
+        run = alarm[i] ? run + 1 : 0;
+        if (i < from) continue;
+        if (run == persistSteps || (i == from && run > persistSteps)) onsets.push_back(i);
+    }
+    return onsets;
+}
 
 std::vector<std::string> sensorFeatureNames(model::SensorSet set) {
     const std::vector<std::string> w = {"w_GE_x", "w_GE_y", "w_GE_z"}, dw = {"dw_GE_x", "dw_GE_y", "dw_GE_z"},
@@ -357,36 +370,48 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
         }
         std::mt19937_64 orng(opt.online_seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
-        // False alarms: alarm onsets (rising edges) not followed by a fall within the horizon,
-        // counted from the earliest push onset of the data (the dataset holds no state before it:
-        // the first moments settle from the start pose).
+        // False alarms: alarm onsets not followed by a fall within the horizon, counted from the
+        // earliest push onset of the data (the dataset holds no state before it: the first moments
+        // settle from the start pose). An alarm "persisting" L control steps sets in when P has
+        // been >= the threshold for L steps in a row; L = 1 is the bare predictor's rising edge.
+        // Isolated spikes of P on steady walking are then no alarm, at a cost of (L - 1) steps of
+        // warning: both are measured over the same runs for each L.
+        const std::vector<int> persistMs = {0, 10, 20, 50, 100};
+        const double dtMs = 1000.0 * def.value("control_interval_s", 0.002);  // the monitor's step
+        std::vector<int> persistSteps;
+        for (int ms : persistMs) persistSteps.push_back(1 + static_cast<int>(std::lround(ms / dtMs)));
+        const std::size_t nL = persistSteps.size();
         const double settle = d.start_min;
-        long long falseAlarms = 0, unpushedFalls = 0;
+        std::vector<long long> falseAlarms(nL, 0);
+        long long unpushedFalls = 0;
         double counted = 0;
         const int episodes = std::max(1, static_cast<int>(std::ceil(opt.walk_seconds / opt.episode_seconds)));
         for (int e = 0; e < episodes; ++e) {
-            std::vector<double> onsets;
-            bool prev = false;
+            std::vector<char> alarms;
+            std::vector<double> times;
             const double fall = monitor(*walker, predictor, sensorCfg, u01(orng), {}, opt.episode_seconds,
                                         [&](double t, bool alarm) {
-                                            if (t < settle) return;  // an alarm on at `settle` counts
-                                            if (alarm && !prev) onsets.push_back(t);
-                                            prev = alarm;
+                                            times.push_back(t);
+                                            alarms.push_back(alarm);
                                         });
             const double end = fall < 0 ? opt.episode_seconds : std::max(0.0, fall - horizon);
             unpushedFalls += fall >= 0;
             counted += std::max(0.0, end - settle);
-            for (double t : onsets) falseAlarms += t < end;
+            const std::size_t from = std::lower_bound(times.begin(), times.end(), settle) - times.begin();
+            for (std::size_t l = 0; l < nL; ++l)
+                for (std::size_t i : persistentAlarmOnsets(alarms, from, persistSteps[l])) falseAlarms[l] += times[i] < end;
         }
         j["walk_seconds"] = counted;
         j["walk_counted_from_s"] = settle;
         j["walk_episodes"] = episodes;
         j["unpushed_falls"] = unpushedFalls;
-        j["false_alarms"] = falseAlarms;
-        j["false_alarms_per_minute"] = counted > 0 ? nlohmann::json(falseAlarms / (counted / 60.0)) : nlohmann::json(nullptr);
+        auto perMinute = [&](long long n) { return counted > 0 ? nlohmann::json(n / (counted / 60.0)) : nlohmann::json(nullptr); };
+        j["false_alarms"] = falseAlarms[0];
+        j["false_alarms_per_minute"] = perMinute(falseAlarms[0]);
         // Lead time: fall time minus the first alarm after the push onset.
-        std::vector<double> leads;
-        int falls = 0, missed = 0;
+        std::vector<std::vector<double>> leads(nL);
+        std::vector<int> missed(nL, 0);
+        int falls = 0;
         for (int k = 0; k < opt.trials; ++k) {
             const double phaseU = u01(orng);
             model::Push p;
@@ -394,21 +419,42 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
             p.direction = (2 * u01(orng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
             p.start = d.start_min + (d.start_max - d.start_min) * u01(orng);
             p.duration = d.duration;
-            double firstAlarm = -1;
+            std::vector<char> alarms;
+            std::vector<double> times;
             const double fall = monitor(*walker, predictor, sensorCfg, phaseU, {p}, p.start + window + horizon,
                                         [&](double t, bool alarm) {
-                                            if (alarm && firstAlarm < 0 && t >= p.start) firstAlarm = t;
+                                            times.push_back(t);
+                                            alarms.push_back(alarm);
                                         });
+            const std::size_t from = std::lower_bound(times.begin(), times.end(), p.start) - times.begin();
+            std::vector<double> firstAlarm(nL, -1);
+            for (std::size_t l = 0; l < nL; ++l) {
+                const std::vector<std::size_t> on = persistentAlarmOnsets(alarms, from, persistSteps[l]);
+                if (!on.empty()) firstAlarm[l] = times[on.front()];
+            }
             if (fall < 0 || fall < p.start) continue;
             ++falls;
-            if (firstAlarm >= 0 && firstAlarm <= fall) leads.push_back(1000.0 * (fall - firstAlarm));
-            else ++missed;
+            for (std::size_t l = 0; l < nL; ++l) {
+                if (firstAlarm[l] >= 0 && firstAlarm[l] <= fall) leads[l].push_back(1000.0 * (fall - firstAlarm[l]));
+                else ++missed[l];
+            }
         }
         j["pushed_trials"] = opt.trials;
         j["pushed_falls"] = falls;
-        j["falls_warned"] = falls - missed;
-        j["median_lead_time_ms"] = nullIfNan(percentile(leads, 0.5));
-        j["p10_lead_time_ms"] = nullIfNan(percentile(leads, 0.1));
+        j["falls_warned"] = falls - missed[0];
+        j["median_lead_time_ms"] = nullIfNan(percentile(leads[0], 0.5));
+        j["p10_lead_time_ms"] = nullIfNan(percentile(leads[0], 0.1));
+        nlohmann::ordered_json byPersistence = nlohmann::ordered_json::array();
+        for (std::size_t l = 0; l < nL; ++l) {
+            nlohmann::ordered_json row;
+            row["persistence_ms"] = (persistSteps[l] - 1) * dtMs;
+            row["false_alarms_per_minute"] = perMinute(falseAlarms[l]);
+            row["falls_warned"] = falls - missed[l];
+            row["median_lead_time_ms"] = nullIfNan(percentile(leads[l], 0.5));
+            row["p10_lead_time_ms"] = nullIfNan(percentile(leads[l], 0.1));
+            byPersistence.push_back(row);
+        }
+        j["by_alarm_persistence"] = byPersistence;
     } else {
         j["false_alarms_per_minute"] = nullptr;
         j["median_lead_time_ms"] = nullptr;

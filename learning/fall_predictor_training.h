@@ -59,6 +59,12 @@ BinaryMetrics binaryMetrics(const std::vector<double>& probability, const std::v
 /// on rare falls it lies well below 0.5. NaN without both classes.
 double balancedAccuracyThreshold(const std::vector<double>& probability, const std::vector<int>& label);
 
+/// The steps i >= `from` at which an alarm that must persist `persistSteps` steps in a row sets in:
+/// where the run of consecutive alarms reaches `persistSteps`, and `from` itself if a run that long
+/// already stands there. persistSteps = 1 gives the rising edges. @throws std::invalid_argument
+/// for persistSteps < 1.
+std::vector<std::size_t> persistentAlarmOnsets(const std::vector<char>& alarm, std::size_t from, int persistSteps);
+
 struct PredictorEvaluationOptions {
     int folds = 6;
     unsigned seed = 1;

@@ -184,6 +184,23 @@ BOOST_AUTO_TEST_CASE(the_balanced_threshold_by_hand) {
     BOOST_CHECK(std::isnan(balancedAccuracyThreshold(p, std::vector<int>(8, 0))));
 }
 
+BOOST_AUTO_TEST_CASE(persistent_alarm_onsets_by_hand) {
+    //                             0  1  2  3  4  5  6  7  8  9 10
+    const std::vector<char> alarm = {1, 1, 0, 1, 0, 1, 1, 1, 0, 1, 1};
+    using V = std::vector<std::size_t>;
+    BOOST_TEST(persistentAlarmOnsets(alarm, 0, 1) == V({0, 3, 5, 9}), boost::test_tools::per_element());
+    BOOST_TEST(persistentAlarmOnsets(alarm, 0, 2) == V({1, 6, 10}), boost::test_tools::per_element());
+    BOOST_TEST(persistentAlarmOnsets(alarm, 0, 3) == V({7}), boost::test_tools::per_element());
+    BOOST_CHECK(persistentAlarmOnsets(alarm, 0, 4).empty());
+    // Counting from step 6: the run 5..7 already stands there at 2 steps, so it counts at 6 for
+    // L <= 2 and sets in at 7 for L = 3; runs before `from` do not count.
+    BOOST_TEST(persistentAlarmOnsets(alarm, 6, 1) == V({6, 9}), boost::test_tools::per_element());
+    BOOST_TEST(persistentAlarmOnsets(alarm, 6, 2) == V({6, 10}), boost::test_tools::per_element());
+    BOOST_TEST(persistentAlarmOnsets(alarm, 6, 3) == V({7}), boost::test_tools::per_element());
+    BOOST_CHECK(persistentAlarmOnsets(alarm, 11, 1).empty());
+    BOOST_CHECK_THROW(persistentAlarmOnsets(alarm, 0, 0), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(one_class_is_an_error) {
     ScratchDir dir("oneclass");
     FallDataset data;
