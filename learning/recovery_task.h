@@ -52,7 +52,9 @@ GateMode parseGateMode(const std::string& text, const std::string& what);
 /// min_active_seconds. The hysteresis between on_probability and off_probability and the hold
 /// time are what keep the gate from chattering.
 struct RecoveryGateConfig {
-    double on_probability = 0.5;        ///< switch on at p > this, (0, 1)
+    double on_probability = 0.5;        ///< switch on at p > this, (0, 1) ...
+    int on_decisions = 1;               ///< ... at this many decisions in a row, [1, 100]: >= 2 ignores
+                                        ///< a spike of p shorter than a decision interval
     double off_probability = 0.2;       ///< steady while p < this, (0, on_probability]
     double steady_hold_seconds = 0.6;   ///< [s] of p < off_probability that mean steady gait, [0, 60]
     double min_active_seconds = 0.3;    ///< [s] the policy stays on at least, [0, 60]
@@ -86,6 +88,7 @@ private:
     double m_resetTime = 0;
     bool m_on = false;
     double m_calmSince = -1;  // first time of the current run of p < off_probability, -1 if none
+    int m_alarmRun = 0;       // decisions in a row with p > on_probability while off
     std::vector<Interval> m_intervals;
 };
 

@@ -191,6 +191,23 @@ BOOST_AUTO_TEST_CASE(gate_switches_on_above_threshold_and_off_after_the_steady_h
     BOOST_CHECK_EQUAL(gate.getSwitchOnCount(), 2);
 }
 
+BOOST_AUTO_TEST_CASE(gate_with_two_on_decisions_ignores_a_one_decision_spike) {
+    RecoveryGateConfig g;
+    g.on_decisions = 2;
+    g.start_delay_seconds = 0;
+    RecoveryGate gate(GateMode::kPredictor, g);
+    gate.reset(0.0);
+    BOOST_CHECK(gate.update(0.016, 0.9) == RecoveryGate::Event::kNone);  // a spike ...
+    BOOST_CHECK(gate.update(0.032, 0.1) == RecoveryGate::Event::kNone);  // ... is over
+    BOOST_CHECK(gate.update(0.048, 0.9) == RecoveryGate::Event::kNone);  // counts from 1 again
+    BOOST_CHECK(!gate.isOn());
+    BOOST_CHECK(gate.update(0.064, 0.9) == RecoveryGate::Event::kSwitchedOn);
+    BOOST_CHECK_CLOSE(gate.getOnTime(), 0.064, 1e-9);
+    gate.reset(1.0);  // the run does not survive a reset
+    BOOST_CHECK(gate.update(1.016, 0.9) == RecoveryGate::Event::kNone);
+    BOOST_CHECK_EQUAL(gate.getSwitchOnCount(), 0);
+}
+
 BOOST_AUTO_TEST_CASE(gate_stays_on_for_the_minimum_time_even_when_calm_at_once) {
     RecoveryGateConfig g;
     g.steady_hold_seconds = 0;
@@ -364,6 +381,7 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     c.gate = GateMode::kAlways;
     c.w_v = 0.123456789012345;
     c.gate_config.steady_hold_seconds = 0.7;
+    c.gate_config.on_decisions = 3;
     const auto path = dir.write("device.toml", formatRecoveryTaskConfig(c));
     const RecoveryTaskConfig back = loadRecoveryTaskConfig(path.string());
     BOOST_CHECK_EQUAL(back.sensors, "imu");
@@ -371,12 +389,16 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     BOOST_CHECK(back.gate == GateMode::kAlways);
     BOOST_CHECK_EQUAL(back.w_v, c.w_v);
     BOOST_CHECK_EQUAL(back.gate_config.steady_hold_seconds, 0.7);
+    BOOST_CHECK_EQUAL(back.gate_config.on_decisions, 3);
     BOOST_CHECK_EQUAL(back.getObservationSize(), 12);
     BOOST_CHECK_EQUAL(back.getActionSize(), 4);
     const auto bad = dir.write("bad.toml", "[env]\nw_v = 0.5\nw_velocity = 1.0\n");
     BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(bad.string()), InputError, [](const InputError& e) {
         return test::contains(e.what(), "w_velocity") && test::contains(e.what(), "bad.toml");
     });
+    const auto zero = dir.write("zero.toml", "[env]\non_decisions = 0\n");
+    BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(zero.string()), InputError,
+                          [](const InputError& e) { return test::contains(e.what(), "on_decisions"); });
     const auto range = dir.write("range.toml", "[env]\noff_probability = 0.7\n");
     BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(range.string()), InputError, [](const InputError& e) {
         return test::contains(e.what(), "off_probability") && test::contains(e.what(), "0.7");

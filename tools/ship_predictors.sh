@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Trains the three shipped fall predictors (issue 7) on the committed fall dataset and scores each
+# with the command a user runs, so every number in trained/predictor-*/evaluate.json comes from
+# exoguard itself:
+#   tools/ship_predictors.sh [EXOGUARD=build/cli/exoguard] [MAX_TRAIN=0] [SETS="imu+encoder encoder imu"]
+# Two predictors train at a time (one libsvm fit per core).
+set -euo pipefail
+exe=${1:-build/cli/exoguard}
+max_train=${2:-0}
+sets=${3:-"imu+encoder encoder imu"}
+data=trained/fall-data/falls_seed1.csv
+zcat trained/fall-data/part*.csv.gz > "$data.tmp"
+mv "$data.tmp" "$data"
+ship() {
+    local set=$1 dest=trained/predictor-$1
+    local tmp
+    tmp=$(mktemp -d "trained/.predictor-$set.XXXXXX")
+    "$exe" train predictor --sensors "$set" --data "$data" --out "$tmp" --max-train "$max_train" > "$tmp/train.log"
+    # The evaluation reads the directory it is given; it is renamed afterwards.
+    "$exe" evaluate predictor "$tmp" --json > "$tmp/evaluate.json.tmp"
+    python3 - "$tmp" "$dest" <<'PY'
+import json, sys
+tmp, dest = sys.argv[1:3]
+j = json.load(open(f"{tmp}/evaluate.json.tmp"))
+j["predictor"] = dest
+json.dump(j, open(f"{tmp}/evaluate.json", "w"), indent=2)
+open(f"{tmp}/evaluate.json", "a").write("\n")
+PY
+    rm "$tmp/evaluate.json.tmp"
+    rm -rf "$dest"
+    mv "$tmp" "$dest"
+    echo "shipped $dest"
+}
+pids=()
+for set in $sets; do
+    ship "$set" &
+    pids+=($!)
+    if ((${#pids[@]} == 2)); then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
