@@ -25,6 +25,11 @@ j = json.load(open(f"{tmp}/evaluate.json.tmp"))
 j["predictor"] = dest
 json.dump(j, open(f"{tmp}/evaluate.json", "w"), indent=2)
 open(f"{tmp}/evaluate.json", "a").write("\n")
+m = json.load(open(f"{tmp}/metadata.json"))
+m["shipped_by"] = ("tools/ship_predictors.sh: trained and evaluated in a temporary directory under trained/ "
+                   f"(the --out of \"command\"), then renamed to {dest}")
+json.dump(m, open(f"{tmp}/metadata.json", "w"), indent=2)
+open(f"{tmp}/metadata.json", "a").write("\n")
 PY
     rm "$tmp/evaluate.json.tmp"
     rm -rf "$dest"
