@@ -55,7 +55,7 @@ nlohmann::json statsJson(const learning::RecoveryEpisodeStats& s) {
             {"missed_starts", s.missed_starts},      {"fell_before_gate", s.fell_before_gate},
             {"ended_recovered", s.recovered},        {"ended_fell", s.fell},
             {"ended_time_limit", s.time_limits},     {"control_steps_policy_off", s.reset_control_steps},
-            {"control_steps_policy_on", s.active_control_steps}};
+            {"control_steps_policy_on", s.active_control_steps}, {"reused_starts", s.reused_starts}};
 }
 
 }  // namespace

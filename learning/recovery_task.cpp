@@ -99,6 +99,7 @@ void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
     c.w_v = t.getDoubleIn("w_v", c.w_v, 0, 100, "s/m");
     c.w_w = t.getDoubleIn("w_w", c.w_w, 0, 100, "s/rad");
     c.w_a = t.getDoubleIn("w_a", c.w_a, 0, 100, "");
+    c.fall_penalty = t.getDoubleIn("fall_penalty", c.fall_penalty, 0, 1e4, "");
     c.push_min = t.getDoubleIn("push_min", c.push_min, 0, 1e4, "N");
     c.push_max = t.getDoubleIn("push_max", c.push_max, c.push_min, 1e4, "N");
     c.push_direction_max = t.getDoubleIn("push_direction_max", c.push_direction_max, 0, 180, "deg");
@@ -109,6 +110,8 @@ void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
     c.max_active_seconds = t.getDoubleIn("max_active_seconds", c.max_active_seconds, 0.002, 3600, "s");
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
     c.max_reset_attempts = static_cast<int>(t.getInteger("max_reset_attempts", c.max_reset_attempts, 1, 1000000));
+    c.start_bank_size = static_cast<int>(t.getInteger("start_bank_size", c.start_bank_size, 0, 100000));
+    c.start_refresh_probability = t.getDoubleIn("start_refresh_probability", c.start_refresh_probability, 0, 1, "");
     t.finish();
 }
 
@@ -136,13 +139,16 @@ std::string formatRecoveryTaskConfig(const RecoveryTaskConfig& c) {
                      "min_active_seconds = {:.17g}\nstart_delay_seconds = {:.17g}\n",
                      g.on_probability, g.off_probability, g.steady_hold_seconds, g.min_active_seconds,
                      g.start_delay_seconds);
-    o << fmt::format("w_v = {:.17g}\nw_w = {:.17g}\nw_a = {:.17g}\n", c.w_v, c.w_w, c.w_a);
+    o << fmt::format("w_v = {:.17g}\nw_w = {:.17g}\nw_a = {:.17g}\nfall_penalty = {:.17g}\n", c.w_v, c.w_w, c.w_a,
+                     c.fall_penalty);
     o << fmt::format("push_min = {:.17g}\npush_max = {:.17g}\npush_direction_max = {:.17g}\npush_duration = {:.17g}\n"
                      "push_time_min = {:.17g}\npush_time_max = {:.17g}\n",
                      c.push_min, c.push_max, c.push_direction_max, c.push_duration, c.push_time_min, c.push_time_max);
     o << fmt::format("detection_window = {:.17g}\nmax_active_seconds = {:.17g}\nmax_com_deviation = {:.17g}\n"
                      "max_reset_attempts = {}\n",
                      c.detection_window, c.max_active_seconds, c.max_com_deviation, c.max_reset_attempts);
+    o << fmt::format("start_bank_size = {}\nstart_refresh_probability = {:.17g}\n", c.start_bank_size,
+                     c.start_refresh_probability);
     return o.str();
 }
 
@@ -237,14 +243,67 @@ RecoveryEnv::Advance RecoveryEnv::advance(const std::vector<double>& torques) {
 
 Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
     m_rng.seed(seed);
+    ++m_stats->resets;
+    const int bankSize = m_config.start_bank_size;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    // The draws below come from the reset's own seed, so an env's episodes depend only on its
+    // sequence of seeds (and its bank, which is that sequence's past).
+    const bool full = bankSize > 0 && static_cast<int>(m_bank.size()) >= bankSize;
+    const bool fresh = !full || u01(m_rng) < m_config.start_refresh_probability;
+    const std::size_t slot = full ? std::min<std::size_t>(static_cast<std::size_t>(u01(m_rng) * bankSize), bankSize - 1) : 0;
+    if (!fresh) {
+        ++m_stats->reused_starts;
+        restoreStart(m_bank[slot]);
+    } else {
+        const Eigen::VectorXd observation = drawFreshStart();
+        if (bankSize > 0) {
+            // Restarting the integrator from the snapshot, as a reuse does, makes the fresh episode
+            // the same as every later replay of it (continuing would keep the integrator's history).
+            Start start = saveStart();
+            m_sim->restoreSnapshot(start.snapshot);
+            if (full)
+                m_bank[slot] = std::move(start);
+            else
+                m_bank.push_back(std::move(start));
+        }
+        return observation;
+    }
+    const std::vector<double> f = features();
+    return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+}
+
+RecoveryEnv::Start RecoveryEnv::saveStart() const {
+    Start s;
+    s.snapshot = m_sim->saveSnapshot();
+    s.walker = std::make_unique<WalkPolicyController>(*m_walker, m_walkerPolicy);
+    s.sensors = std::make_unique<model::DeviceSensors>(*m_sensors);
+    s.gate = m_gate;
+    s.clip_start = m_clipStart;
+    s.push = m_push;
+    return s;
+}
+
+void RecoveryEnv::restoreStart(const Start& start) {
+    m_sim->restoreSnapshot(start.snapshot);
+    m_push = start.push;
+    m_sim->setPushes({m_push});
+    m_walker = std::make_unique<WalkPolicyController>(*start.walker, m_walkerPolicy);
+    m_sensors = std::make_unique<model::DeviceSensors>(*start.sensors);
+    m_gate = start.gate;
+    m_clipStart = start.clip_start;
+    m_reward->reset(m_sim->getState(), m_clipStart);  // the reward needs only the start phase
+    m_applied.assign(getActionSize(), 0.0);
+}
+
+Eigen::VectorXd RecoveryEnv::drawFreshStart() {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const auto& c = m_config;
     const std::vector<double> zero(getActionSize(), 0.0);
-    ++m_stats->resets;
     for (int attempt = 0; attempt < c.max_reset_attempts; ++attempt) {
         ++m_stats->start_attempts;
         // Steady walking: the walker from the reference pose and velocity at a random phase.
         const double clipStart = u01(m_rng) * m_reference->getPeriod();
+        m_clipStart = clipStart;
         m_push.magnitude = c.push_min + (c.push_max - c.push_min) * u01(m_rng);
         m_push.direction = (2 * u01(m_rng) - 1) * c.push_direction_max * SimTK::Pi / 180.0;
         m_push.start = c.push_time_min + (c.push_time_max - c.push_time_min) * u01(m_rng);
@@ -294,6 +353,7 @@ StepResult RecoveryEnv::step(const Eigen::VectorXd& action) {
     if (adv == Advance::kDiverged) {
         // A diverging simulation ends the episode as a failure; it is reported, not fatal.
         r.end = StepEnd::kTerminated;
+        r.reward = -m_config.fall_penalty;
         ++m_stats->fell;
         return r;
     }
@@ -301,6 +361,7 @@ StepResult RecoveryEnv::step(const Eigen::VectorXd& action) {
     r.reward = m_reward->calcReward(s, m_applied);
     if (adv == Advance::kFell || m_reward->calcComDeviation(s) > m_config.max_com_deviation) {
         r.end = StepEnd::kTerminated;
+        r.reward -= m_config.fall_penalty;
         ++m_stats->fell;
         return r;
     }

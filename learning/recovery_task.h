@@ -110,6 +110,10 @@ struct RecoveryTaskConfig {
     double w_v = 0.5;  ///< [s/m]: a 800 N, 50 ms push (about 0.5 m/s) costs 0.25 a step until undone
     double w_w = 0.1;  ///< [s/rad]: steady walking (|w_com| about 0.2-0.5 rad/s) costs 0.02-0.05
     double w_a = 0.1;  ///< []: both actuators at the limit cost 0.14 (sagittal), a seventh of a perfect step
+    /// [] subtracted from the reward of the step that ends in a fall (termination). r_e is negative in
+    /// a stumble (|v_com - v_com_ref| ~ 1 m/s), so without it a doomed episode pays to end early and a
+    /// long rescue is worth little more than a quick fall; 0 is the formula above unchanged.
+    double fall_penalty = 0.0;
     // Episodes: steady walking from the reference at a random phase, one push of the training
     // distribution (uniform magnitude and direction, as the walking policy's), then the gate.
     double push_min = 0.0;            ///< [N]
@@ -122,6 +126,12 @@ struct RecoveryTaskConfig {
     double max_active_seconds = 3.0;  ///< [s] of policy on that end an episode (truncation)
     double max_com_deviation = 1.0;   ///< horizontal COM distance from the reference ending the episode [m]
     int max_reset_attempts = 200;     ///< starts drawn per reset before giving up (an error)
+    // Reuse of switch-on states. Everything before the switch-on is simulated with the device off, so
+    // it does not depend on the policy being trained: a start found once can be restored and replayed
+    // with new policy noise. With the predictor gate most pushes never switch it on (2.6 % of 0-800 N
+    // pushes with the shipped walker, learning/README.md), so fresh starts cost ~99 % of the simulation.
+    int start_bank_size = 0;                  ///< switch-on states kept per env, [0, 100000]; 0 = every start fresh
+    double start_refresh_probability = 1.0;   ///< with a full bank, P(a fresh start replacing a random one), [0, 1]
 
     model::SensorSet getSensorSet() const;
     model::ExoVariant getExoVariant() const;
@@ -171,6 +181,7 @@ struct RecoveryEpisodeStats {
     long long recovered = 0;         ///< episodes ended by the steady-gait criterion
     long long fell = 0;              ///< episodes ended by a fall (or divergence, or COM too far)
     long long time_limits = 0;       ///< episodes ended by max_active_seconds
+    long long reused_starts = 0;     ///< episodes started from a stored switch-on state (start_bank_size)
     long long reset_control_steps = 0;   ///< 2 ms steps simulated with the policy off (not samples)
     long long active_control_steps = 0;  ///< 2 ms steps simulated with the policy on
 };
@@ -203,7 +214,21 @@ public:
     const RecoveryEpisodeStats& getStats() const { return *m_stats; }
 
 private:
+    /// A switch-on state and everything that continues from it (the walker's latency line, the
+    /// sensors' delay line, the gate, the start phase and the push).
+    struct Start {
+        model::Snapshot snapshot;
+        std::unique_ptr<WalkPolicyController> walker;
+        std::unique_ptr<model::DeviceSensors> sensors;
+        RecoveryGate gate{GateMode::kAlways, {}};
+        double clip_start = 0;
+        model::Push push;
+    };
     enum class Advance { kOk, kFell, kDiverged };
+    Eigen::VectorXd drawFreshStart();     // simulate starts until the gate switches on
+    Start saveStart() const;
+    void restoreStart(const Start& start);
+
     Advance advance(const std::vector<double>& torques);  // one device interval
     std::vector<double> features() const;
     RecoveryGate::Event decide();  // gate update at the current time
@@ -220,11 +245,13 @@ private:
     std::unique_ptr<model::DeviceSensors> m_sensors;
     std::unique_ptr<RecoveryReward> m_reward;
     RecoveryGate m_gate;
+    double m_clipStart = 0;  // [s] the walker's start phase in the clip
     SimTK::State m_initial;
     std::mt19937_64 m_rng;
     model::Push m_push;
     std::vector<model::JointCommand> m_commands;
     std::vector<double> m_applied;
+    std::vector<Start> m_bank;
 };
 
 }  // namespace exoguard::learning

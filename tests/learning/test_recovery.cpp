@@ -311,6 +311,76 @@ BOOST_AUTO_TEST_CASE(a_missed_start_is_redrawn_and_too_many_are_an_error) {
     BOOST_CHECK_EQUAL(stats->missed_starts + stats->fell_before_gate, 2);
 }
 
+BOOST_AUTO_TEST_CASE(a_stored_start_replays_the_fresh_episode_bit_for_bit) {
+    // A predictor that always alarms: the gate switches on at the first decision after the start
+    // delay, mid-walk, after the push; the episode from the restored start must be the same.
+    RecoveryTaskConfig c;
+    c.gate = GateMode::kPredictor;
+    c.gate_config.start_delay_seconds = 0.1;
+    c.push_time_min = c.push_time_max = 0.05;
+    c.start_bank_size = 1;
+    c.start_refresh_probability = 0.0;
+    auto stats = std::make_shared<RecoveryEpisodeStats>();
+    const FallProbabilityFunction alarm = [](const std::vector<double>&) { return 0.9; };
+    RecoveryEnv env(c, zeroWalker(), WalkTaskConfig{}, alarm, stats);
+    Eigen::VectorXd act(2);
+    act << 4.0, -3.0;
+    auto episode = [&](std::uint64_t seed) {
+        std::vector<Eigen::VectorXd> trace{env.reset(seed)};
+        for (int k = 0; k < 15; ++k) {
+            const StepResult r = env.step(act);
+            trace.push_back(r.observation);
+            trace.push_back(Eigen::VectorXd::Constant(1, r.reward));
+            if (r.end != StepEnd::kContinue) break;
+        }
+        return trace;
+    };
+    const auto first = episode(7);
+    const double onTime = env.getGate().getIntervals().front().on;
+    const double magnitude = env.getPush().magnitude;
+    BOOST_CHECK_GT(onTime, 0.1);
+    const auto replay = episode(8);  // another seed, but the bank is full and never refreshed
+    BOOST_CHECK_EQUAL(stats->resets, 2);
+    BOOST_CHECK_EQUAL(stats->start_attempts, 1);
+    BOOST_CHECK_EQUAL(stats->reused_starts, 1);
+    BOOST_CHECK_EQUAL(env.getGate().getIntervals().front().on, onTime);
+    BOOST_CHECK_EQUAL(env.getPush().magnitude, magnitude);
+    BOOST_REQUIRE_EQUAL(first.size(), replay.size());
+    BOOST_CHECK_GT(first.size(), 20u);
+    for (std::size_t i = 0; i < first.size(); ++i) BOOST_REQUIRE(first[i] == replay[i]);
+    // With refresh probability 1 every start is fresh again: seed 8 differs from seed 7.
+    c.start_refresh_probability = 1.0;
+    auto stats2 = std::make_shared<RecoveryEpisodeStats>();
+    RecoveryEnv fresh(c, zeroWalker(), WalkTaskConfig{}, alarm, stats2);
+    const Eigen::VectorXd o7 = fresh.reset(7), o8 = fresh.reset(8);
+    BOOST_CHECK(o7 == first.front());
+    BOOST_CHECK(o8 != o7);
+    BOOST_CHECK_EQUAL(stats2->start_attempts, 2);
+    BOOST_CHECK_EQUAL(stats2->reused_starts, 0);
+}
+
+BOOST_AUTO_TEST_CASE(the_fall_penalty_is_charged_once_on_the_step_that_falls) {
+    // The walker of zeros, always on, falls within a few seconds; the same episode with and
+    // without the penalty differs only in the last reward.
+    auto run = [](double penalty) {
+        RecoveryTaskConfig c = alwaysOn();
+        c.fall_penalty = penalty;
+        c.push_time_min = c.push_time_max = 0.1;
+        c.max_active_seconds = 10;
+        RecoveryEnv env(c, zeroWalker(), WalkTaskConfig{}, nullptr);
+        env.reset(3);
+        std::vector<StepResult> steps;
+        do steps.push_back(env.step(Eigen::VectorXd::Zero(2)));
+        while (steps.back().end == StepEnd::kContinue && steps.size() < 1000);
+        return steps;
+    };
+    const auto plain = run(0.0), charged = run(12.5);
+    BOOST_REQUIRE_EQUAL(plain.size(), charged.size());
+    BOOST_REQUIRE(plain.back().end == StepEnd::kTerminated);
+    for (std::size_t i = 0; i + 1 < plain.size(); ++i) BOOST_REQUIRE_EQUAL(plain[i].reward, charged[i].reward);
+    BOOST_CHECK_CLOSE(charged.back().reward, plain.back().reward - 12.5, 1e-9);
+}
+
 // ---- A policy of zeros ------------------------------------------------------------------------
 
 BOOST_AUTO_TEST_CASE(a_policy_of_zeros_changes_nothing) {
@@ -382,6 +452,9 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     c.w_v = 0.123456789012345;
     c.gate_config.steady_hold_seconds = 0.7;
     c.gate_config.on_decisions = 3;
+    c.start_bank_size = 48;
+    c.fall_penalty = 12.5;
+    c.start_refresh_probability = 0.0625;
     const auto path = dir.write("device.toml", formatRecoveryTaskConfig(c));
     const RecoveryTaskConfig back = loadRecoveryTaskConfig(path.string());
     BOOST_CHECK_EQUAL(back.sensors, "imu");
@@ -390,6 +463,9 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     BOOST_CHECK_EQUAL(back.w_v, c.w_v);
     BOOST_CHECK_EQUAL(back.gate_config.steady_hold_seconds, 0.7);
     BOOST_CHECK_EQUAL(back.gate_config.on_decisions, 3);
+    BOOST_CHECK_EQUAL(back.start_bank_size, 48);
+    BOOST_CHECK_EQUAL(back.fall_penalty, 12.5);
+    BOOST_CHECK_EQUAL(back.start_refresh_probability, 0.0625);
     BOOST_CHECK_EQUAL(back.getObservationSize(), 12);
     BOOST_CHECK_EQUAL(back.getActionSize(), 4);
     const auto bad = dir.write("bad.toml", "[env]\nw_v = 0.5\nw_velocity = 1.0\n");
@@ -403,6 +479,9 @@ BOOST_AUTO_TEST_CASE(config_round_trips_and_rejects_unknown_keys) {
     BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(range.string()), InputError, [](const InputError& e) {
         return test::contains(e.what(), "off_probability") && test::contains(e.what(), "0.7");
     });
+    const auto refresh = dir.write("refresh.toml", "[env]\nstart_refresh_probability = 1.5\n");
+    BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(refresh.string()), InputError,
+                          [](const InputError& e) { return test::contains(e.what(), "start_refresh_probability"); });
     const auto set = dir.write("set.toml", "[env]\nsensors = \"gps\"\n");
     BOOST_CHECK_EXCEPTION(loadRecoveryTaskConfig(set.string()), InputError,
                           [](const InputError& e) { return test::contains(e.what(), "gps"); });
