@@ -1,4 +1,5 @@
-// exoguard evaluate walk: push robustness of a trained walking policy.
+// exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
+// pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
 #include <iostream>
 #include <random>
 
@@ -10,6 +11,8 @@
 #include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
+#include "learning/recovery_controller.h"
+#include "learning/recovery_device.h"
 #include "learning/walk_task.h"
 #include "model/data_paths.h"
 #include "model/input_error.h"
@@ -21,6 +24,7 @@ namespace {
 struct EvaluateFlags {
     std::string policy = dataPath("trained/walk");
     std::string model_file;  ///< empty: the kima port
+    std::string device;      ///< empty: the walker alone
     int pushes = 200;
     unsigned long long seed = 1;
     double warmup = 2.0, after = 3.0;
@@ -39,23 +43,51 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--warmup", f->warmup, "Walking before the push window [s]")->capture_default_str();
     walk->add_option("--after", f->after, "Walking after the push to count as survived [s]")->capture_default_str();
     walk->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
+    walk->add_option("--device", f->device,
+                     "A trained recovery device directory: every push is also run with the device on the exo "
+                     "(paired trials; with_device in the output)");
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         const WalkingPolicy walker = loadWalkingPolicy(f->policy);
         const learning::ExportedPolicy& policy = walker.policy;
         const learning::WalkTaskConfig& task = walker.task;
+        std::unique_ptr<learning::RecoveryDevice> device;
+        if (!f->device.empty())
+            device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
         model::ModelConfig mc;
-        mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+        // With a device the person wears its exo in both arms of a pair (unpowered without it).
+        mc.exo.variant = device ? device->config.getExoVariant() : model::parseExoVariant(task.exo, "[env] exo");
         model::HumanExoSystem sys(
             model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         const double bins[5] = {0, 200, 400, 600, 800.0000001};
-        std::array<int, 4> n{}, ok{};
-        int survived = 0, fellBefore = 0;
+        struct Tally {
+            std::array<int, 4> n{}, ok{};
+            int survived = 0, fellBefore = 0;
+            void add(int bin, bool alive, bool fellFirst) {
+                ++n[bin];
+                ok[bin] += alive;
+                survived += alive;
+                fellBefore += fellFirst;
+            }
+            void write(nlohmann::json& j, int pushes, const double* edges) const {
+                j["survival_rate"] = static_cast<double>(survived) / pushes;
+                j["fell_before_push"] = fellBefore;
+                for (int b = 0; b < 4; ++b)
+                    j["survival_rate_by_magnitude"][fmt::format("{:.0f}-{:.0f}", edges[b], std::floor(edges[b + 1]))] =
+                        n[b] ? nlohmann::json(static_cast<double>(ok[b]) / n[b]) : nlohmann::json(nullptr);
+            }
+        };
+        Tally alone, assisted;
+        nlohmann::json saved = nlohmann::json::array(), lost = nlohmann::json::array();
+        double maxTorque = 0;
+        long long switchOns = 0;
+        int trialsOn = 0, chattering = 0;
         const SimTK::State s0 = sys.makeDefaultState();
+        const double controlInterval = model::Simulation(sys).getControlInterval();
         for (int k = 0; k < f->pushes; ++k) {
             // The training distribution: uniform magnitude and direction, 50 ms, at a random time
             // (a random start phase and a random instant within one gait cycle after the warm-up).
@@ -65,34 +97,61 @@ Runner addEvaluateCommand(CLI::App& app) {
             p.direction = (2 * u01(rng) - 1) * task.push_direction_max * SimTK::Pi / 180.0;
             p.start = f->warmup + u01(rng) * ref.getPeriod();
             p.duration = task.push_duration;
-            SimTK::State s = s0;
-            model::applyReferencePose(sys, ref.sample(phase), s);
-            learning::WalkPolicyController ctrl(sys, ref, policy, task, phase);
-            model::Simulation sim(sys);
-            sim.initialize(s);
-            controllers::RolloutOptions opt;
-            opt.duration = p.start + p.duration + f->after;
-            opt.pushes = {p};
-            opt.record = false;
-            const auto r = controllers::runRollout(sim, ctrl, nullptr, opt);
-            const bool fellFirst = r.fell && r.fall_time < p.start;
-            const bool alive = !r.fell && !r.diverged;
             int b = 0;
             while (b < 3 && p.magnitude >= bins[b + 1]) ++b;
-            ++n[b];
-            ok[b] += alive;
-            survived += alive;
-            fellBefore += fellFirst;
+            auto trial = [&](learning::RecoveryController* exo) {
+                SimTK::State s = s0;
+                model::applyReferencePose(sys, ref.sample(phase), s);
+                learning::WalkPolicyController ctrl(sys, ref, policy, task, phase);
+                model::Simulation sim(sys);
+                sim.initialize(s);
+                controllers::RolloutOptions opt;
+                opt.duration = p.start + p.duration + f->after;
+                opt.pushes = {p};
+                opt.record = false;
+                if (exo) opt.sensors.delay = device->config.sensor_delay;
+                return controllers::runRollout(sim, ctrl, exo, opt);
+            };
+            const auto r = trial(nullptr);
+            const bool alive = !r.fell && !r.diverged;
+            alone.add(b, alive, r.fell && r.fall_time < p.start);
+            if (!device) continue;
+            learning::RecoveryController exo(device->policy, device->config, device->predictor, controlInterval);
+            const auto rd = trial(&exo);
+            const bool aliveWith = !rd.fell && !rd.diverged;
+            assisted.add(b, aliveWith, rd.fell && rd.fall_time < p.start);
+            maxTorque = std::max(maxTorque, rd.max_exo_torque);
+            const int ons = exo.getGate().getSwitchOnCount();
+            switchOns += ons;
+            trialsOn += ons > 0;
+            chattering += ons > 1;
+            if (alive != aliveWith) {
+                nlohmann::json push = {{"trial", k},
+                                       {"magnitude_N", p.magnitude},
+                                       {"direction_deg", p.direction * 180.0 / SimTK::Pi},
+                                       {"start_s", p.start},
+                                       {"start_phase_s", phase},
+                                       {"fall_time_without_s", r.fell ? nlohmann::json(r.fall_time) : nlohmann::json(nullptr)},
+                                       {"fall_time_with_s", rd.fell ? nlohmann::json(rd.fall_time) : nlohmann::json(nullptr)}};
+                (aliveWith ? saved : lost).push_back(push);
+            }
         }
         nlohmann::json j;
         j["policy"] = f->policy;
         j["pushes"] = f->pushes;
         j["seed"] = f->seed;
-        j["survival_rate"] = static_cast<double>(survived) / f->pushes;
-        j["fell_before_push"] = fellBefore;
-        for (int b = 0; b < 4; ++b)
-            j["survival_rate_by_magnitude"][fmt::format("{:.0f}-{:.0f}", bins[b], std::floor(bins[b + 1]))] =
-                n[b] ? nlohmann::json(static_cast<double>(ok[b]) / n[b]) : nlohmann::json(nullptr);
+        alone.write(j, f->pushes, bins);
+        if (device) {
+            nlohmann::json& d = j["with_device"];
+            d["device"] = f->device;
+            assisted.write(d, f->pushes, bins);
+            d["saved_by_device"] = saved;  // fell without the device, survived with it
+            d["lost_with_device"] = lost;  // survived without, fell with it
+            d["max_exo_torque_Nm"] = maxTorque;
+            d["trials_device_switched_on"] = trialsOn;
+            d["trials_with_more_than_one_switch_on"] = chattering;
+            d["switch_ons_per_trial"] = static_cast<double>(switchOns) / f->pushes;
+        }
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));
         return 0;
