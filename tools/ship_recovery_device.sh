@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Ships a recovery device run as trained/recovery-SENSORS-ACTUATION/ and scores it against issue 8's
+# checks with the commands a user runs, so every number in its metadata.json comes from exoguard:
+#   tools/ship_recovery_device.sh RUN_DIR "training command" [EXOGUARD] [PUSHES]
+# RUN_DIR is what `exoguard train recovery --out RUN_DIR` wrote (policy.exgp, device.toml, predictor/,
+# log.csv, metadata.json); EXOGUARD defaults to build/cli/exoguard, PUSHES (paired trials) to 200.
+set -euo pipefail
+run=$1; cmd=$2; exe=${3:-build/cli/exoguard}; pushes=${4:-200}
+sensors=$(sed -n 's/^sensors = "\(.*\)"$/\1/p' "$run/device.toml")
+actuation=$(sed -n 's/^actuation = "\(.*\)"$/\1/p' "$run/device.toml")
+[ -n "$sensors" ] && [ -n "$actuation" ] || { echo "$run/device.toml: no sensors or actuation" >&2; exit 2; }
+dest=trained/recovery-$sensors-$actuation
+tmp=$(mktemp -d "trained/.recovery.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+cp "$run/policy.exgp" "$run/device.toml" "$run/train_config.toml" "$run/log.csv" "$tmp/"
+cp "$run/metadata.json" "$tmp/training_metadata.json"
+for f in learning_curve.png learning_curve.svg; do [ -f "$run/$f" ] && cp "$run/$f" "$tmp/"; done
+[ -d "$run/predictor" ] && cp -r "$run/predictor" "$tmp/predictor"
+t0=$(date +%s)
+"$exe" evaluate walk --device "$tmp" --pushes "$pushes" --seed 1 --json > "$tmp/evaluate_walk_device_seed1.json"
+set +e
+"$exe" validate --device "$tmp" --suite torques --out "$tmp/validate_torques" > "$tmp/validate_torques.log" 2>&1
+rc=$?
+set -e
+[ $rc -le 1 ] || { cat "$tmp/validate_torques.log"; exit 1; }
+python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" <<'PY'
+import json, os, sys, datetime
+tmp, cmd, commit, score_s, pushes = sys.argv[1:6]
+train = json.load(open(os.path.join(tmp, "training_metadata.json")))
+ev = json.load(open(os.path.join(tmp, "evaluate_walk_device_seed1.json")))
+rep = os.path.join(tmp, "validate_torques", "metrics.json")
+torques = json.load(open(rep)) if os.path.exists(rep) else None
+d = ev["with_device"]
+meta = {
+    "what": "a trained recovery device (issue 8): MLP 2x64 from the device's delayed sensors to hip torques, gated by its fall predictor",
+    "sensors": train["sensors"], "actuation": train["actuation"], "gate": train["gate"],
+    "walking_policy": train["walking_policy"], "fall_predictor": train["fall_predictor"],
+    "training_command": cmd, "training": {k: train.get(k) for k in ("samples", "iterations", "seed", "commit", "ranks", "last_mean_return")},
+    "training_wall_time_s": None,
+    "commit_at_shipping": commit,
+    "shipped_utc": datetime.datetime.utcnow().isoformat(timespec="seconds") + "Z",
+    "scores": {
+        "evaluate_walk_device_seed1": {
+            "pushes": ev["pushes"],
+            "survival_rate_without_device": ev["survival_rate"],
+            "survival_rate_with_device": d["survival_rate"],
+            "by_magnitude_without": ev["survival_rate_by_magnitude"],
+            "by_magnitude_with": d["survival_rate_by_magnitude"],
+            "saved_by_device": len(d["saved_by_device"]), "lost_with_device": len(d["lost_with_device"]),
+            "max_exo_torque_Nm": d["max_exo_torque_Nm"],
+            "trials_device_switched_on": d["trials_device_switched_on"],
+            "trials_with_more_than_one_switch_on": d["trials_with_more_than_one_switch_on"],
+        },
+        "validate_torques": None if torques is None else {
+            "passed": torques["passed"],
+            "checks": [{k: c.get(k) for k in ("name", "value", "comparison", "threshold", "unit", "pass")} for c in torques["checks"]],
+            "metrics": torques["metrics"],
+        },
+    },
+    "score_commands": [
+        f"exoguard evaluate walk --device {os.path.basename(tmp)} --pushes {pushes} --seed 1 --json",
+        f"exoguard validate --device {os.path.basename(tmp)} --suite torques",
+    ],
+    "score_wall_time_s": int(score_s),
+}
+log = os.path.join(tmp, "log.csv")
+rows = open(log).read().strip().splitlines()
+if len(rows) > 1:
+    meta["training_wall_time_s"] = float(rows[-1].split(",")[14])
+json.dump(meta, open(os.path.join(tmp, "metadata.json"), "w"), indent=2)
+PY
+rm -rf "$tmp/validate_torques/figures"
+rm -rf "$dest"
+mv "$tmp" "$dest"
+trap - EXIT
+echo "shipped $dest"
