@@ -27,6 +27,7 @@ namespace {
 struct SimulateFlags {
     ModelFlags model;
     double duration = 5.0;
+    double start_phase = 0.0;  ///< [s] clip time the walker starts from
     std::vector<std::string> pushes;
     std::string out;
     std::string controller = "clip";
@@ -42,6 +43,9 @@ Runner addSimulateCommand(CLI::App& app) {
     auto f = std::make_shared<SimulateFlags>();
     f->model.add(*cmd);
     cmd->add_option("--duration", f->duration, "Simulated time [s]")->capture_default_str();
+    auto* phaseOption = cmd->add_option("--start-phase", f->start_phase,
+                    "Start from the reference clip's pose at this clip time [s], in [0, clip period) (--policy and "
+                    "--controller clip; evaluate walk's start_phase_s)")->capture_default_str();
     cmd->add_option("--push", f->pushes, "A push: magnitude=N,direction=DEG,start=S,duration=S (repeatable)");
     auto* controllerOption = cmd->add_option("--controller", f->controller,
                     "clip: PD tracking of the reference walking clip from its first frame; stand: PD hold of "
@@ -57,7 +61,7 @@ Runner addSimulateCommand(CLI::App& app) {
     cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
     cmd->get_option("--policy")->excludes(controllerOption);
-    return [f, exoOption, controllerOption]() {
+    return [f, exoOption, controllerOption, phaseOption]() {
         // Check all input before building or writing anything.
         if (!(f->duration > 0 && f->duration <= 3600))
             throw InputError(fmt::format("--duration = {} s: expected a value in (0, 3600] s", f->duration));
@@ -88,18 +92,24 @@ Runner addSimulateCommand(CLI::App& app) {
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
         std::unique_ptr<model::ReferenceMotion> ref;
+        if (phaseOption->count() > 0 && !walker && f->controller != "clip")
+            throw InputError("--start-phase: applies to --policy and --controller clip, not --controller stand");
+        if (walker || f->controller == "clip") {
+            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
+                model::ReferenceMotion::defaultTablePath(), *sys));
+            if (!(f->start_phase >= 0 && f->start_phase < ref->getPeriod()))
+                throw InputError(fmt::format("--start-phase = {} s: expected a clip time in [0, {}) s", f->start_phase,
+                                             ref->getPeriod()));
+        }
         if (walker) {
             const learning::ExportedPolicy& policy = walker->policy;
             const learning::WalkTaskConfig& task = walker->task;
-            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
-                model::ReferenceMotion::defaultTablePath(), *sys));
-            model::applyReferencePose(*sys, ref->sample(0.0), s);
-            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, policy, task);
+            model::applyReferencePose(*sys, ref->sample(f->start_phase), s);
+            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, policy, task, f->start_phase);
         } else if (f->controller == "clip") {
-            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
-                model::ReferenceMotion::defaultTablePath(), *sys));
-            model::applyReferencePose(*sys, ref->sample(0.0), s);
-            human = std::make_unique<controllers::ClipTrackingController>(*ref, controllers::defaultPdGains());
+            model::applyReferencePose(*sys, ref->sample(f->start_phase), s);
+            human = std::make_unique<controllers::ClipTrackingController>(*ref, controllers::defaultPdGains(),
+                                                                          f->start_phase);
         } else {
             std::array<double, controllers::kNumActuated> pose;
             sys->getCoordinateValues(s, pose.data());

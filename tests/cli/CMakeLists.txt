@@ -26,6 +26,11 @@ add_test(NAME cli_simulate_policy_wears_its_training_exo
   COMMAND sh -c "rm -rf cli_exo_walker && cp -r \"$1\" cli_exo_walker && sed -i 's/^\\[env\\]$/[env]\\nexo = \"sagittal\"/' cli_exo_walker/train_config.toml && grep -q '^exo = \"sagittal\"' cli_exo_walker/train_config.toml && \"$0\" simulate --policy cli_exo_walker --duration 0.1 --json > ew.json && grep -q '\"exo\": \"sagittal\"' ew.json && \"$0\" simulate --policy cli_exo_walker --exo none --duration 0.1 --json > ew0.json && grep -q '\"exo\": \"none\"' ew0.json"
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
 set_tests_properties(cli_simulate_policy_wears_its_training_exo PROPERTIES LABELS unit)
+# simulate --start-phase: a clip time outside the clip's cycle, or with the standing controller, exits 2.
+add_test(NAME cli_simulate_start_phase
+  COMMAND sh -c "\"$0\" simulate --controller clip --start-phase 0.3 --duration 0.1 --json > sp.json && grep -q '\"fell\": false' sp.json && \"$0\" simulate --controller clip --start-phase 5 --duration 0.1 2>e.txt; test $? -eq 2 && grep -q 'start-phase = 5' e.txt && \"$0\" simulate --controller stand --start-phase 0.1 2>e.txt; test $? -eq 2 && grep -q 'start-phase' e.txt"
+  ${EXO})
+set_tests_properties(cli_simulate_start_phase PROPERTIES LABELS unit)
 add_test(NAME cli_train_recovery_bad_input_exits_2
   COMMAND sh -c "\"$0\" train recovery --sensors gps --actuation sagittal --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q \"'gps'\" e.txt && test ! -e cli_rec_bad && \"$0\" train recovery --sensors imu --actuation sagittal+frontal --walk /nonexistent/walk --out cli_rec_bad 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walk e.txt && test ! -e cli_rec_bad && \"$0\" simulate --device /nonexistent/dev 2>e.txt; test $? -eq 2 && grep -q /nonexistent/dev e.txt"
   ${EXO})
