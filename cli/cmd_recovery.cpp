@@ -125,11 +125,22 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
         opt.title = fmt::format("exoguard train recovery ({}, {})", env.sensors, env.actuation);
         double rolloutSeconds = 0;
         std::int64_t sessionIterations = 0;
+        auto stats = std::make_shared<learning::RecoveryEpisodeStats>();
+        // How the episodes end, as training goes (the mean return mixes reward and outcome): rank 0's
+        // counts since this session started, one row an iteration, appended across resumes.
+        const std::string statsPath = f->out + "/episode_stats.csv";
         opt.onIterationEnd = [&](const learning::IterationLog& row) {
             rolloutSeconds += row.rolloutTime_s;
             ++sessionIterations;
+            if (!mpi.isRoot()) return;
+            const bool fresh = !std::filesystem::exists(statsPath);
+            std::ofstream o(statsPath, std::ios::app);
+            if (fresh)
+                o << "iteration,session_episodes,session_recovered,session_fell,session_time_limits,session_start_attempts,"
+                     "session_reused_starts\n";
+            o << fmt::format("{},{},{},{},{},{},{}\n", row.iteration, stats->resets, stats->recovered, stats->fell,
+                             stats->time_limits, stats->start_attempts, stats->reused_starts);
         };
-        auto stats = std::make_shared<learning::RecoveryEpisodeStats>();
         const learning::ExportedPolicy walkPolicy = walker.policy;
         const learning::WalkTaskConfig walkTask = walker.task;
         const std::string predictorDir = f->predictor;
