@@ -69,7 +69,6 @@ if len(rows) > 1:
     meta["training_wall_time_s"] = float(rows[-1].split(",")[14])
 json.dump(meta, open(os.path.join(tmp, "metadata.json"), "w"), indent=2)
 PY
-rm -rf "$tmp/validate_torques/figures"
 rm -rf "$dest"
 mv "$tmp" "$dest"
 trap - EXIT
