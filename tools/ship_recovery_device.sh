@@ -23,9 +23,9 @@ set +e
 rc=$?
 set -e
 [ $rc -le 1 ] || { cat "$tmp/validate_torques.log"; exit 1; }
-python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" <<'PY'
+python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" "$dest" <<'PY'
 import json, os, sys, datetime
-tmp, cmd, commit, score_s, pushes = sys.argv[1:6]
+tmp, cmd, commit, score_s, pushes, dest = sys.argv[1:7]
 train = json.load(open(os.path.join(tmp, "training_metadata.json")))
 ev = json.load(open(os.path.join(tmp, "evaluate_walk_device_seed1.json")))
 rep = os.path.join(tmp, "validate_torques", "metrics.json")
@@ -58,10 +58,11 @@ meta = {
         },
     },
     "score_commands": [
-        f"exoguard evaluate walk --device {os.path.basename(tmp)} --pushes {pushes} --seed 1 --json",
-        f"exoguard validate --device {os.path.basename(tmp)} --suite torques",
+        f"exoguard evaluate walk --device {dest} --pushes {pushes} --seed 1 --json",
+        f"exoguard validate --device {dest} --suite torques",
     ],
     "score_wall_time_s": int(score_s),
+    "score_note": "scored in a temporary directory under trained/ that was then renamed to the shipped one",
 }
 log = os.path.join(tmp, "log.csv")
 rows = open(log).read().strip().splitlines()
