@@ -87,7 +87,7 @@ Runner addEvaluateCommand(CLI::App& app) {
         long long switchOns = 0;
         int trialsOn = 0, chattering = 0;
         const SimTK::State s0 = sys.makeDefaultState();
-        const double controlInterval = model::Simulation(sys).getControlInterval();
+        const double controlInterval = sys.getConfig().integrator.control_interval;
         for (int k = 0; k < f->pushes; ++k) {
             // The training distribution: uniform magnitude and direction, 50 ms, at a random time
             // (a random start phase and a random instant within one gait cycle after the warm-up).

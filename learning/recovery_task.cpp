@@ -255,7 +255,7 @@ Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
         ++m_stats->reused_starts;
         restoreStart(m_bank[slot]);
     } else {
-        const Eigen::VectorXd observation = drawFreshStart();
+        drawFreshStart();
         if (bankSize > 0) {
             // Restarting the integrator from the snapshot, as a reuse does, makes the fresh episode
             // the same as every later replay of it (continuing would keep the integrator's history).
@@ -266,8 +266,8 @@ Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
             else
                 m_bank.push_back(std::move(start));
         }
-        return observation;
     }
+    // The first observation: the delayed sensors at the switch-on (a snapshot restore leaves them as they are).
     const std::vector<double> f = features();
     return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
 }
@@ -295,7 +295,7 @@ void RecoveryEnv::restoreStart(const Start& start) {
     m_applied.assign(getActionSize(), 0.0);
 }
 
-Eigen::VectorXd RecoveryEnv::drawFreshStart() {
+void RecoveryEnv::drawFreshStart() {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const auto& c = m_config;
     const std::vector<double> zero(getActionSize(), 0.0);
@@ -319,10 +319,7 @@ Eigen::VectorXd RecoveryEnv::drawFreshStart() {
         m_reward->reset(m_sim->getState(), clipStart);
         m_gate.reset(m_sim->getTime());
         m_applied = zero;
-        if (m_gate.isOn()) {
-            const std::vector<double> f = features();
-            return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
-        }
+        if (m_gate.isOn()) return;
         // The device off (zero torque) until the gate switches on.
         bool fell = false;
         while (m_sim->getTime() < m_push.start + c.detection_window) {
@@ -330,10 +327,7 @@ Eigen::VectorXd RecoveryEnv::drawFreshStart() {
                 fell = true;
                 break;
             }
-            if (decide() == RecoveryGate::Event::kSwitchedOn) {
-                const std::vector<double> f = features();
-                return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
-            }
+            if (decide() == RecoveryGate::Event::kSwitchedOn) return;
         }
         ++(fell ? m_stats->fell_before_gate : m_stats->missed_starts);
     }

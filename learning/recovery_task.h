@@ -225,7 +225,7 @@ private:
         model::Push push;
     };
     enum class Advance { kOk, kFell, kDiverged };
-    Eigen::VectorXd drawFreshStart();     // simulate starts until the gate switches on
+    void drawFreshStart();  // simulate starts until the gate switches on (or throw)
     Start saveStart() const;
     void restoreStart(const Start& start);
 

@@ -24,7 +24,7 @@ rc=$?
 set -e
 [ $rc -le 1 ] || { cat "$tmp/validate_torques.log"; exit 1; }
 python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" "$dest" <<'PY'
-import json, os, sys, datetime
+import csv, json, os, sys, datetime
 tmp, cmd, commit, score_s, pushes, dest = sys.argv[1:7]
 train = json.load(open(os.path.join(tmp, "training_metadata.json")))
 ev = json.load(open(os.path.join(tmp, "evaluate_walk_device_seed1.json")))
@@ -36,7 +36,7 @@ meta = {
     "sensors": train["sensors"], "actuation": train["actuation"], "gate": train["gate"],
     "walking_policy": train["walking_policy"], "fall_predictor": train["fall_predictor"],
     "training_command": cmd, "training": {k: train.get(k) for k in ("samples", "iterations", "seed", "commit", "ranks", "last_mean_return")},
-    "training_wall_time_s": None,
+    "training_wall_time_s": float(list(csv.DictReader(open(os.path.join(tmp, "log.csv"))))[-1]["wall_time_s"]),
     "commit_at_shipping": commit,
     "shipped_utc": datetime.datetime.utcnow().isoformat(timespec="seconds") + "Z",
     "scores": {
@@ -64,10 +64,6 @@ meta = {
     "score_wall_time_s": int(score_s),
     "score_note": "scored in a temporary directory under trained/ that was then renamed to the shipped one",
 }
-log = os.path.join(tmp, "log.csv")
-rows = open(log).read().strip().splitlines()
-if len(rows) > 1:
-    meta["training_wall_time_s"] = float(rows[-1].split(",")[14])
 json.dump(meta, open(os.path.join(tmp, "metadata.json"), "w"), indent=2)
 PY
 rm -rf "$dest"
