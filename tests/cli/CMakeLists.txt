@@ -78,3 +78,12 @@ add_test(NAME cli_shipped_walker_is_the_default
   COMMAND sh -c "set -e; rm -rf cli_root cli_root0; mkdir -p cli_root/trained cli_root0; for d in model reference_data; do ln -s \"$2/$d\" cli_root/$d; ln -s \"$2/$d\" cli_root0/$d; done; cp -r \"$1\" cli_root/trained/walk; EXOGUARD_DATA_DIR=cli_root \"$0\" simulate --duration 0.1 --json > d1.json; grep -q '\"controller\": \"policy:cli_root/trained/walk\"' d1.json; EXOGUARD_DATA_DIR=cli_root \"$0\" simulate --controller clip --duration 0.1 --json > d2.json; grep -q '\"controller\": \"clip\"' d2.json; EXOGUARD_DATA_DIR=cli_root0 \"$0\" simulate --duration 0.1 --json > d3.json; grep -q '\"controller\": \"clip\"' d3.json; rc=0; \"$0\" simulate --policy \"$1\" --controller stand --duration 0.1 2>/dev/null || rc=$?; test $rc -eq 2; rc=0; EXOGUARD_DATA_DIR=cli_root \"$0\" validate --clip --trials 2 --out cli_val_clip 2>d4.txt || rc=$?; test $rc -eq 2; grep -q 'trials = 2' d4.txt; test ! -e cli_val_clip; rc=0; EXOGUARD_DATA_DIR=cli_root0 \"$0\" validate --model \"$2/model/data/kima_human.toml\" --out cli_val_clip 2>d5.txt || rc=$?; test $rc -eq 2; grep -q 'needs a walking policy' d5.txt; test ! -e cli_val_clip"
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_shipped_walker_is_the_default PROPERTIES LABELS unit)
+
+# Every CLI test runs in a directory of its own: they write scratch files with common names
+# (e.txt, out.json) and ctest -j2 runs them side by side, so a shared directory is a race
+# (CI saw cli_simulate_start_phase read another test's e.txt).
+get_property(cli_tests DIRECTORY PROPERTY TESTS)
+foreach(cli_test IN LISTS cli_tests)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
+  set_tests_properties(${cli_test} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
+endforeach()
