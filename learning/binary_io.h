@@ -9,7 +9,9 @@
 
 namespace exoguard::learning {
 
-/// FNV-1a 64-bit hash of `bytes` [Fowler, Noll & Vo], used as the file checksum.
+/// FNV-1a 64-bit hash of `bytes` [Fowler, Noll & Vo], used as the file checksum, with offset basis
+/// 1469598103934665603 rather than the published 14695981039346656037 (a digit short; every file
+/// written so far uses it, so readers must too: see exported_policy.h).
 std::uint64_t calcFnv1a64(const char* data, std::size_t size);
 
 /// Appends fields, each [u16 name length][name][u8 type][u64 count][count values], little-endian.

@@ -18,6 +18,9 @@ namespace exoguard::learning {
 /// size), u32 k (action size), u32 L (linear layers), u32 sizes[L+1] (n, hidden…, k),
 /// f32 mean[n], f32 invStd[n], f32 clip, f32 θ (per layer: W column-major, then b),
 /// f32 logStd[k] (σ of training, for information), u64 FNV-1a checksum of all preceding bytes.
+/// The checksum's offset basis is 1469598103934665603, not FNV's published 14695981039346656037 (a digit
+/// short since version 1; every shipped file uses it, so it stays): a reader written from this comment
+/// must use the same basis (prime 1099511628211).
 /// A 53→128→128→23 policy takes about 100 kB.
 class ExportedPolicy {
  public:
