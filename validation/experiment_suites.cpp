@@ -88,18 +88,35 @@ std::string slug(const std::string& s) {
 OutputTable regionTable(const std::string& stem, const StabilityRegion& r) {
   OutputTable t;
   t.relative_path = "regions/" + stem + ".csv";
-  t.columns = {"direction_deg", "max_survived_N", "evaluations"};
-  t.values.resize(3);
+  t.columns = {"direction_deg", "max_survived_N", "evaluations", "censored"};
+  t.values.resize(4);
   for (std::size_t i = 0; i < r.directions_rad.size(); ++i) {
     t.values[0].push_back(r.directions_rad[i] * kRadToDeg);
     t.values[1].push_back(r.max_survived_N[i]);
     t.values[2].push_back(r.evaluations_by_direction[i]);
+    t.values[3].push_back(r.isCensored(i) ? 1 : 0);
   }
   return t;
 }
 
-void addRegionMetrics(Section& s, const std::string& prefix, const std::string& what, const RegionExperimentResult& r) {
+// The region's metrics, and a check that its boundary lies inside the search in every direction: where the
+// walker survived the largest push tried, the boundary was cut there, the area is a lower bound and a
+// comparison of areas (device gain, timing) measures the cut rather than the walker.
+void addRegionMetrics(Section& s, const Thresholds& th, const std::string& prefix, const std::string& what,
+                      const RegionExperimentResult& r) {
   s.metrics.push_back({prefix + ".area", r.region.area_N2, "N^2", "area of the stability region, " + what});
+  const int censored = r.region.countCensoredDirections();
+  s.metrics.push_back({prefix + ".censored_directions", static_cast<double>(censored), "1",
+                       fmt::format("directions whose largest push tried ({} N) was survived", r.region.max_magnitude_N)});
+  std::string where;
+  for (std::size_t i = 0; i < r.region.directions_rad.size(); ++i)
+    if (r.region.isCensored(i)) where += fmt::format("{}{:g}", where.empty() ? "" : ", ", r.region.directions_rad[i] * kRadToDeg);
+  s.checks.push_back(th.makeBoolCheck(
+      prefix + ".boundary_within_search", "region_boundary_within_search", censored == 0,
+      censored == 0 ? fmt::format("every direction of the region ({}) fell below {} N", what, r.region.max_magnitude_N)
+                    : fmt::format("{} of {} directions of the region ({}) survived the largest push tried, {} N (at {} "
+                                  "deg): its area is a lower bound; raise --stability-max",
+                                  censored, r.region.directions_rad.size(), what, r.region.max_magnitude_N, where)));
   s.metrics.push_back({prefix + ".push_time", r.onset.time, "s",
                        fmt::format("push onset (interval {:.3f}-{:.3f} s of the unpushed walk)", r.onset.interval_start,
                                    r.onset.interval_end)});
@@ -165,12 +182,12 @@ class StabilitySuite : public Suite {
     }
     if (none) {
       drawn.push_back({"no device", none->region});
-      addRegionMetrics(s, "stability.no_device", "walking policy alone", *none);
+      addRegionMetrics(s, th, "stability.no_device", "walking policy alone", *none);
       res.tables.push_back(regionTable("stability_no_device", none->region));
     }
     if (with) {
       drawn.push_back({"with recovery device", with->region});
-      addRegionMetrics(s, "stability.with_device", "with the device " + p.device, *with);
+      addRegionMetrics(s, th, "stability.with_device", "with the device " + p.device, *with);
       res.tables.push_back(regionTable("stability_with_device", with->region));
     }
     double gain = kNaN;
@@ -253,7 +270,7 @@ class TimingSuite : public Suite {
         if (!a.result) continue;
         area[pct] = a.result->region.area_N2;
         drawn.push_back({fmt::format("{} % of left swing", pct), a.result->region});
-        addRegionMetrics(s, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result);
+        addRegionMetrics(s, th, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result);
         res.tables.push_back(regionTable("timing_" + tag, a.result->region));
         // COM velocity: one recorded walk with the push, from the clip's first frame.
         const double onset = a.result->onset.time;
@@ -625,7 +642,7 @@ class DesignSuite : public Suite {
           continue;
         }
         got[{sen, act}] = a.result->region;
-        addRegionMetrics(s, "design." + tag, sen + ", " + act, *a.result);
+        addRegionMetrics(s, th, "design." + tag, sen + ", " + act, *a.result);
         res.tables.push_back(regionTable("design_" + tag, a.result->region));
       }
     for (const auto& act : actuations) {

@@ -381,6 +381,7 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
           p.max_survived_N.push_back(v[i + 1]);
           p.evaluations_by_direction.push_back(static_cast<int>(v[i + 2]));
         }
+        p.max_magnitude_N = o.max_magnitude_N;
         parts.push_back(p);
       }
       const StabilityRegion m = mergeRegions(parts);
@@ -390,6 +391,7 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
     }
     mpi.broadcastFromRoot(merged_flat);
     StabilityRegion whole;
+    whole.max_magnitude_N = o.max_magnitude_N;
     for (std::size_t i = 0; i + 2 < merged_flat.size(); i += 3) {
       whole.directions_rad.push_back(merged_flat[i]);
       whole.max_survived_N.push_back(merged_flat[i + 1]);

@@ -167,8 +167,15 @@ StabilityRegion computeStabilityRegion(const SurvivalFunction& survives, int n_d
     r.evaluations_by_direction.push_back(s.evaluations);
     r.evaluations += s.evaluations;
   }
+  r.max_magnitude_N = max_magnitude_N;
   r.area_N2 = calcRegionArea(r.directions_rad, r.max_survived_N);
   return r;
+}
+
+int StabilityRegion::countCensoredDirections() const {
+  int n = 0;
+  for (std::size_t i = 0; i < max_survived_N.size(); ++i) n += isCensored(i) ? 1 : 0;
+  return n;
 }
 
 StabilityRegion mergeRegions(const std::vector<StabilityRegion>& parts) {
@@ -180,6 +187,13 @@ StabilityRegion mergeRegions(const std::vector<StabilityRegion>& parts) {
   }
   std::sort(rows.begin(), rows.end());
   StabilityRegion r;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    if (p > 0 && parts[p].max_magnitude_N != parts[0].max_magnitude_N)
+      throw InputError(fmt::format("mergeRegions: part {} was searched up to {} N but part 0 up to {} N, expected the "
+                                   "same max_magnitude_N",
+                                   p, parts[p].max_magnitude_N, parts[0].max_magnitude_N));
+    r.max_magnitude_N = parts[p].max_magnitude_N;
+  }
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& [d, m, e] = rows[i];
     if (i > 0 && d == std::get<0>(rows[i - 1]))
@@ -239,13 +253,17 @@ long long exhaustiveGridEvaluations(int n_directions, double max_magnitude_N, do
 
 void writeRegionCsv(const std::filesystem::path& path, const StabilityRegion& region) {
   checkRegionShape(region, "writeRegionCsv " + path.string());
-  std::vector<double> deg, evals;
+  std::vector<double> deg, evals, censored;
   for (std::size_t i = 0; i < region.directions_rad.size(); ++i) {
     deg.push_back(toDeg(region.directions_rad[i]));
     evals.push_back(region.evaluations_by_direction[i]);
+    censored.push_back(region.isCensored(i) ? 1 : 0);
   }
-  writeCsv(path, {"direction_deg", "max_survived_N", "evaluations"}, {deg, region.max_survived_N, evals},
-           {{"area_N2", fmt::format("{:.10g}", region.area_N2)}, {"evaluations", std::to_string(region.evaluations)}});
+  writeCsv(path, {"direction_deg", "max_survived_N", "evaluations", "censored"},
+           {deg, region.max_survived_N, evals, censored},
+           {{"area_N2", fmt::format("{:.10g}", region.area_N2)}, {"evaluations", std::to_string(region.evaluations)},
+            {"max_magnitude_N", fmt::format("{:.10g}", region.max_magnitude_N)},
+            {"censored_directions", std::to_string(region.countCensoredDirections())}});
 }
 
 nlohmann::ordered_json regionToJson(const StabilityRegion& region) {
@@ -253,12 +271,15 @@ nlohmann::ordered_json regionToJson(const StabilityRegion& region) {
   nlohmann::ordered_json j;
   j["area_N2"] = region.area_N2;
   j["evaluations"] = region.evaluations;
+  j["max_magnitude_N"] = region.max_magnitude_N;
+  j["censored_directions"] = region.countCensoredDirections();
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < region.directions_rad.size(); ++i) {
     nlohmann::ordered_json row;
     row["direction_deg"] = toDeg(region.directions_rad[i]);
     row["max_survived_N"] = region.max_survived_N[i];
     row["evaluations"] = region.evaluations_by_direction[i];
+    row["censored"] = region.isCensored(i);
     rows.push_back(row);
   }
   j["max_survived_N_by_direction"] = rows;

@@ -84,6 +84,14 @@ struct StabilityRegion {
   std::vector<double> max_survived_N;  ///< n, N
   std::vector<int> evaluations_by_direction;  ///< n, calls of the SurvivalFunction per direction
   int evaluations = 0;                 ///< sum of evaluations_by_direction
+  /// The largest magnitude the search tried (N), 0 if unknown. A direction whose max_survived_N reached
+  /// it is censored: the walker survived every push tried, its boundary lies beyond, and the area is a
+  /// lower bound. mergeRegions requires the parts to agree on it.
+  double max_magnitude_N = 0;
+  /// Whether direction @p i is censored (max_magnitude_N > 0 and max_survived_N[i] >= it).
+  bool isCensored(std::size_t i) const { return max_magnitude_N > 0 && max_survived_N.at(i) >= max_magnitude_N; }
+  /// The number of censored directions.
+  int countCensoredDirections() const;
   /// calcRegionArea(directions_rad, max_survived_N), N². For a part holding only some directions it is
   /// the polygon through those points; mergeRegions recomputes it for the whole.
   double area_N2 = 0;
@@ -138,8 +146,8 @@ long long exhaustiveGridEvaluations(int n_directions, double max_magnitude_N, do
 /// `# area_N2 = ...` and `# evaluations = ...`. Creates parent folders. @throws InputError if it cannot.
 void writeRegionCsv(const std::filesystem::path& path, const StabilityRegion& region);
 
-/// {"area_N2", "evaluations", "max_survived_N_by_direction": [{"direction_deg", "max_survived_N",
-/// "evaluations"}, ...]}.
+/// {"area_N2", "evaluations", "max_magnitude_N", "censored_directions", "max_survived_N_by_direction":
+/// [{"direction_deg", "max_survived_N", "evaluations", "censored"}, ...]}.
 nlohmann::ordered_json regionToJson(const StabilityRegion& region);
 
 /// Writes regionToJson to @p path (indented). Creates parent folders. @throws InputError if it cannot.

@@ -23,6 +23,7 @@ const std::vector<ThresholdSpec>& getThresholdSpecs() {
       {"experiment_inputs_available", "1", true},  {"paper_finding_reproduced", "1", true},
       {"device_region_area_gain", "%", false},     {"push_timing_area_difference", "%", false},
       {"device_hip_torque_peak", "N*m", false},    {"hip_torque_profile_change", "%", false},
+      {"region_boundary_within_search", "1", true},
   };
   return s;
 }

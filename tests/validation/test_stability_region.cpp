@@ -212,6 +212,45 @@ BOOST_AUTO_TEST_CASE(region_is_identical_twice_reordered_threaded_and_merged) {
   checkInputError([&] { ev::mergeRegions({bad}); }, "evaluations_by_direction");
 }
 
+// The synthetic thresholds run from 100 N (backward) to 500 N (forward): searched up to 410 N, the
+// directions within 56 deg of forward (threshold > 410 N) survive the largest push and are censored
+// (410 rather than 400 N, which +-60 deg would meet in a floating-point tie).
+BOOST_AUTO_TEST_CASE(directions_that_survive_the_largest_push_are_censored) {
+  const int n = 12;  // -180, -150, ..., 150 deg
+  const ev::StabilityRegion r = ev::computeStabilityRegion(survivesSynthetic, n, 410.0, 5.0);
+  BOOST_TEST(r.max_magnitude_N == 410.0);
+  int expected = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool beyond = threshold_N(r.directions_rad[i]) > 410.0;  // cos > 0.55: |theta| < 56.6 deg
+    expected += beyond ? 1 : 0;
+    BOOST_TEST(r.isCensored(i) == beyond, "direction " << i);
+    if (!beyond) BOOST_TEST(r.max_survived_N[i] < 410.0);
+  }
+  BOOST_TEST(expected == 3);  // -30, 0, 30 deg
+  BOOST_TEST(r.countCensoredDirections() == expected);
+  BOOST_TEST(ev::computeStabilityRegion(survivesSynthetic, n, 1000.0, 5.0).countCensoredDirections() == 0);
+
+  // Carried through a merge, the CSV and the JSON; parts searched to different limits do not merge.
+  ev::RegionSearchOptions even, odd;
+  for (int i = 0; i < n; ++i) (i % 2 ? odd : even).direction_indices.push_back(i);
+  const ev::StabilityRegion merged = ev::mergeRegions({ev::computeStabilityRegion(survivesSynthetic, n, 410.0, 5.0, even),
+                                                       ev::computeStabilityRegion(survivesSynthetic, n, 410.0, 5.0, odd)});
+  BOOST_TEST(merged.countCensoredDirections() == expected);
+  checkInputError([&] {
+    ev::mergeRegions({ev::computeStabilityRegion(survivesSynthetic, n, 410.0, 5.0, even),
+                      ev::computeStabilityRegion(survivesSynthetic, n, 500.0, 5.0, odd)});
+  }, "max_magnitude_N");
+  const auto csv = exoguard::validation::test::scratchPath("region/censored.csv");
+  ev::writeRegionCsv(csv, r);
+  const ev::CsvTable t = ev::CsvTable::read(csv);
+  for (int i = 0; i < n; ++i) BOOST_TEST(t.getColumn("censored")[i] == (r.isCensored(i) ? 1.0 : 0.0));
+  BOOST_TEST(std::stoi(t.getMetadata().at("censored_directions")) == expected);
+  const nlohmann::json j = ev::regionToJson(r);
+  BOOST_TEST(j.at("censored_directions").get<int>() == expected);
+  BOOST_TEST(j.at("max_magnitude_N").get<double>() == 410.0);
+  for (int i = 0; i < n; ++i) BOOST_TEST(j.at("max_survived_N_by_direction")[i].at("censored").get<bool>() == r.isCensored(i));
+}
+
 BOOST_AUTO_TEST_CASE(area_of_a_regular_polygon_and_its_limit) {
   const double r = 350.0;
   for (int n : {3, 4, 7, 36, 360, 3600}) {
