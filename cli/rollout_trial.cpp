@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "validation/gait_events.h"
+#include "validation/gait_statistics.h"
 
 namespace exoguard::cli {
 
@@ -59,47 +59,19 @@ validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, con
 }
 
 nlohmann::json calcGaitStatistics(const validation::GaitTrial& t) {
-    nlohmann::json j;
-    std::array<validation::FootEvents, 2> ev{validation::detectFootEvents(t, validation::Side::Left),
-                                            validation::detectFootEvents(t, validation::Side::Right)};
-    // Steps: every heel strike of one foot after one of the other.
-    struct Strike { double t; int side; double x; };
-    std::vector<Strike> strikes;
-    auto heelX = [&](int side, double time) {
-        const auto& tt = t.time;
-        int i = 0;
-        while (i + 1 < tt.size() && tt(i) < time) ++i;
-        return t.feet[side].p_GHeel(0, i);
-    };
-    for (int side = 0; side < 2; ++side)
-        for (double hs : ev[side].heel_strike) strikes.push_back({hs, side, heelX(side, hs)});
-    std::sort(strikes.begin(), strikes.end(), [](const Strike& a, const Strike& b) { return a.t < b.t; });
-    std::array<std::vector<double>, 2> stepLength, stepTime;
-    for (std::size_t k = 1; k < strikes.size(); ++k) {
-        if (strikes[k].side == strikes[k - 1].side) continue;
-        // Step length: heel to heel, fore-aft, at the heel strike.
-        stepLength[strikes[k].side].push_back(strikes[k].x - heelX(1 - strikes[k].side, strikes[k].t));
-        stepTime[strikes[k].side].push_back(strikes[k].t - strikes[k - 1].t);
-    }
-    auto mean = [](const std::vector<double>& v) {
-        if (v.empty()) return std::nan("");
-        double s = 0;
-        for (double x : v) s += x;
-        return s / v.size();
-    };
+    const validation::GaitStatistics g = validation::calcGaitStatistics(t);
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    const int n = static_cast<int>(t.time.size());
-    j["speed_mps"] = n > 1 ? num((t.p_GCom(0, n - 1) - t.p_GCom(0, 0)) / (t.time(n - 1) - t.time(0))) : nullptr;
-    const int steps = static_cast<int>(stepTime[0].size() + stepTime[1].size());
-    const double span = strikes.size() > 1 ? strikes.back().t - strikes.front().t : 0;
-    j["steps"] = steps;
-    j["cadence_steps_per_min"] = span > 0 ? num(60.0 * (strikes.size() - 1) / span) : nullptr;
-    j["step_length_left_m"] = num(mean(stepLength[0]));
-    j["step_length_right_m"] = num(mean(stepLength[1]));
-    j["step_time_left_s"] = num(mean(stepTime[0]));
-    j["step_time_right_s"] = num(mean(stepTime[1]));
-    j["step_length_symmetry"] = num(mean(stepLength[0]) / mean(stepLength[1]));
-    j["step_time_symmetry"] = num(mean(stepTime[0]) / mean(stepTime[1]));
+    nlohmann::json j;
+    j["speed_mps"] = num(g.speed_mps);
+    j["steps"] = g.steps;
+    j["cadence_steps_per_min"] = num(g.cadence_steps_per_min);
+    j["step_length_left_m"] = num(g.step_length_left_m);
+    j["step_length_right_m"] = num(g.step_length_right_m);
+    j["step_time_left_s"] = num(g.step_time_left_s);
+    j["step_time_right_s"] = num(g.step_time_right_s);
+    j["step_length_symmetry"] = num(g.step_length_symmetry);
+    j["step_time_symmetry"] = num(g.step_time_symmetry);
+    j["heading_change_deg"] = num(g.heading_change_deg);
     return j;
 }
 

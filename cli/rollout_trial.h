@@ -19,8 +19,8 @@ validation::GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& system, in
 validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& system, const controllers::RolloutResult& rollout,
                                            const std::vector<model::Push>& pushes, const std::string& name);
 
-/// Speed [m/s], cadence [steps/min], step length [m] per side, and symmetry (left/right step-time
-/// and step-length ratios) from the heel strikes of the simulated feet. Null fields without steps.
+/// validation::calcGaitStatistics as JSON (speed, cadence, step lengths along the direction of
+/// progression, symmetry, heading change); null fields where it gives NaN.
 nlohmann::json calcGaitStatistics(const validation::GaitTrial& trial);
 
 }  // namespace exoguard::cli

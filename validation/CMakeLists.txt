@@ -7,6 +7,7 @@ exoguard_library(validation
     csv_table.cpp
     gait_trial.cpp
     gait_events.cpp
+    gait_statistics.cpp
     winter_reference.cpp
     gait_metrics.cpp
     foot_placement.cpp

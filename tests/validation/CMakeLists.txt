@@ -40,3 +40,8 @@ exoguard_add_test(validation_trial_summary
   SOURCES test_trial_summary.cpp
   LABELS unit
   DEPS exoguard::validation)
+
+exoguard_add_test(validation_gait_statistics
+  SOURCES test_gait_statistics.cpp
+  LABELS unit
+  DEPS exoguard::validation)
