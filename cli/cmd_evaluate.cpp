@@ -1,6 +1,7 @@
 // exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
 // pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include <fmt/format.h>
@@ -28,6 +29,8 @@ struct EvaluateFlags {
     int pushes = 200;
     unsigned long long seed = 1;
     double warmup = 2.0, after = 3.0;
+    // The pushes; unset = the walking policy's training distribution ([env] of its train_config.toml).
+    std::optional<double> push_min, push_max, direction_max, push_duration;
     bool json = false;
 };
 }  // namespace
@@ -46,12 +49,28 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--device", f->device,
                      "A trained recovery device directory: every push is also run with the device on the exo "
                      "(paired trials; with_device in the output)");
+    walk->add_option("--push-min", f->push_min, "Smallest push [N] (default 0)");
+    walk->add_option("--push-max", f->push_max, "Largest push [N] (default: the policy's training push_max)");
+    walk->add_option("--direction-max", f->direction_max,
+                     "Directions uniform in +-this [deg] (default: the policy's training push_direction_max)");
+    walk->add_option("--push-duration", f->push_duration, "Push duration [s] (default: the policy's training push_duration)");
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         const WalkingPolicy walker = loadWalkingPolicy(f->policy);
         const learning::ExportedPolicy& policy = walker.policy;
         const learning::WalkTaskConfig& task = walker.task;
+        const double pushMin = f->push_min.value_or(0.0);
+        const double pushMax = f->push_max.value_or(task.push_max);
+        const double directionMax = f->direction_max.value_or(task.push_direction_max);
+        const double pushDuration = f->push_duration.value_or(task.push_duration);
+        if (!(pushMin >= 0 && pushMin < pushMax && pushMax <= 1e5))
+            throw InputError(fmt::format("--push-min = {} N, --push-max = {} N: expected 0 <= min < max <= 100000", pushMin,
+                                         pushMax));
+        if (!(directionMax >= 0 && directionMax <= 180))
+            throw InputError(fmt::format("--direction-max = {} deg: expected 0..180", directionMax));
+        if (!(pushDuration > 0 && pushDuration <= 10))
+            throw InputError(fmt::format("--push-duration = {} s: expected (0, 10]", pushDuration));
         std::unique_ptr<learning::RecoveryDevice> device;
         if (!f->device.empty())
             device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
@@ -63,7 +82,9 @@ Runner addEvaluateCommand(CLI::App& app) {
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
-        const double bins[5] = {0, 200, 400, 600, 800.0000001};
+        // Four equal magnitude bins over [min, max] (0-200 ... 600-800 N for the training distribution).
+        const double w = (pushMax - pushMin) / 4;
+        const double bins[5] = {pushMin, pushMin + w, pushMin + 2 * w, pushMin + 3 * w, pushMax + 1e-7};
         struct Tally {
             std::array<int, 4> n{}, ok{};
             int survived = 0, fellBefore = 0;
@@ -89,14 +110,14 @@ Runner addEvaluateCommand(CLI::App& app) {
         const SimTK::State s0 = sys.makeDefaultState();
         const double controlInterval = sys.getConfig().integrator.control_interval;
         for (int k = 0; k < f->pushes; ++k) {
-            // The training distribution: uniform magnitude and direction, 50 ms, at a random time
-            // (a random start phase and a random instant within one gait cycle after the warm-up).
+            // By default the training distribution: uniform magnitude and direction, 50 ms, at a random
+            // time (a random start phase and a random instant within one gait cycle after the warm-up).
             const double phase = u01(rng) * ref.getPeriod();
             model::Push p;
-            p.magnitude = task.push_max * u01(rng);
-            p.direction = (2 * u01(rng) - 1) * task.push_direction_max * SimTK::Pi / 180.0;
+            p.magnitude = pushMin + (pushMax - pushMin) * u01(rng);
+            p.direction = (2 * u01(rng) - 1) * directionMax * SimTK::Pi / 180.0;
             p.start = f->warmup + u01(rng) * ref.getPeriod();
-            p.duration = task.push_duration;
+            p.duration = pushDuration;
             int b = 0;
             while (b < 3 && p.magnitude >= bins[b + 1]) ++b;
             auto trial = [&](learning::RecoveryController* exo) {
@@ -140,6 +161,8 @@ Runner addEvaluateCommand(CLI::App& app) {
         j["policy"] = f->policy;
         j["pushes"] = f->pushes;
         j["seed"] = f->seed;
+        j["push_distribution"] = {{"min_N", pushMin}, {"max_N", pushMax}, {"direction_max_deg", directionMax},
+                                  {"duration_s", pushDuration}};
         alone.write(j, f->pushes, bins);
         if (device) {
             nlohmann::json& d = j["with_device"];
