@@ -4,11 +4,16 @@
 #   tools/ship_recovery_device.sh RUN_DIR "training command" [EXOGUARD] [PUSHES]
 # RUN_DIR is what `exoguard train recovery --out RUN_DIR` wrote (policy.exgp, device.toml, predictor/,
 # log.csv, metadata.json); EXOGUARD defaults to build/cli/exoguard, PUSHES (paired trials) to 200.
+# The paired trials run twice: on the walking policy's training pushes (issue 5's distribution) and
+# on the device's own (push_* of its device.toml).
 set -euo pipefail
 run=$1; cmd=$2; exe=${3:-build/cli/exoguard}; pushes=${4:-200}
 sensors=$(sed -n 's/^sensors = "\(.*\)"$/\1/p' "$run/device.toml")
 actuation=$(sed -n 's/^actuation = "\(.*\)"$/\1/p' "$run/device.toml")
 [ -n "$sensors" ] && [ -n "$actuation" ] || { echo "$run/device.toml: no sensors or actuation" >&2; exit 2; }
+key() { sed -n "s/^$1 = \(.*\)$/\1/p" "$run/device.toml"; }
+own_pushes=(--push-min "$(key push_min)" --push-max "$(key push_max)" --direction-max "$(key push_direction_max)"
+            --push-duration "$(key push_duration)")
 dest=trained/recovery-$sensors-$actuation
 tmp=$(mktemp -d "trained/.recovery.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -18,19 +23,34 @@ for f in learning_curve.png learning_curve.svg; do [ -f "$run/$f" ] && cp "$run/
 [ -d "$run/predictor" ] && cp -r "$run/predictor" "$tmp/predictor"
 t0=$(date +%s)
 "$exe" evaluate walk --device "$tmp" --pushes "$pushes" --seed 1 --json > "$tmp/evaluate_walk_device_seed1.json"
+"$exe" evaluate walk --device "$tmp" --pushes "$pushes" --seed 1 "${own_pushes[@]}" --json \
+    > "$tmp/evaluate_walk_device_own_pushes_seed1.json"
 set +e
 "$exe" validate --device "$tmp" --suite torques --out "$tmp/validate_torques" > "$tmp/validate_torques.log" 2>&1
 rc=$?
 set -e
 [ $rc -le 1 ] || { cat "$tmp/validate_torques.log"; exit 1; }
-python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" "$dest" <<'PY'
+python3 - "$tmp" "$cmd" "$(git rev-parse HEAD)" "$(( $(date +%s) - t0 ))" "$pushes" "$dest" "${own_pushes[*]}" <<'PY'
 import csv, json, os, sys, datetime
-tmp, cmd, commit, score_s, pushes, dest = sys.argv[1:7]
+tmp, cmd, commit, score_s, pushes, dest, own = sys.argv[1:8]
 train = json.load(open(os.path.join(tmp, "training_metadata.json")))
 ev = json.load(open(os.path.join(tmp, "evaluate_walk_device_seed1.json")))
+ev_own = json.load(open(os.path.join(tmp, "evaluate_walk_device_own_pushes_seed1.json")))
+def paired(ev):
+    d = ev["with_device"]
+    return {
+        "pushes": ev["pushes"], "push_distribution": ev["push_distribution"],
+        "survival_rate_without_device": ev["survival_rate"],
+        "survival_rate_with_device": d["survival_rate"],
+        "by_magnitude_without": ev["survival_rate_by_magnitude"],
+        "by_magnitude_with": d["survival_rate_by_magnitude"],
+        "saved_by_device": len(d["saved_by_device"]), "lost_with_device": len(d["lost_with_device"]),
+        "max_exo_torque_Nm": d["max_exo_torque_Nm"],
+        "trials_device_switched_on": d["trials_device_switched_on"],
+        "trials_with_more_than_one_switch_on": d["trials_with_more_than_one_switch_on"],
+    }
 rep = os.path.join(tmp, "validate_torques", "metrics.json")
 torques = json.load(open(rep)) if os.path.exists(rep) else None
-d = ev["with_device"]
 meta = {
     "what": "a trained recovery device (issue 8): MLP 2x64 from the device's delayed sensors to hip torques, gated by its fall predictor",
     "sensors": train["sensors"], "actuation": train["actuation"], "gate": train["gate"],
@@ -40,17 +60,8 @@ meta = {
     "commit_at_shipping": commit,
     "shipped_utc": datetime.datetime.utcnow().isoformat(timespec="seconds") + "Z",
     "scores": {
-        "evaluate_walk_device_seed1": {
-            "pushes": ev["pushes"],
-            "survival_rate_without_device": ev["survival_rate"],
-            "survival_rate_with_device": d["survival_rate"],
-            "by_magnitude_without": ev["survival_rate_by_magnitude"],
-            "by_magnitude_with": d["survival_rate_by_magnitude"],
-            "saved_by_device": len(d["saved_by_device"]), "lost_with_device": len(d["lost_with_device"]),
-            "max_exo_torque_Nm": d["max_exo_torque_Nm"],
-            "trials_device_switched_on": d["trials_device_switched_on"],
-            "trials_with_more_than_one_switch_on": d["trials_with_more_than_one_switch_on"],
-        },
+        "evaluate_walk_device_seed1": paired(ev),
+        "evaluate_walk_device_own_pushes_seed1": paired(ev_own),
         "validate_torques": None if torques is None else {
             "passed": torques["passed"],
             "checks": [{k: c.get(k) for k in ("name", "value", "comparison", "threshold", "unit", "pass")} for c in torques["checks"]],
@@ -59,6 +70,7 @@ meta = {
     },
     "score_commands": [
         f"exoguard evaluate walk --device {dest} --pushes {pushes} --seed 1 --json",
+        f"exoguard evaluate walk --device {dest} --pushes {pushes} --seed 1 {own} --json",
         f"exoguard validate --device {dest} --suite torques",
     ],
     "score_wall_time_s": int(score_s),
