@@ -206,7 +206,8 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
                     {"policy_hidden", "value_hidden", "init_log_std", "precision"});
     r.readWidths("policy_hidden", c.policyHidden);
     r.readWidths("value_hidden", c.valueHidden);
-    r.readDouble("init_log_std", c.initLogStd, -10, 2, false, false);
+    // Up to e^5 (about 150): actions are in the env's units, e.g. N m for the recovery device.
+  r.readDouble("init_log_std", c.initLogStd, -10, 5, false, false);
     const int precision = r.readChoice("precision", {"float", "double"});
     if (precision >= 0) c.precision = Precision(precision);
   }

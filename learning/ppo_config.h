@@ -62,7 +62,7 @@ struct PpoConfig {
   // [network]
   std::vector<int> policyHidden{64, 64};  ///< tanh widths of the policy mean, each [1, 4096]
   std::vector<int> valueHidden{64, 64};   ///< tanh widths of V, each [1, 4096]
-  double initLogStd = -0.5;               ///< initial log σ (action units), [-10, 2]
+  double initLogStd = -0.5;               ///< initial log σ (action units), [-10, 5]
   Precision precision = Precision::kDouble;  ///< "float" or "double"
 
   // [normalizer]
