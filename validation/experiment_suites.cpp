@@ -88,14 +88,9 @@ std::string slug(const std::string& s) {
 OutputTable regionTable(const std::string& stem, const StabilityRegion& r) {
   OutputTable t;
   t.relative_path = "regions/" + stem + ".csv";
-  t.columns = {"direction_deg", "max_survived_N", "evaluations", "censored"};
-  t.values.resize(4);
-  for (std::size_t i = 0; i < r.directions_rad.size(); ++i) {
-    t.values[0].push_back(r.directions_rad[i] * kRadToDeg);
-    t.values[1].push_back(r.max_survived_N[i]);
-    t.values[2].push_back(r.evaluations_by_direction[i]);
-    t.values[3].push_back(r.isCensored(i) ? 1 : 0);
-  }
+  RegionColumns c = makeRegionColumns(r);
+  t.columns = std::move(c.names);
+  t.values = std::move(c.values);
   return t;
 }
 

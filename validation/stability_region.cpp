@@ -180,20 +180,18 @@ int StabilityRegion::countCensoredDirections() const {
 
 StabilityRegion mergeRegions(const std::vector<StabilityRegion>& parts) {
   std::vector<std::tuple<double, double, int>> rows;
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    checkRegionShape(parts[p], fmt::format("mergeRegions: part {}", p));
-    for (std::size_t i = 0; i < parts[p].directions_rad.size(); ++i)
-      rows.emplace_back(parts[p].directions_rad[i], parts[p].max_survived_N[i], parts[p].evaluations_by_direction[i]);
-  }
-  std::sort(rows.begin(), rows.end());
   StabilityRegion r;
   for (std::size_t p = 0; p < parts.size(); ++p) {
+    checkRegionShape(parts[p], fmt::format("mergeRegions: part {}", p));
     if (p > 0 && parts[p].max_magnitude_N != parts[0].max_magnitude_N)
       throw InputError(fmt::format("mergeRegions: part {} was searched up to {} N but part 0 up to {} N, expected the "
                                    "same max_magnitude_N",
                                    p, parts[p].max_magnitude_N, parts[0].max_magnitude_N));
     r.max_magnitude_N = parts[p].max_magnitude_N;
+    for (std::size_t i = 0; i < parts[p].directions_rad.size(); ++i)
+      rows.emplace_back(parts[p].directions_rad[i], parts[p].max_survived_N[i], parts[p].evaluations_by_direction[i]);
   }
+  std::sort(rows.begin(), rows.end());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& [d, m, e] = rows[i];
     if (i > 0 && d == std::get<0>(rows[i - 1]))
@@ -251,16 +249,24 @@ long long exhaustiveGridEvaluations(int n_directions, double max_magnitude_N, do
   return static_cast<long long>(n_directions) * static_cast<long long>(levels);
 }
 
+RegionColumns makeRegionColumns(const StabilityRegion& region) {
+  checkRegionShape(region, "makeRegionColumns");
+  RegionColumns c;
+  c.names = {"direction_deg", "max_survived_N", "evaluations", "censored"};
+  c.values.resize(c.names.size());
+  for (std::size_t i = 0; i < region.directions_rad.size(); ++i) {
+    c.values[0].push_back(toDeg(region.directions_rad[i]));
+    c.values[1].push_back(region.max_survived_N[i]);
+    c.values[2].push_back(region.evaluations_by_direction[i]);
+    c.values[3].push_back(region.isCensored(i) ? 1 : 0);
+  }
+  return c;
+}
+
 void writeRegionCsv(const std::filesystem::path& path, const StabilityRegion& region) {
   checkRegionShape(region, "writeRegionCsv " + path.string());
-  std::vector<double> deg, evals, censored;
-  for (std::size_t i = 0; i < region.directions_rad.size(); ++i) {
-    deg.push_back(toDeg(region.directions_rad[i]));
-    evals.push_back(region.evaluations_by_direction[i]);
-    censored.push_back(region.isCensored(i) ? 1 : 0);
-  }
-  writeCsv(path, {"direction_deg", "max_survived_N", "evaluations", "censored"},
-           {deg, region.max_survived_N, evals, censored},
+  const RegionColumns c = makeRegionColumns(region);
+  writeCsv(path, c.names, c.values,
            {{"area_N2", fmt::format("{:.10g}", region.area_N2)}, {"evaluations", std::to_string(region.evaluations)},
             {"max_magnitude_N", fmt::format("{:.10g}", region.max_magnitude_N)},
             {"censored_directions", std::to_string(region.countCensoredDirections())}});

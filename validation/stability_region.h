@@ -142,8 +142,18 @@ double calcRegionArea(const std::vector<double>& directions_rad, const std::vect
 /// @throws InputError if n_directions < 1, max_magnitude_N <= 0 or resolution_N <= 0.
 long long exhaustiveGridEvaluations(int n_directions, double max_magnitude_N, double resolution_N);
 
-/// Writes columns direction_deg, max_survived_N, evaluations (one row per direction) with metadata lines
-/// `# area_N2 = ...` and `# evaluations = ...`. Creates parent folders. @throws InputError if it cannot.
+/// The region as columns, one row per direction: direction_deg, max_survived_N, evaluations and
+/// censored (1 or 0). What writeRegionCsv writes and the validation report's region tables hold.
+struct RegionColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  ///< one vector per name
+};
+/// @throws InputError if the region's vectors differ in length.
+RegionColumns makeRegionColumns(const StabilityRegion& region);
+
+/// Writes makeRegionColumns with metadata lines `# area_N2 = ...`, `# evaluations = ...`,
+/// `# max_magnitude_N = ...` and `# censored_directions = ...`. Creates parent folders.
+/// @throws InputError if it cannot.
 void writeRegionCsv(const std::filesystem::path& path, const StabilityRegion& region);
 
 /// {"area_N2", "evaluations", "max_magnitude_N", "censored_directions", "max_survived_N_by_direction":
