@@ -1,5 +1,6 @@
 // exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
 // pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -12,6 +13,7 @@
 #include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
+#include "learning/push_boundary.h"
 #include "learning/recovery_controller.h"
 #include "learning/recovery_device.h"
 #include "learning/walk_task.h"
@@ -31,6 +33,9 @@ struct EvaluateFlags {
     double warmup = 2.0, after = 3.0;
     // The pushes; unset = the walking policy's training distribution ([env] of its train_config.toml).
     std::optional<double> push_min, push_max, direction_max, push_duration;
+    // Pushes near a stability region's boundary: scale x the boundary's magnitude in the drawn direction.
+    std::string push_boundary;  ///< a region's JSON (exoguard stability --json or --out DIR/region.json)
+    double boundary_scale_min = 0.8, boundary_scale_max = 1.3;
     bool json = false;
 };
 }  // namespace
@@ -54,14 +59,24 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--direction-max", f->direction_max,
                      "Directions uniform in +-this [deg] (default: the policy's training push_direction_max)");
     walk->add_option("--push-duration", f->push_duration, "Push duration [s] (default: the policy's training push_duration)");
+    walk->add_option("--push-boundary", f->push_boundary,
+                     "A stability region's JSON (exoguard stability --json, or --out DIR/region.json): each push is a "
+                     "uniform scale in [--boundary-scale-min, --boundary-scale-max] times the boundary in its direction, "
+                     "clamped to --push-min/--push-max when given; results by scale");
+    walk->add_option("--boundary-scale-min", f->boundary_scale_min, "Smallest multiple of the boundary (--push-boundary)")
+        ->capture_default_str();
+    walk->add_option("--boundary-scale-max", f->boundary_scale_max, "Largest multiple of the boundary (--push-boundary)")
+        ->capture_default_str();
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         const WalkingPolicy walker = loadWalkingPolicy(f->policy);
         const learning::ExportedPolicy& policy = walker.policy;
         const learning::WalkTaskConfig& task = walker.task;
+        const bool nearBoundary = !f->push_boundary.empty();
         const double pushMin = f->push_min.value_or(0.0);
-        const double pushMax = f->push_max.value_or(task.push_max);
+        // Near a boundary only an explicit --push-max caps the magnitudes.
+        const double pushMax = f->push_max.value_or(nearBoundary ? 1e5 : task.push_max);
         const double directionMax = f->direction_max.value_or(task.push_direction_max);
         const double pushDuration = f->push_duration.value_or(task.push_duration);
         if (!(pushMin >= 0 && pushMin < pushMax && pushMax <= 1e5))
@@ -71,6 +86,13 @@ Runner addEvaluateCommand(CLI::App& app) {
             throw InputError(fmt::format("--direction-max = {} deg: expected 0..180", directionMax));
         if (!(pushDuration > 0 && pushDuration <= 10))
             throw InputError(fmt::format("--push-duration = {} s: expected (0, 10]", pushDuration));
+        learning::PushBoundary boundary;
+        if (nearBoundary) {
+            if (!(f->boundary_scale_min > 0 && f->boundary_scale_min < f->boundary_scale_max && f->boundary_scale_max <= 100))
+                throw InputError(fmt::format("--boundary-scale-min = {}, --boundary-scale-max = {}: expected 0 < min < max <= 100",
+                                             f->boundary_scale_min, f->boundary_scale_max));
+            boundary = learning::loadPushBoundaryJson(f->push_boundary);
+        }
         std::unique_ptr<learning::RecoveryDevice> device;
         if (!f->device.empty())
             device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
@@ -82,9 +104,17 @@ Runner addEvaluateCommand(CLI::App& app) {
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
-        // Four equal magnitude bins over [min, max] (0-200 ... 600-800 N for the training distribution).
-        const double w = (pushMax - pushMin) / 4;
-        const double bins[5] = {pushMin, pushMin + w, pushMin + 2 * w, pushMin + 3 * w, pushMax + 1e-7};
+        // Four equal bins of the magnitude over [min, max] (0-200 ... 600-800 N for the training
+        // distribution), or near a boundary of its scale.
+        const double lo = nearBoundary ? f->boundary_scale_min : pushMin;
+        const double hi = nearBoundary ? f->boundary_scale_max : pushMax;
+        const double w = (hi - lo) / 4;
+        const double bins[5] = {lo, lo + w, lo + 2 * w, lo + 3 * w, hi + 1e-7};
+        const char* binKey = nearBoundary ? "survival_rate_by_boundary_scale" : "survival_rate_by_magnitude";
+        std::array<std::string, 4> binLabel;
+        for (int b = 0; b < 4; ++b)
+            binLabel[b] = nearBoundary ? fmt::format("{:.3g}-{:.3g}", bins[b], bins[b + 1] - 1e-7)
+                                       : fmt::format("{:.0f}-{:.0f}", bins[b], std::floor(bins[b + 1]));
         struct Tally {
             std::array<int, 4> n{}, ok{};
             int survived = 0, fellBefore = 0;
@@ -94,12 +124,11 @@ Runner addEvaluateCommand(CLI::App& app) {
                 survived += alive;
                 fellBefore += fellFirst;
             }
-            void write(nlohmann::json& j, int pushes, const double* edges) const {
+            void write(nlohmann::json& j, int pushes, const char* key, const std::array<std::string, 4>& labels) const {
                 j["survival_rate"] = static_cast<double>(survived) / pushes;
                 j["fell_before_push"] = fellBefore;
                 for (int b = 0; b < 4; ++b)
-                    j["survival_rate_by_magnitude"][fmt::format("{:.0f}-{:.0f}", edges[b], std::floor(edges[b + 1]))] =
-                        n[b] ? nlohmann::json(static_cast<double>(ok[b]) / n[b]) : nlohmann::json(nullptr);
+                    j[key][labels[b]] = n[b] ? nlohmann::json(static_cast<double>(ok[b]) / n[b]) : nlohmann::json(nullptr);
             }
         };
         Tally alone, assisted;
@@ -114,12 +143,17 @@ Runner addEvaluateCommand(CLI::App& app) {
             // time (a random start phase and a random instant within one gait cycle after the warm-up).
             const double phase = u01(rng) * ref.getPeriod();
             model::Push p;
-            p.magnitude = pushMin + (pushMax - pushMin) * u01(rng);
+            // The draws in this order whatever the distribution (a seed keeps its phases and directions).
+            const double uMagnitude = u01(rng);
             p.direction = (2 * u01(rng) - 1) * directionMax * SimTK::Pi / 180.0;
+            const double scale = f->boundary_scale_min + (f->boundary_scale_max - f->boundary_scale_min) * uMagnitude;
+            p.magnitude = nearBoundary ? std::clamp(scale * boundary.magnitudeAt(p.direction), pushMin, pushMax)
+                                       : pushMin + (pushMax - pushMin) * uMagnitude;
             p.start = f->warmup + u01(rng) * ref.getPeriod();
             p.duration = pushDuration;
+            const double binned = nearBoundary ? scale : p.magnitude;
             int b = 0;
-            while (b < 3 && p.magnitude >= bins[b + 1]) ++b;
+            while (b < 3 && binned >= bins[b + 1]) ++b;
             auto trial = [&](learning::RecoveryController* exo) {
                 SimTK::State s = s0;
                 model::applyReferencePose(sys, ref.sample(phase), s);
@@ -149,6 +183,7 @@ Runner addEvaluateCommand(CLI::App& app) {
             if (alive != aliveWith) {
                 nlohmann::json push = {{"trial", k},
                                        {"magnitude_N", p.magnitude},
+                                       {"boundary_scale", nearBoundary ? nlohmann::json(scale) : nlohmann::json(nullptr)},
                                        {"direction_deg", p.direction * 180.0 / SimTK::Pi},
                                        {"start_s", p.start},
                                        {"start_phase_s", phase},
@@ -163,11 +198,15 @@ Runner addEvaluateCommand(CLI::App& app) {
         j["seed"] = f->seed;
         j["push_distribution"] = {{"min_N", pushMin}, {"max_N", pushMax}, {"direction_max_deg", directionMax},
                                   {"duration_s", pushDuration}};
-        alone.write(j, f->pushes, bins);
+        if (nearBoundary)
+            j["push_distribution"]["boundary"] = {{"file", f->push_boundary},
+                                                  {"scale_min", f->boundary_scale_min},
+                                                  {"scale_max", f->boundary_scale_max}};
+        alone.write(j, f->pushes, binKey, binLabel);
         if (device) {
             nlohmann::json& d = j["with_device"];
             d["device"] = f->device;
-            assisted.write(d, f->pushes, bins);
+            assisted.write(d, f->pushes, binKey, binLabel);
             d["saved_by_device"] = saved;  // fell without the device, survived with it
             d["lost_with_device"] = lost;  // survived without, fell with it
             d["max_exo_torque_Nm"] = maxTorque;

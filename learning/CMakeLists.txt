@@ -20,6 +20,7 @@ exoguard_library(learning
     mpi_context.cpp
     policy_evaluation.cpp
     policy_export.cpp
+    push_boundary.cpp
     ppo_config.cpp
     ppo_loss.cpp
     ppo_trainer.cpp

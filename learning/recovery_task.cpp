@@ -1,6 +1,8 @@
 #include "learning/recovery_task.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -79,6 +81,39 @@ model::ExoVariant RecoveryTaskConfig::getExoVariant() const {
 int RecoveryTaskConfig::getObservationSize() const { return model::sensorFeatureCount(getSensorSet()); }
 int RecoveryTaskConfig::getActionSize() const { return model::exoActuatorCount(getExoVariant()); }
 
+namespace {
+void readPushBoundary(StrictTable& t, RecoveryTaskConfig& c) {
+    const bool file = t.has("push_boundary_file");
+    const bool inline_ = t.has("push_boundary_directions_deg") || t.has("push_boundary_N");
+    if (file && inline_)
+        throw InputError(fmt::format("{}: and push_boundary_directions_deg / push_boundary_N both given: expected one of them",
+                                     t.where("push_boundary_file")));
+    if (file) {
+        std::filesystem::path p = t.getString("push_boundary_file", "");
+        if (p.is_relative()) p = std::filesystem::path(t.file()).parent_path() / p;
+        c.push_boundary = loadPushBoundaryJson(p.string());
+    } else if (inline_) {
+        c.push_boundary = PushBoundary(t.getDoubleArray("push_boundary_directions_deg"), t.getDoubleArray("push_boundary_N"),
+                                       t.where("push_boundary_directions_deg") + " / push_boundary_N");
+    }
+    c.push_boundary_scale_min = t.getDoubleIn("push_boundary_scale_min", c.push_boundary_scale_min, 1e-3, 100, "");
+    c.push_boundary_scale_max =
+        t.getDoubleIn("push_boundary_scale_max", c.push_boundary_scale_max, c.push_boundary_scale_min, 100, "");
+}
+
+std::string formatArray(const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.17g}", i ? ", " : "", v[i]);
+    return s + "]";
+}
+}  // namespace
+
+double RecoveryTaskConfig::drawPushMagnitude(double u, double direction) const {
+    if (push_boundary.empty()) return push_min + (push_max - push_min) * u;
+    const double scale = push_boundary_scale_min + (push_boundary_scale_max - push_boundary_scale_min) * u;
+    return std::clamp(scale * push_boundary.magnitudeAt(direction), push_min, push_max);
+}
+
 void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
     c.sensors = t.getString("sensors", c.sensors);
     model::parseSensorSet(c.sensors, t.where("sensors"));
@@ -106,6 +141,7 @@ void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
     c.push_duration = t.getDoubleIn("push_duration", c.push_duration, 1e-3, 10, "s");
     c.push_time_min = t.getDoubleIn("push_time_min", c.push_time_min, 0, 3600, "s");
     c.push_time_max = t.getDoubleIn("push_time_max", c.push_time_max, c.push_time_min, 3600, "s");
+    readPushBoundary(t, c);
     c.detection_window = t.getDoubleIn("detection_window", c.detection_window, 0.002, 60, "s");
     c.max_active_seconds = t.getDoubleIn("max_active_seconds", c.max_active_seconds, 0.002, 3600, "s");
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
@@ -144,6 +180,11 @@ std::string formatRecoveryTaskConfig(const RecoveryTaskConfig& c) {
     o << fmt::format("push_min = {:.17g}\npush_max = {:.17g}\npush_direction_max = {:.17g}\npush_duration = {:.17g}\n"
                      "push_time_min = {:.17g}\npush_time_max = {:.17g}\n",
                      c.push_min, c.push_max, c.push_direction_max, c.push_duration, c.push_time_min, c.push_time_max);
+    if (!c.push_boundary.empty())
+        o << fmt::format("push_boundary_directions_deg = {}\npush_boundary_N = {}\n",
+                         formatArray(c.push_boundary.getDirectionsDeg()), formatArray(c.push_boundary.getMagnitudesN()));
+    o << fmt::format("push_boundary_scale_min = {:.17g}\npush_boundary_scale_max = {:.17g}\n", c.push_boundary_scale_min,
+                     c.push_boundary_scale_max);
     o << fmt::format("detection_window = {:.17g}\nmax_active_seconds = {:.17g}\nmax_com_deviation = {:.17g}\n"
                      "max_reset_attempts = {}\n",
                      c.detection_window, c.max_active_seconds, c.max_com_deviation, c.max_reset_attempts);
@@ -304,8 +345,10 @@ void RecoveryEnv::drawFreshStart() {
         // Steady walking: the walker from the reference pose and velocity at a random phase.
         const double clipStart = u01(m_rng) * m_reference->getPeriod();
         m_clipStart = clipStart;
-        m_push.magnitude = c.push_min + (c.push_max - c.push_min) * u01(m_rng);
+        // Two draws in this order whatever the distribution (the seeds of old runs keep their pushes).
+        const double uMagnitude = u01(m_rng);
         m_push.direction = (2 * u01(m_rng) - 1) * c.push_direction_max * SimTK::Pi / 180.0;
+        m_push.magnitude = c.drawPushMagnitude(uMagnitude, m_push.direction);
         m_push.start = c.push_time_min + (c.push_time_max - c.push_time_min) * u01(m_rng);
         m_push.duration = c.push_duration;
         SimTK::State s = m_initial;
@@ -332,9 +375,11 @@ void RecoveryEnv::drawFreshStart() {
         ++(fell ? m_stats->fell_before_gate : m_stats->missed_starts);
     }
     throw std::runtime_error(fmt::format(
-        "RecoveryEnv: the gate did not switch on in {} starts (on_probability {}, pushes {}-{} N): is the predictor "
-        "for these sensors, and does the walking policy walk?",
-        c.max_reset_attempts, c.gate_config.on_probability, c.push_min, c.push_max));
+        "RecoveryEnv: the gate did not switch on in {} starts (on_probability {}, pushes {}-{} N{}): is the "
+        "predictor for these sensors, and does the walking policy walk?",
+        c.max_reset_attempts, c.gate_config.on_probability, c.push_min, c.push_max,
+        c.push_boundary.empty() ? std::string()
+                                : fmt::format(", {}-{} x the boundary", c.push_boundary_scale_min, c.push_boundary_scale_max)));
 }
 
 StepResult RecoveryEnv::step(const Eigen::VectorXd& action) {

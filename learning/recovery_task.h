@@ -18,6 +18,7 @@
 
 #include "learning/environment.h"
 #include "learning/exported_policy.h"
+#include "learning/push_boundary.h"
 #include "learning/walk_task.h"
 #include "model/human_exo_system.h"
 #include "model/push.h"
@@ -122,6 +123,16 @@ struct RecoveryTaskConfig {
     double push_duration = 0.050;     ///< [s]
     double push_time_min = 0.8;       ///< [s] after the start
     double push_time_max = 1.6;       ///< [s]
+    /// Pushes near a stability region's boundary instead (empty: uniform in [push_min, push_max]): the
+    /// magnitude is the boundary's in the drawn direction times a scale uniform in
+    /// [push_boundary_scale_min, push_boundary_scale_max], clamped to [push_min, push_max]. TOML: either
+    /// push_boundary_file (a region's JSON, relative to the config file) or push_boundary_directions_deg
+    /// with push_boundary_N (what device.toml records).
+    PushBoundary push_boundary;
+    double push_boundary_scale_min = 1.0;  ///< [], > 0
+    double push_boundary_scale_max = 1.0;  ///< [], >= push_boundary_scale_min
+    /// The magnitude of a push in `direction` [rad] for a uniform draw `u` in [0, 1).
+    double drawPushMagnitude(double u, double direction) const;
     double detection_window = 1.0;    ///< [s] after the push for the gate to switch on; else the start is redrawn
     double max_active_seconds = 3.0;  ///< [s] of policy on that end an episode (truncation)
     double max_com_deviation = 1.0;   ///< horizontal COM distance from the reference ending the episode [m]

@@ -142,9 +142,9 @@ struct RegionExperimentOptions {
   double push_duration = 0.040;   ///< [s], the paper's evaluation pushes
   int directions = 72;            ///< over 360 deg, 3..3600
   double resolution_N = 10.0;     ///< bisection bracket [N], > 0
-  /// Largest push tried [N]. 3000 N for 40 ms (120 N s, about 1.6 m/s for 76.7 kg) lies beyond the shipped
-  /// walker's boundary in 11 of 12 directions; 1000 N, the old default, censored 8 of 12 (learning/README.md).
-  double max_magnitude_N = 3000.0;
+  /// Largest push tried [N]. The shipped walker's boundary at 30 % of the left swing reaches 3 344 N (at
+  /// 70 deg, searched to 8000 N); 3000 N censored 3 of 36 directions there, 1000 N 8 of 12 (validation/README.md).
+  double max_magnitude_N = 5000.0;
   double warmup = 1.0;            ///< [s] of walking before the interval the onset is in may start
   double settle = 4.0;            ///< [s] after the push's end that the walker must stay up
   int threads = 1;                ///< simulations in parallel on this process, 1..64

@@ -56,3 +56,6 @@ exoguard_add_test(learning_recovery SOURCES test_recovery.cpp LABELS unit DEPS e
 # The fall predictor (issue 7).
 exoguard_add_test(learning_fall_predictor SOURCES test_fall_predictor.cpp LABELS unit DEPS exoguard::learning exoguard::libsvm)
 exoguard_add_test(learning_fall_dataset SOURCES test_fall_dataset.cpp LABELS unit DEPS exoguard::learning)
+
+# Pushes near a stability region's boundary (issue 8's recovery task): interpolation, files, config.
+exoguard_add_test(learning_push_boundary SOURCES test_push_boundary.cpp LABELS unit DEPS exoguard::learning)
