@@ -44,6 +44,10 @@ Runner addStabilityCommand(CLI::App& app) {
     cmd->add_option("--directions", r.directions, "Number of directions over 360 deg")->capture_default_str();
     cmd->add_option("--resolution", r.resolution_N, "Magnitude resolution [N]")->capture_default_str();
     cmd->add_option("--max", r.max_magnitude_N, "Largest magnitude tried [N]")->capture_default_str();
+    cmd->add_option("--ladder-step", r.ladder_step_N,
+                    "Pushes go up in steps of this [N] to the first fall, then bisection to --resolution; 0: bisection "
+                    "on [0, --max] (assumes survival is monotone in magnitude)")
+        ->capture_default_str();
     cmd->add_option("--duration", r.push_duration, "Push duration [s]")->capture_default_str();
     cmd->add_option("--threads", r.threads, "Simulations in parallel on each rank")->capture_default_str();
     cmd->add_option("--warmup", r.warmup, "Walking before the interval of the push may start [s]")->capture_default_str();

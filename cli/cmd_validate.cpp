@@ -157,6 +157,9 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--stability-resolution", ex.region.resolution_N, "Magnitude resolution of the regions [N]")
         ->capture_default_str();
     cmd->add_option("--stability-max", ex.region.max_magnitude_N, "Largest push of the regions [N]")->capture_default_str();
+    cmd->add_option("--stability-ladder-step", ex.region.ladder_step_N,
+                    "Ladder step of the regions' search [N] (exoguard stability --ladder-step); 0: bisection")
+        ->capture_default_str();
     cmd->add_option("--stability-warmup", ex.region.warmup, "Walking before the pushed swing or cycle may start [s]")
         ->capture_default_str();
     cmd->add_option("--stability-settle", ex.region.settle, "Walking after a push that counts as survived [s]")

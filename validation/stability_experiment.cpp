@@ -281,6 +281,8 @@ bool isLaunchedWithSeveralRanks() {
 
 nlohmann::ordered_json RegionExperimentResult::toJson() const {
   nlohmann::ordered_json j = regionToJson(region);
+  j["search"] = ladder_step_N > 0 ? "ladder" : "bisection";
+  j["ladder_step_N"] = ladder_step_N;
   j["push_time_s"] = onset.time;
   j["push_interval_s"] = {onset.interval_start, onset.interval_end};
   j["exhaustive_grid_evaluations"] = exhaustive_grid_evaluations;
@@ -305,7 +307,12 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
   if (!(o.max_magnitude_N > o.resolution_N && o.max_magnitude_N <= 1e5))
     throw InputError(fmt::format("max magnitude = {} N: expected more than the resolution ({} N) and <= 1e5 N",
                                  o.max_magnitude_N, o.resolution_N));
+  if (!(o.ladder_step_N == 0 || (o.ladder_step_N >= o.resolution_N && o.ladder_step_N <= o.max_magnitude_N)))
+    throw InputError(fmt::format("ladder step = {} N: expected 0 (bisection) or between the resolution ({} N) and the "
+                                 "max magnitude ({} N)",
+                                 o.ladder_step_N, o.resolution_N, o.max_magnitude_N));
   RegionExperimentResult res;
+  res.ladder_step_N = o.ladder_step_N;
   res.onset = scene.findPushOnset(o.timing, o.phase_pct, o.warmup);
   res.threads = o.threads;
   const PushBrancher brancher(scene, res.onset.time, o.threads);
@@ -325,6 +332,7 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
     return !r.fell && !r.diverged;
   };
   RegionSearchOptions search;
+  search.ladder_step_N = o.ladder_step_N;
   search.run_tasks = [&](std::vector<std::function<void()>>& tasks) {
     std::atomic<std::size_t> next{0};
     std::exception_ptr error;

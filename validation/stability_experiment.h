@@ -145,6 +145,10 @@ struct RegionExperimentOptions {
   /// Largest push tried [N]. The shipped walker's boundary at 30 % of the left swing reaches 3 344 N (at
   /// 70 deg, searched to 8000 N); 3000 N censored 3 of 36 directions there, 1000 N 8 of 12 (validation/README.md).
   double max_magnitude_N = 5000.0;
+  /// Rung spacing [N] of the ladder search (searchDirectionLadder: the first failure going up from 0 N,
+  /// refined to resolution_N); 0 = bisection on [0, max_magnitude_N], which assumes monotone survival and
+  /// whose result moved with the limit where the walker's survival is not monotone (validation/README.md).
+  double ladder_step_N = 250.0;
   double warmup = 1.0;            ///< [s] of walking before the interval the onset is in may start
   double settle = 4.0;            ///< [s] after the push's end that the walker must stay up
   int threads = 1;                ///< simulations in parallel on this process, 1..64
@@ -159,14 +163,15 @@ struct RegionExperimentResult {
   long long exhaustive_grid_evaluations = 0;  ///< exhaustiveGridEvaluations of the same region
   double wall_seconds = 0;  ///< of the whole computation (approach, unpushed check, search)
   int ranks = 1, threads = 1;
-  /// {"area_N2", "evaluations", "max_survived_N_by_direction", push_time_s, phase_pct, timing,
+  double ladder_step_N = 0;  ///< the options' (0: bisection)
+  /// {"area_N2", "evaluations", "max_survived_N_by_direction", search, ladder_step_N, push_time_s, phase_pct, timing,
   ///  push_duration_s, device, exhaustive_grid_evaluations, evaluations_vs_grid, wall_seconds, ranks, threads}
   nlohmann::ordered_json toJson() const;
 };
 
 /// Checks the options (InputError naming the field), finds the onset, verifies that the unpushed
 /// walker stays up for the settle time (InputError otherwise: the region would be empty by
-/// definition, not by the pushes), and searches every direction by bisection.
+/// definition, not by the pushes), and searches every direction (ladder or bisection).
 RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, const RegionExperimentOptions& options);
 
 /// True when this process was started by mpirun/mpiexec with more than one rank (Open MPI or PMI

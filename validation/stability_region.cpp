@@ -94,6 +94,52 @@ DirectionSearch searchDirection(const SurvivalFunction& survives, double directi
   return s;
 }
 
+DirectionSearch searchDirectionLadder(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
+                                      double step_N, double resolution_N, LowerBound lower_bound) {
+  checkSearchArguments(survives, direction_rad, lo_N, hi_N, resolution_N);
+  if (!(std::isfinite(step_N) && step_N > 0))
+    throw InputError(fmt::format("stability region: ladder step = {} N, expected a finite value > 0 N", step_N));
+  DirectionSearch s;
+  s.direction_rad = direction_rad;
+  const auto evaluate = [&](double magnitude_N) {
+    const bool ok = survives(direction_rad, magnitude_N);
+    s.queries.push_back({direction_rad, magnitude_N, ok});
+    ++s.evaluations;
+    return ok;
+  };
+  if (lower_bound == LowerBound::Checked && !evaluate(lo_N)) {
+    s.max_survived_N = 0;
+    s.min_failed_N = lo_N;
+    return s;
+  }
+  // Up the ladder: a is the last rung survived (or lo), b the first failed one.
+  double a = lo_N, b = hi_N;
+  for (long long k = 1;; ++k) {
+    const double rung = std::min(lo_N + static_cast<double>(k) * step_N, hi_N);
+    if (!evaluate(rung)) {
+      b = rung;
+      break;
+    }
+    a = rung;
+    if (rung >= hi_N) {
+      s.max_survived_N = hi_N;
+      s.min_failed_N = std::numeric_limits<double>::infinity();
+      return s;
+    }
+  }
+  while (b - a > resolution_N) {
+    const double m = a + 0.5 * (b - a);
+    if (!(m > a && m < b)) break;
+    if (evaluate(m))
+      a = m;
+    else
+      b = m;
+  }
+  s.max_survived_N = a;
+  s.min_failed_N = b;
+  return s;
+}
+
 double findMaxSurvivedMagnitude(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
                                 double resolution_N, int* evaluations, LowerBound lower_bound) {
   const DirectionSearch s = searchDirection(survives, direction_rad, lo_N, hi_N, resolution_N, lower_bound);
@@ -123,6 +169,9 @@ StabilityRegion computeStabilityRegion(const SurvivalFunction& survives, int n_d
   const std::vector<double> all = makeRegionDirections(n_directions);
   // Checked once here, so that a bad argument is reported before any simulation runs.
   checkSearchArguments(survives, 0.0, options.min_magnitude_N, max_magnitude_N, resolution_N);
+  if (!(std::isfinite(options.ladder_step_N) && options.ladder_step_N >= 0))
+    throw InputError(fmt::format("stability region: ladder_step_N = {} N, expected 0 (bisection) or a finite value > 0 N",
+                                 options.ladder_step_N));
   std::vector<int> indices = options.direction_indices;
   if (indices.empty()) {
     indices.resize(all.size());
@@ -145,8 +194,11 @@ StabilityRegion computeStabilityRegion(const SurvivalFunction& survives, int n_d
   for (std::size_t k = 0; k < indices.size(); ++k) {
     const double direction = all[static_cast<std::size_t>(indices[k])];
     tasks.emplace_back([&, k, direction] {
-      results[k] = searchDirection(survives, direction, options.min_magnitude_N, max_magnitude_N, resolution_N,
-                                   options.lower_bound);
+      results[k] = options.ladder_step_N > 0
+                       ? searchDirectionLadder(survives, direction, options.min_magnitude_N, max_magnitude_N,
+                                               options.ladder_step_N, resolution_N, options.lower_bound)
+                       : searchDirection(survives, direction, options.min_magnitude_N, max_magnitude_N, resolution_N,
+                                         options.lower_bound);
       done[k] = 1;
     });
   }

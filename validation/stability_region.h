@@ -73,6 +73,18 @@ struct DirectionSearch {
 DirectionSearch searchDirection(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
                                 double resolution_N, LowerBound lower_bound = LowerBound::Assumed);
 
+/// The first failure on a ladder of magnitudes: lo + step, lo + 2 step, ... (the last rung clipped to
+/// hi) until the walker falls, then bisection between the last rung survived and the first failed one
+/// down to @p resolution_N. Unlike searchDirection it does not assume monotone survival above the first
+/// failure: every magnitude it tried below the result survived, and the result does not depend on hi
+/// unless every rung survives (then hi, as searchDirection's censored case). It can step over a failing
+/// interval narrower than @p step_N. ceil((t − lo)/step) + ceil(log2(step/resolution)) evaluations for a
+/// threshold t (one fewer bisection when the step is a power-of-two multiple of the resolution).
+/// @param step_N  rung spacing (N), > 0, finite
+/// @throws InputError as searchDirection, and on a bad step.
+DirectionSearch searchDirectionLadder(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
+                                      double step_N, double resolution_N, LowerBound lower_bound = LowerBound::Assumed);
+
 /// searchDirection's max_survived_N; adds its number of evaluations to @p *evaluations if given.
 double findMaxSurvivedMagnitude(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
                                 double resolution_N, int* evaluations = nullptr,
@@ -105,6 +117,8 @@ struct RegionSearchOptions {
   /// distributed run gives each rank a disjoint subset and merges the parts with mergeRegions.
   std::vector<int> direction_indices;
   TaskRunner run_tasks;  ///< empty = the directions one after another on this thread
+  /// > 0: searchDirectionLadder with this rung spacing (N); 0: searchDirection (bisection on [lo, max]).
+  double ladder_step_N = 0;
 };
 
 /// The i-th of @p n_directions evenly spaced directions: −π + 2π i / n (rad). 0 <= i < n.
@@ -112,7 +126,8 @@ double getRegionDirection(int index, int n_directions);
 /// All n: −π (inclusive) to π (exclusive), step 2π/n. @throws InputError if n_directions < 1.
 std::vector<double> makeRegionDirections(int n_directions);
 
-/// Searches each direction (searchDirection on [options.min_magnitude_N, max_magnitude_N]) and
+/// Searches each direction (searchDirection, or searchDirectionLadder when options.ladder_step_N > 0,
+/// on [options.min_magnitude_N, max_magnitude_N]) and
 /// assembles the region. Same function and arguments ⇒ the same region, bit for bit, whatever
 /// options.run_tasks does.
 /// @param n_directions  >= 1 (the area needs >= 3)

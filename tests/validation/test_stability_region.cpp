@@ -3,7 +3,8 @@
 // number of evaluations against the closed forms, polygon areas against exact ones (regular N-gon
 // N/2 r² sin(2π/N), a square, an off-centre rectangle and circle against a Cartesian shoelace),
 // determinism (twice, reordered, threaded, split and merged), the CSV/JSON fields by name and the figure.
-// Does not prove: anything about a simulated walker (monotone survival in magnitude is assumed, not tested).
+// The ladder search's first failure on a survival function that is not monotone.
+// Does not prove: anything about a simulated walker.
 #define BOOST_TEST_MODULE validation_stability_region
 #include <boost/test/unit_test.hpp>
 
@@ -101,6 +102,66 @@ BOOST_AUTO_TEST_CASE(bisection_finds_a_known_threshold_within_the_resolution) {
       BOOST_TEST(seen);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(ladder_finds_the_first_failure_and_its_cost) {
+  // Monotone survival: the same threshold within the resolution, at ceil(t / step) rungs plus the
+  // bisection of one step (250 N down to <= 10 N: 5 halvings).
+  for (double deg : {-180.0, -90.0, 0.0, 37.0, 179.0}) {
+    const double th = deg * M_PI / 180.0;
+    const double t = threshold_N(th);
+    const ev::DirectionSearch s = ev::searchDirectionLadder(survivesSynthetic, th, 0.0, 5000.0, 250.0, 10.0);
+    BOOST_TEST_CONTEXT("direction " << deg << " deg, threshold " << t << " N") {
+      BOOST_TEST(s.max_survived_N < t);
+      BOOST_TEST(t - s.max_survived_N <= 10.0);
+      BOOST_TEST(s.min_failed_N >= t);
+      BOOST_TEST(s.evaluations == static_cast<int>(std::ceil(t / 250.0)) + 5);
+      BOOST_TEST(s.queries.size() == static_cast<std::size_t>(s.evaluations));
+      // Every magnitude tried below the result survived.
+      for (const auto& q : s.queries)
+        if (q.magnitude_N <= s.max_survived_N) BOOST_TEST(q.survived);
+    }
+  }
+  // Not monotone: falls in [400, 600) N, survives again from 600 N to 1400 N. Bisection on [0, 2000]
+  // probes 1000 N (survived) and returns 1400 N -ish; the ladder finds the first failure at 400 N, and
+  // its result does not depend on the limit.
+  const auto island = [](double, double f) { return f < 400.0 || (f >= 600.0 && f < 1400.0); };
+  const ev::DirectionSearch bis = ev::searchDirection(island, 0.0, 0.0, 2000.0, 10.0);
+  BOOST_TEST(bis.max_survived_N > 1000.0);
+  for (double hi : {2000.0, 3000.0, 5000.0}) {
+    const ev::DirectionSearch lad = ev::searchDirectionLadder(island, 0.0, 0.0, hi, 250.0, 10.0);
+    BOOST_TEST(lad.max_survived_N < 400.0);
+    BOOST_TEST(400.0 - lad.max_survived_N <= 10.0);
+    BOOST_TEST(lad.min_failed_N >= 400.0);
+  }
+  // A failing interval narrower than the step between two rungs is stepped over (documented).
+  const auto narrow = [](double, double f) { return f < 260.0 || f >= 490.0; };
+  BOOST_TEST(ev::searchDirectionLadder(narrow, 0.0, 0.0, 1000.0, 250.0, 10.0).max_survived_N == 1000.0);
+  // Survives every rung: hi, censored; the last rung is clipped to hi.
+  const ev::DirectionSearch all = ev::searchDirectionLadder([](double, double) { return true; }, 0.0, 0.0, 900.0, 250.0, 10.0);
+  BOOST_TEST(all.max_survived_N == 900.0);
+  BOOST_TEST(all.evaluations == 4);  // 250, 500, 750, 900
+  BOOST_TEST(all.queries.back().magnitude_N == 900.0);
+  BOOST_TEST(std::isinf(all.min_failed_N));
+  // Falls at the first rung: bisection of [0, step].
+  const ev::DirectionSearch none = ev::searchDirectionLadder([](double, double f) { return f < 55.0; }, 0.0, 0.0, 900.0, 250.0, 10.0);
+  BOOST_TEST(none.max_survived_N < 55.0);
+  BOOST_TEST(55.0 - none.max_survived_N <= 10.0);
+  // Checked lower bound that fails: 0 N after one evaluation.
+  const ev::DirectionSearch lo =
+      ev::searchDirectionLadder([](double, double) { return false; }, 0.0, 100.0, 900.0, 250.0, 10.0, ev::LowerBound::Checked);
+  BOOST_TEST(lo.max_survived_N == 0.0);
+  BOOST_TEST(lo.evaluations == 1);
+  checkInputError([] { ev::searchDirectionLadder(survivesSynthetic, 0.0, 0.0, 900.0, 0.0, 10.0); }, "ladder step = 0");
+  checkInputError([] { ev::searchDirectionLadder(survivesSynthetic, 0.0, 0.0, 900.0, -5.0, 10.0); }, "ladder step = -5");
+  // The region search uses it when asked, and its regions are as deterministic.
+  ev::RegionSearchOptions o;
+  o.ladder_step_N = 250.0;
+  const ev::StabilityRegion a = ev::computeStabilityRegion(island, 12, 5000.0, 10.0, o);
+  checkIdentical(a, ev::computeStabilityRegion(island, 12, 5000.0, 10.0, o));
+  for (double r : a.max_survived_N) BOOST_TEST(r < 400.0);
+  o.ladder_step_N = -1;
+  checkInputError([&] { ev::computeStabilityRegion(island, 12, 5000.0, 10.0, o); }, "ladder_step_N = -1");
 }
 
 BOOST_AUTO_TEST_CASE(evaluations_grow_as_log2_of_range_over_resolution) {
