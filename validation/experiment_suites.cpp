@@ -116,15 +116,20 @@ void addRegionMetrics(Section& s, const Thresholds& th, const std::string& prefi
                        fmt::format("push onset (interval {:.3f}-{:.3f} s of the unpushed walk)", r.onset.interval_start,
                                    r.onset.interval_end)});
   s.metrics.push_back({prefix + ".simulations", static_cast<double>(r.region.evaluations), "1",
-                       fmt::format("pushed simulations of the bisection ({} on an exhaustive grid)",
-                                   r.exhaustive_grid_evaluations)});
+                       fmt::format("pushed simulations of the {} search ({} on an exhaustive grid)",
+                                   r.ladder_step_N > 0 ? "ladder" : "bisection", r.exhaustive_grid_evaluations)});
   s.metrics.push_back({prefix + ".wall_time", r.wall_seconds, "s", "wall time of the region"});
 }
 
 std::string regionSettings(const RegionExperimentOptions& o) {
+  const std::string search =
+      o.ladder_step_N > 0
+          ? fmt::format("the first fall on a ladder of {} N steps, refined by bisection", o.ladder_step_N)
+          : std::string("bisection (assumes survival monotone in magnitude)");
   return fmt::format("{} directions, {} N resolution, magnitudes up to {} N, {} ms pushes on the pelvis parallel to the "
-                     "ground; survived = no fall within {} s after the push; every push branches from one saved walk.",
-                     o.directions, o.resolution_N, o.max_magnitude_N, o.push_duration * 1000, o.settle);
+                     "ground; survived = no fall within {} s after the push; boundary = {}; every push branches from "
+                     "one saved walk.",
+                     o.directions, o.resolution_N, o.max_magnitude_N, o.push_duration * 1000, o.settle, search);
 }
 
 std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }
