@@ -33,12 +33,12 @@ def fnv1a64(data: bytes) -> int:
 
 
 def main(argv):
-    if len(argv) not in (5, 6):
+    if len(argv) not in (4, 5):
         sys.exit(__doc__)
     src, dst = argv[0], argv[1]
     try:
         tau = [float(argv[2]), float(argv[3])]
-        on = float(argv[4]) if len(argv) == 6 else None
+        on = float(argv[4]) if len(argv) == 5 else None
     except ValueError as e:
         sys.exit(f"constant_torque_device: {e}: TAU_0, TAU_1 and ON_PROBABILITY must be numbers")
     if on is not None and not 0 < on < 1:
