@@ -13,6 +13,7 @@
 #include "cli/policy_setup.h"
 #include "controllers/rollout.h"
 #include "learning/exported_policy.h"
+#include "learning/paired_outcomes.h"
 #include "learning/push_boundary.h"
 #include "learning/recovery_controller.h"
 #include "learning/recovery_device.h"
@@ -209,6 +210,8 @@ Runner addEvaluateCommand(CLI::App& app) {
             assisted.write(d, f->pushes, binKey, binLabel);
             d["saved_by_device"] = saved;  // fell without the device, survived with it
             d["lost_with_device"] = lost;  // survived without, fell with it
+            // Whether the device's saved/lost split could be chance (exact McNemar on the discordant pairs).
+            d["mcnemar_exact_p"] = learning::calcMcNemarExactP(static_cast<int>(saved.size()), static_cast<int>(lost.size()));
             d["max_exo_torque_Nm"] = maxTorque;
             d["trials_device_switched_on"] = trialsOn;
             d["trials_with_more_than_one_switch_on"] = chattering;

@@ -18,6 +18,7 @@ exoguard_library(learning
     lr_schedule.cpp
     mlp.cpp
     mpi_context.cpp
+    paired_outcomes.cpp
     policy_evaluation.cpp
     policy_export.cpp
     push_boundary.cpp

@@ -59,3 +59,4 @@ exoguard_add_test(learning_fall_dataset SOURCES test_fall_dataset.cpp LABELS uni
 
 # Pushes near a stability region's boundary (issue 8's recovery task): interpolation, files, config.
 exoguard_add_test(learning_push_boundary SOURCES test_push_boundary.cpp LABELS unit DEPS exoguard::learning)
+exoguard_add_test(learning_paired_outcomes SOURCES test_paired_outcomes.cpp LABELS unit DEPS exoguard::learning)
