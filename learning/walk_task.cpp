@@ -36,6 +36,12 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
+    if (auto pd = t.getTable("pd_gain_scale")) {
+        c.pd_gain_scale.clear();
+        for (const std::string& name : pd->keys())
+            c.pd_gain_scale.emplace_back(name, pd->requireDoubleIn(name, 0.01, 10, ""));
+        pd->finish();
+    }
     t.finish();
 }
 
@@ -105,6 +111,13 @@ WalkTask::WalkTask(const model::HumanExoSystem& system, const model::ReferenceMo
     : m_system(system), m_reference(reference), m_config(std::move(config)), m_gains(controllers::defaultPdGains()),
       m_delay(model::delayInSteps(m_config.observation_delay, system.getConfig().integrator.control_interval,
                                   "[env] observation_delay")) {
+    for (const auto& [name, factor] : m_config.pd_gain_scale) {
+        const int i = system.findCoordinate(name);
+        if (i < 0)
+            throw InputError(fmt::format("[env] pd_gain_scale: '{}' is not an actuated coordinate (e.g. hip_flexion_l)", name));
+        m_gains.kp[i] *= factor;
+        m_gains.kd[i] *= factor;
+    }
     m_scratch = system.makeDefaultState();
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +53,10 @@ struct WalkTaskConfig {
     double push_interval_min = 2.0, push_interval_max = 4.0;  ///< between pushes [s]
     double max_com_deviation = 1.0;   ///< horizontal COM distance from the reference ending the episode [m]
     std::string exo = "none";         ///< the walking policy learns without a device
+    /// Factors on the default PD gains (controllers::defaultPdGains) of named coordinates, kp and kd
+    /// alike so that each joint's damping ratio stays: TOML `pd_gain_scale = { hip_flexion_l = 0.5 }`,
+    /// each in [0.01, 10]. A name that is not an actuated coordinate is an error when the task is built.
+    std::vector<std::pair<std::string, double>> pd_gain_scale;
 };
 
 /// Reads [env] strictly (unknown keys are errors naming them).

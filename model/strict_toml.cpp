@@ -36,6 +36,12 @@ std::string StrictTable::where(const std::string& key) const {
 
 bool StrictTable::has(const std::string& key) const { return m_table->contains(key); }
 
+std::vector<std::string> StrictTable::keys() const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : *m_table) out.emplace_back(k.str());
+    return out;
+}
+
 const toml::node& StrictTable::require(const std::string& key) {
     const toml::node* n = m_table->get(key);
     if (!n) {

@@ -35,6 +35,9 @@ public:
     std::vector<StrictTable> getTableArray(const std::string& key);
     std::optional<StrictTable> getTable(const std::string& key);
 
+    /// The table's keys, in the file's order (for tables keyed by names, e.g. coordinates).
+    std::vector<std::string> keys() const;
+
     /// Throws InputError if any key was not read.
     void finish() const;
 

@@ -1,12 +1,17 @@
 // Unit: the walking environment is deterministic for a seed, its observation is the state of
-// exactly observation_delay ago, its reward peaks on the reference.
+// exactly observation_delay ago, its reward peaks on the reference, [env] pd_gain_scale scales the gains.
 #define BOOST_TEST_MODULE walk_task
 #include <boost/test/unit_test.hpp>
 
 #include "learning/walk_task.h"
+#include "model/input_error.h"
 #include "model/sensors.h"
 #include "model/simulation.h"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 using namespace exoguard;
@@ -192,4 +197,39 @@ BOOST_AUTO_TEST_CASE(mirror_maps_are_involutions_and_take_the_reference_half_a_c
         BOOST_CHECK_GT(worstDistance(s1), 0.05);  // the pose itself is not its own mirror
     }
     BOOST_CHECK_THROW(mirrorWalkAction(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(pd_gain_scale_scales_kp_and_kd_of_the_named_coordinates_only) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("exoguard_walk_pd_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir / name) << text;
+        return (dir / name).string();
+    };
+    const WalkTaskConfig c = loadWalkTaskConfig(
+        write("ok.toml", "[env]\npd_gain_scale = { hip_flexion_l = 0.5, knee_flexion_r = 2.0 }\n"));
+    BOOST_REQUIRE_EQUAL(c.pd_gain_scale.size(), 2u);
+    model::ModelConfig mc;
+    model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    const SimTK::State s = sys.makeDefaultState();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kWalkActionSize);
+    std::vector<model::JointCommand> plain, scaled;
+    WalkTask(sys, ref, WalkTaskConfig{}).commands(s, zero, plain);
+    WalkTask(sys, ref, c).commands(s, zero, scaled);
+    const int hip = sys.findCoordinate("hip_flexion_l"), knee = sys.findCoordinate("knee_flexion_r");
+    for (int i = 0; i < kWalkActionSize; ++i) {
+        const double f = i == hip ? 0.5 : i == knee ? 2.0 : 1.0;
+        BOOST_CHECK_EQUAL(scaled[i].kp, f * plain[i].kp);
+        BOOST_CHECK_EQUAL(scaled[i].kd, f * plain[i].kd);
+        BOOST_CHECK_EQUAL(scaled[i].tau_max, plain[i].tau_max);
+        BOOST_CHECK_EQUAL(scaled[i].q_target, plain[i].q_target);
+    }
+    // A name that is not a coordinate, and a factor out of range, are errors that name them.
+    const WalkTaskConfig typo = loadWalkTaskConfig(write("typo.toml", "[env]\npd_gain_scale = { hip_flex_l = 0.5 }\n"));
+    BOOST_CHECK_EXCEPTION(WalkTask(sys, ref, typo), InputError,
+                          [](const InputError& e) { return std::string(e.what()).find("'hip_flex_l'") != std::string::npos; });
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("range.toml", "[env]\npd_gain_scale = { hip_flexion_l = 0 }\n")), InputError,
+                          [](const InputError& e) { return std::string(e.what()).find("hip_flexion_l") != std::string::npos; });
+    std::filesystem::remove_all(dir);
 }
