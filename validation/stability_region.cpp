@@ -55,6 +55,33 @@ std::string gnuplotString(const std::string& s) {  // single-quoted gnuplot stri
   return o + "'";
 }
 
+// One direction's search in progress: every evaluation of the survival function is recorded.
+struct SearchRecord {
+  const SurvivalFunction& survives;
+  DirectionSearch& search;
+  bool operator()(double magnitude_N) const {
+    const bool ok = survives(search.direction_rad, magnitude_N);
+    search.queries.push_back({search.direction_rad, magnitude_N, ok});
+    ++search.evaluations;
+    return ok;
+  }
+};
+
+// Halves the bracket [a, b] (a survived or is assumed to, b failed) until it is no wider than the
+// resolution, and stores the ends as the search's result.
+void bisectBracket(const SearchRecord& evaluate, double a, double b, double resolution_N) {
+  while (b - a > resolution_N) {
+    const double m = a + 0.5 * (b - a);
+    if (!(m > a && m < b)) break;  // the bracket cannot shrink further in double precision
+    if (evaluate(m))
+      a = m;
+    else
+      b = m;
+  }
+  evaluate.search.max_survived_N = a;
+  evaluate.search.min_failed_N = b;
+}
+
 }  // namespace
 
 DirectionSearch searchDirection(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
@@ -62,12 +89,7 @@ DirectionSearch searchDirection(const SurvivalFunction& survives, double directi
   checkSearchArguments(survives, direction_rad, lo_N, hi_N, resolution_N);
   DirectionSearch s;
   s.direction_rad = direction_rad;
-  const auto evaluate = [&](double magnitude_N) {
-    const bool ok = survives(direction_rad, magnitude_N);
-    s.queries.push_back({direction_rad, magnitude_N, ok});
-    ++s.evaluations;
-    return ok;
-  };
+  const SearchRecord evaluate{survives, s};
   if (lower_bound == LowerBound::Checked && !evaluate(lo_N)) {
     s.max_survived_N = 0;  // nothing in [lo, hi] is known to survive
     s.min_failed_N = lo_N;
@@ -78,19 +100,7 @@ DirectionSearch searchDirection(const SurvivalFunction& survives, double directi
     s.min_failed_N = std::numeric_limits<double>::infinity();
     return s;
   }
-  // Invariant: a survives (or is assumed to), b fails.
-  double a = lo_N;
-  double b = hi_N;
-  while (b - a > resolution_N) {
-    const double m = a + 0.5 * (b - a);
-    if (!(m > a && m < b)) break;  // the bracket cannot shrink further in double precision
-    if (evaluate(m))
-      a = m;
-    else
-      b = m;
-  }
-  s.max_survived_N = a;
-  s.min_failed_N = b;
+  bisectBracket(evaluate, lo_N, hi_N, resolution_N);
   return s;
 }
 
@@ -101,24 +111,19 @@ DirectionSearch searchDirectionLadder(const SurvivalFunction& survives, double d
     throw InputError(fmt::format("stability region: ladder step = {} N, expected a finite value > 0 N", step_N));
   DirectionSearch s;
   s.direction_rad = direction_rad;
-  const auto evaluate = [&](double magnitude_N) {
-    const bool ok = survives(direction_rad, magnitude_N);
-    s.queries.push_back({direction_rad, magnitude_N, ok});
-    ++s.evaluations;
-    return ok;
-  };
+  const SearchRecord evaluate{survives, s};
   if (lower_bound == LowerBound::Checked && !evaluate(lo_N)) {
     s.max_survived_N = 0;
     s.min_failed_N = lo_N;
     return s;
   }
-  // Up the ladder: a is the last rung survived (or lo), b the first failed one.
-  double a = lo_N, b = hi_N;
+  // Up the ladder: a is the last rung survived (or lo), the loop ends at the first failed one.
+  double a = lo_N;
   for (long long k = 1;; ++k) {
     const double rung = std::min(lo_N + static_cast<double>(k) * step_N, hi_N);
     if (!evaluate(rung)) {
-      b = rung;
-      break;
+      bisectBracket(evaluate, a, rung, resolution_N);
+      return s;
     }
     a = rung;
     if (rung >= hi_N) {
@@ -127,17 +132,6 @@ DirectionSearch searchDirectionLadder(const SurvivalFunction& survives, double d
       return s;
     }
   }
-  while (b - a > resolution_N) {
-    const double m = a + 0.5 * (b - a);
-    if (!(m > a && m < b)) break;
-    if (evaluate(m))
-      a = m;
-    else
-      b = m;
-  }
-  s.max_survived_N = a;
-  s.min_failed_N = b;
-  return s;
 }
 
 double findMaxSurvivedMagnitude(const SurvivalFunction& survives, double direction_rad, double lo_N, double hi_N,
