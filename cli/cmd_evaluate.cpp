@@ -1,6 +1,5 @@
 // exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
 // pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
-#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <random>
@@ -148,7 +147,7 @@ Runner addEvaluateCommand(CLI::App& app) {
             const double uMagnitude = u01(rng);
             p.direction = (2 * u01(rng) - 1) * directionMax * SimTK::Pi / 180.0;
             const double scale = f->boundary_scale_min + (f->boundary_scale_max - f->boundary_scale_min) * uMagnitude;
-            p.magnitude = nearBoundary ? std::clamp(scale * boundary.magnitudeAt(p.direction), pushMin, pushMax)
+            p.magnitude = nearBoundary ? boundary.scaledMagnitude(scale, p.direction, pushMin, pushMax)
                                        : pushMin + (pushMax - pushMin) * uMagnitude;
             p.start = f->warmup + u01(rng) * ref.getPeriod();
             p.duration = pushDuration;

@@ -1,5 +1,6 @@
 #include "learning/push_boundary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -47,6 +48,10 @@ double PushBoundary::magnitudeAt(double direction_rad) const {
     // Between the last point and the first one, 360 deg on.
     const double span = d.front() + 360.0 - d.back();
     return m.back() + (m.front() - m.back()) * (x - d.back()) / span;
+}
+
+double PushBoundary::scaledMagnitude(double scale, double direction_rad, double min_N, double max_N) const {
+    return std::clamp(scale * magnitudeAt(direction_rad), min_N, max_N);
 }
 
 PushBoundary loadPushBoundaryJson(const std::string& path) {

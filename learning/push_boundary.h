@@ -21,6 +21,8 @@ public:
     bool empty() const { return m_directions_deg.empty(); }
     /// The boundary's magnitude in `direction_rad` (any angle; wrapped) [N].
     double magnitudeAt(double direction_rad) const;
+    /// `scale` times magnitudeAt(direction_rad), clamped to [min_N, max_N] [N]: a push near the boundary.
+    double scaledMagnitude(double scale, double direction_rad, double min_N, double max_N) const;
     const std::vector<double>& getDirectionsDeg() const { return m_directions_deg; }
     const std::vector<double>& getMagnitudesN() const { return m_magnitudes_N; }
 

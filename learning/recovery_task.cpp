@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "model/fall_detector.h"
 #include "model/input_error.h"
@@ -100,18 +101,12 @@ void readPushBoundary(StrictTable& t, RecoveryTaskConfig& c) {
     c.push_boundary_scale_max =
         t.getDoubleIn("push_boundary_scale_max", c.push_boundary_scale_max, c.push_boundary_scale_min, 100, "");
 }
-
-std::string formatArray(const std::vector<double>& v) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}{:.17g}", i ? ", " : "", v[i]);
-    return s + "]";
-}
 }  // namespace
 
 double RecoveryTaskConfig::drawPushMagnitude(double u, double direction) const {
     if (push_boundary.empty()) return push_min + (push_max - push_min) * u;
     const double scale = push_boundary_scale_min + (push_boundary_scale_max - push_boundary_scale_min) * u;
-    return std::clamp(scale * push_boundary.magnitudeAt(direction), push_min, push_max);
+    return push_boundary.scaledMagnitude(scale, direction, push_min, push_max);
 }
 
 void readRecoveryTaskConfig(StrictTable& t, RecoveryTaskConfig& c) {
@@ -181,8 +176,8 @@ std::string formatRecoveryTaskConfig(const RecoveryTaskConfig& c) {
                      "push_time_min = {:.17g}\npush_time_max = {:.17g}\n",
                      c.push_min, c.push_max, c.push_direction_max, c.push_duration, c.push_time_min, c.push_time_max);
     if (!c.push_boundary.empty())
-        o << fmt::format("push_boundary_directions_deg = {}\npush_boundary_N = {}\n",
-                         formatArray(c.push_boundary.getDirectionsDeg()), formatArray(c.push_boundary.getMagnitudesN()));
+        o << fmt::format("push_boundary_directions_deg = [{:.17g}]\npush_boundary_N = [{:.17g}]\n",
+                         fmt::join(c.push_boundary.getDirectionsDeg(), ", "), fmt::join(c.push_boundary.getMagnitudesN(), ", "));
     o << fmt::format("push_boundary_scale_min = {:.17g}\npush_boundary_scale_max = {:.17g}\n", c.push_boundary_scale_min,
                      c.push_boundary_scale_max);
     o << fmt::format("detection_window = {:.17g}\nmax_active_seconds = {:.17g}\nmax_com_deviation = {:.17g}\n"
