@@ -50,6 +50,9 @@ void checkOptions(const GaitEventOptions& o) {
                                  o.force_on));
   if (!(o.min_phase_duration >= 0))
     throw InputError(fmt::format("GaitEventOptions.min_phase_duration: {} s, expected >= 0", o.min_phase_duration));
+  if (!(o.min_swing_duration >= o.min_phase_duration))
+    throw InputError(fmt::format("GaitEventOptions.min_swing_duration: {} s, expected >= min_phase_duration = {} s",
+                                 o.min_swing_duration, o.min_phase_duration));
   if (!(o.min_stride_duration > 0 && o.max_stride_duration > o.min_stride_duration))
     throw InputError(fmt::format("GaitEventOptions: stride duration bounds [{}, {}] s, expected 0 < min < max",
                                  o.min_stride_duration, o.max_stride_duration));
@@ -106,18 +109,27 @@ FootEvents detectFootEvents(const GaitTrial& trial, Side side, const GaitEventOp
   } else {
     return ev;
   }
-  // Merge flight gaps shorter than the minimum, then drop short contacts.
-  std::vector<Interval> merged;
-  for (const Interval& x : iv) {
-    if (!merged.empty() && x.start - merged.back().end < o.min_phase_duration) {
-      merged.back().end = x.end;
-      merged.back().open_end = x.open_end;
-    } else {
-      merged.push_back(x);
+  // 1. Touch-down flicker: flight gaps shorter than min_phase_duration join their contacts.
+  // 2. Spikes: contacts shorter than min_phase_duration are dropped (before 3, so that a brush of the
+  //    ground in mid-swing cannot split a swing into two short gaps that 3 would then fill).
+  // 3. Re-plants: a foot that leaves the ground for less than min_swing_duration and lands again
+  //    (the stance foot's stutter in pre-swing, a shuffle) has not taken a step; its two contacts are one.
+  auto mergeGaps = [](const std::vector<Interval>& in, double min_gap) {
+    std::vector<Interval> out;
+    for (const Interval& x : in) {
+      if (!out.empty() && x.start - out.back().end < min_gap) {
+        out.back().end = x.end;
+        out.back().open_end = x.open_end;
+      } else {
+        out.push_back(x);
+      }
     }
-  }
-  for (const Interval& x : merged) {
-    if (x.end - x.start < o.min_phase_duration && !x.open_start && !x.open_end) continue;
+    return out;
+  };
+  std::vector<Interval> contacts;
+  for (const Interval& x : mergeGaps(iv, o.min_phase_duration))
+    if (!(x.end - x.start < o.min_phase_duration && !x.open_start && !x.open_end)) contacts.push_back(x);
+  for (const Interval& x : mergeGaps(contacts, o.min_swing_duration)) {
     if (!x.open_start) ev.heel_strike.push_back(x.start);
     if (!x.open_end) ev.toe_off.push_back(x.end);
   }

@@ -7,7 +7,8 @@
 /// fractions of body weight; event times are interpolated linearly between samples), else the
 /// contact flag (event at the first sample of the new state), else the lower of heel and toe
 /// height (contact while below `height_on`). Contact or flight phases shorter than
-/// `min_phase_duration` are merged away (flicker at touch-down).
+/// `min_phase_duration` are merged away (flicker at touch-down), and then flight phases shorter than
+/// `min_swing_duration` (a foot that lifts and lands again without stepping).
 
 #include <Eigen/Core>
 
@@ -26,6 +27,10 @@ struct GaitEventOptions {
   double force_off = 0.03;            ///< contact ends when F_y < force_off · m g (1); default 0.03, <= force_on
   double height_on = 0.02;            ///< m; contact while min(heel, toe) height < height_on (no force, no flag)
   double min_phase_duration = 0.05;   ///< s; contact or flight phases shorter than this are merged; default 0.05
+  /// s; a flight shorter than this is not a swing, and the contacts on either side are one stance;
+  /// default 0.2, >= min_phase_duration. Walking swings last 0.35-0.45 s, quick recovery steps
+  /// about 0.25 s; the walkers' pre-swing stutters and re-plants last 0.03-0.16 s.
+  double min_swing_duration = 0.2;
   double min_stride_duration = 0.4;   ///< s; strides outside [min, max] are discarded
   double max_stride_duration = 3.0;   ///< s
 };

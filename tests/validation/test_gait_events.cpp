@@ -78,6 +78,38 @@ BOOST_AUTO_TEST_CASE(force_hysteresis_interpolates_threshold_crossings) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_foot_that_lifts_and_lands_again_without_swinging_has_not_stepped) {
+  // Contact flags per 1.0 s stride from 0.3 s: stance to 0.85, a 0.1 s lift (a pre-swing stutter),
+  // contact again to 0.92, swing to the next heel strike. And a 0.03 s brush of the ground in
+  // mid-swing of the last stride, which must not fill the swing either.
+  ev::GaitTrial t = makeTrial(1000, 4.0);
+  const int n = t.getNumSamples();
+  Eigen::VectorXd c(n);
+  for (int i = 0; i < n; ++i) {
+    const int ph = ((i - 300) % 1000 + 1000) % 1000;
+    c(i) = (ph < 550 || (ph >= 650 && ph < 720)) ? 1.0 : 0.0;
+    if (i >= 3100 && i < 3130) c(i) = 1.0;
+  }
+  t.updFoot(ev::Side::Right).contact = c;
+  const ev::FootEvents e = ev::detectFootEvents(t, ev::Side::Right);
+  BOOST_TEST_REQUIRE(e.heel_strike.size() == 4u);  // 0.3, 1.3, 2.3, 3.3
+  BOOST_TEST_REQUIRE(e.toe_off.size() == 4u);      // 0.02 (the record starts in pre-swing), ..., 3.02
+  for (int k = 0; k < 4; ++k) {
+    BOOST_TEST(e.heel_strike[k] == 0.3 + k, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(e.toe_off[k] == 0.02 + k, boost::test_tools::tolerance(1e-9));
+  }
+  BOOST_TEST(ev::segmentStrides(e, ev::Side::Right).size() == 3u);
+
+  // With the lift counted as a swing (the rule off), every stride has two heel strikes.
+  ev::GaitEventOptions off;
+  off.min_swing_duration = off.min_phase_duration;
+  const ev::FootEvents e_off = ev::detectFootEvents(t, ev::Side::Right, off);
+  BOOST_TEST(e_off.heel_strike.size() == 8u);
+  ev::GaitEventOptions bad;
+  bad.min_swing_duration = 0.01;
+  BOOST_CHECK_THROW(ev::detectFootEvents(t, ev::Side::Right, bad), ev::InputError);
+}
+
 BOOST_AUTO_TEST_CASE(foot_height_is_the_last_resort) {
   ev::GaitTrial t = makeTrial(100, 2.0);
   const int n = t.getNumSamples();
