@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include <fmt/format.h>
@@ -292,6 +293,23 @@ nlohmann::ordered_json RegionExperimentResult::toJson() const {
   j["wall_seconds"] = wall_seconds;
   j["ranks"] = ranks;
   j["threads"] = threads;
+  nlohmann::ordered_json delays;
+  delays["count"] = fall_delays_s.size();
+  if (!fall_delays_s.empty()) {
+    // Nearest-rank quantiles of the sorted delays.
+    auto quantile = [&](double p) {
+      const std::size_t n = fall_delays_s.size();
+      const std::size_t k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+      return fall_delays_s[std::min(n - 1, k > 0 ? k - 1 : 0)];
+    };
+    delays["min"] = fall_delays_s.front();
+    delays["median"] = quantile(0.5);
+    delays["p95"] = quantile(0.95);
+    delays["max"] = fall_delays_s.back();
+  }
+  delays["settle_s"] = settle_s;
+  j["fall_delay_s"] = delays;
+  j["simulated_seconds"] = {{"survived", survived_sim_seconds}, {"fell", fell_sim_seconds}};
   return j;
 }
 
@@ -326,10 +344,15 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
           scene.getWalker().dir, scene.getDevice() ? " with the device" : "", unpushed.fall_time, o.settle,
           res.onset.time));
   }
+  std::mutex outcome_mutex;
   auto survives = [&](double direction, double magnitude) {
     const controllers::RolloutResult r =
         brancher.branch({model::Push{magnitude, direction, res.onset.time, o.push_duration}}, until, false);
-    return !r.fell && !r.diverged;
+    const bool ok = !r.fell && !r.diverged;
+    std::lock_guard<std::mutex> lock(outcome_mutex);
+    (ok ? res.survived_sim_seconds : res.fell_sim_seconds) += r.sim_seconds;
+    if (r.fell) res.fall_delays_s.push_back(r.fall_time - (res.onset.time + o.push_duration));
+    return ok;
   };
   RegionSearchOptions search;
   search.ladder_step_N = o.ladder_step_N;
@@ -406,7 +429,26 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
       whole.evaluations_by_direction.push_back(static_cast<int>(merged_flat[i + 2]));
     }
     res.region = mergeRegions({whole});
+    // Every rank's outcomes, so that each reports the whole search's.
+    std::vector<double> outcomes = res.fall_delays_s;
+    outcomes.insert(outcomes.begin(), {res.survived_sim_seconds, res.fell_sim_seconds});
+    std::vector<double> merged_outcomes;
+    const std::vector<std::vector<double>> all_outcomes = mpi.gatherToRoot(outcomes);
+    if (mpi.isRoot()) {
+      merged_outcomes.assign(2, 0.0);
+      for (const auto& v : all_outcomes) {
+        merged_outcomes[0] += v.at(0);
+        merged_outcomes[1] += v.at(1);
+        merged_outcomes.insert(merged_outcomes.end(), v.begin() + 2, v.end());
+      }
+    }
+    mpi.broadcastFromRoot(merged_outcomes);
+    res.survived_sim_seconds = merged_outcomes.at(0);
+    res.fell_sim_seconds = merged_outcomes.at(1);
+    res.fall_delays_s.assign(merged_outcomes.begin() + 2, merged_outcomes.end());
   }
+  std::sort(res.fall_delays_s.begin(), res.fall_delays_s.end());
+  res.settle_s = o.settle;
   res.exhaustive_grid_evaluations = exhaustiveGridEvaluations(o.directions, o.max_magnitude_N, o.resolution_N);
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -164,8 +164,15 @@ struct RegionExperimentResult {
   double wall_seconds = 0;  ///< of the whole computation (approach, unpushed check, search)
   int ranks = 1, threads = 1;
   double ladder_step_N = 0;  ///< the options' (0: bisection)
+  /// Of every pushed branch that fell: the time from the push's end to the fall (s), sorted. How late
+  /// falls come, against the settle time, says how much of it a search needs.
+  std::vector<double> fall_delays_s;
+  /// Simulated seconds of the pushed branches that survived / fell: where the search's time goes.
+  double survived_sim_seconds = 0, fell_sim_seconds = 0;
+  double settle_s = 0;  ///< the options' settle time (s)
   /// {"area_N2", "evaluations", "max_survived_N_by_direction", search, ladder_step_N, push_time_s, phase_pct, timing,
-  ///  push_duration_s, device, exhaustive_grid_evaluations, evaluations_vs_grid, wall_seconds, ranks, threads}
+  ///  push_duration_s, device, exhaustive_grid_evaluations, evaluations_vs_grid, wall_seconds, ranks, threads,
+  ///  "fall_delay_s": {count, min, median, p95, max, settle_s}, "simulated_seconds": {survived, fell}}
   nlohmann::ordered_json toJson() const;
 };
 
