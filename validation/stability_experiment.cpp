@@ -345,12 +345,15 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
           res.onset.time));
   }
   std::mutex outcome_mutex;
+  // Simulated time summed in whole microseconds, so that the totals do not depend on the order in
+  // which the threads finish.
+  long long survived_us = 0, fell_us = 0;
   auto survives = [&](double direction, double magnitude) {
     const controllers::RolloutResult r =
         brancher.branch({model::Push{magnitude, direction, res.onset.time, o.push_duration}}, until, false);
     const bool ok = !r.fell && !r.diverged;
     std::lock_guard<std::mutex> lock(outcome_mutex);
-    (ok ? res.survived_sim_seconds : res.fell_sim_seconds) += r.sim_seconds;
+    (ok ? survived_us : fell_us) += std::llround(r.sim_seconds * 1e6);
     if (r.fell) res.fall_delays_s.push_back(r.fall_time - (res.onset.time + o.push_duration));
     return ok;
   };
@@ -429,9 +432,10 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
       whole.evaluations_by_direction.push_back(static_cast<int>(merged_flat[i + 2]));
     }
     res.region = mergeRegions({whole});
-    // Every rank's outcomes, so that each reports the whole search's.
+    // Every rank's outcomes, so that each reports the whole search's (the microsecond sums are
+    // integers below 2^53, exact as doubles).
     std::vector<double> outcomes = res.fall_delays_s;
-    outcomes.insert(outcomes.begin(), {res.survived_sim_seconds, res.fell_sim_seconds});
+    outcomes.insert(outcomes.begin(), {static_cast<double>(survived_us), static_cast<double>(fell_us)});
     std::vector<double> merged_outcomes;
     const std::vector<std::vector<double>> all_outcomes = mpi.gatherToRoot(outcomes);
     if (mpi.isRoot()) {
@@ -443,10 +447,12 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
       }
     }
     mpi.broadcastFromRoot(merged_outcomes);
-    res.survived_sim_seconds = merged_outcomes.at(0);
-    res.fell_sim_seconds = merged_outcomes.at(1);
+    survived_us = std::llround(merged_outcomes.at(0));
+    fell_us = std::llround(merged_outcomes.at(1));
     res.fall_delays_s.assign(merged_outcomes.begin() + 2, merged_outcomes.end());
   }
+  res.survived_sim_seconds = static_cast<double>(survived_us) * 1e-6;
+  res.fell_sim_seconds = static_cast<double>(fell_us) * 1e-6;
   std::sort(res.fall_delays_s.begin(), res.fall_delays_s.end());
   res.settle_s = o.settle;
   res.exhaustive_grid_evaluations = exhaustiveGridEvaluations(o.directions, o.max_magnitude_N, o.resolution_N);
