@@ -2,14 +2,17 @@
 # Trains the three shipped fall predictors (issue 7) on the committed fall dataset and scores each
 # with the command a user runs, so every number in trained/predictor-*/evaluate.json comes from
 # exoguard itself:
-#   tools/ship_predictors.sh [EXOGUARD=build/cli/exoguard] [MAX_TRAIN=0] [SETS="imu+encoder encoder imu"]
-# Two predictors train at a time (one libsvm fit per core).
+#   tools/ship_predictors.sh [EXOGUARD=build/cli/exoguard] [MAX_TRAIN=0] [SETS="imu+encoder encoder imu"] [DATA_DIR=trained/fall-data]
+# DATA_DIR holds the dataset's parts (tools/pack_fall_data.sh); they are joined into
+# DATA_DIR/falls_seed1.csv (not committed). Two predictors train at a time (one libsvm fit per core).
 set -euo pipefail
 exe=${1:-build/cli/exoguard}
 max_train=${2:-0}
 sets=${3:-"imu+encoder encoder imu"}
-data=trained/fall-data/falls_seed1.csv
-zcat trained/fall-data/part*.csv.gz > "$data.tmp"
+data_dir=${4:-trained/fall-data}
+compgen -G "$data_dir/part*.csv.gz" > /dev/null || { echo "ship_predictors: $data_dir: no part*.csv.gz (tools/pack_fall_data.sh)" >&2; exit 2; }
+data=$data_dir/falls_seed1.csv
+zcat "$data_dir"/part*.csv.gz > "$data.tmp"
 mv "$data.tmp" "$data"
 ship() {
     local set=$1 dest=trained/predictor-$1
