@@ -11,6 +11,8 @@ dest=trained/walk
 tmp=$(mktemp -d trained/.walk.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 cp "$snap/policy.exgp" "$snap/train_config.toml" "$tmp/"
+# The run's log must have the iteration before minutes of scoring are spent.
+grep -q "^$iter," "$run/log.csv" || { echo "$run/log.csv: no row for iteration $iter" >&2; exit 2; }
 "$(dirname "$0")/score_walking_policy.sh" "$tmp" "$exe" > /dev/null
 python3 - "$tmp" "$run" "$iter" "$cmd" "$(git rev-parse HEAD)" <<'PY'
 import csv, json, os, sys, datetime
