@@ -5,7 +5,7 @@
 # RUN_DIR is what `exoguard train recovery --out RUN_DIR` wrote (policy.exgp, device.toml, predictor/,
 # log.csv, metadata.json); EXOGUARD defaults to build/cli/exoguard, PUSHES (paired trials) to 200.
 # The paired trials run twice: on the walking policy's training pushes (issue 5's distribution) and
-# on the device's own (push_* of its device.toml).
+# on the device's own (push_* of its device.toml; near its boundary if it holds push_boundary_*).
 set -euo pipefail
 run=$1; cmd=$2; exe=${3:-build/cli/exoguard}; pushes=${4:-200}
 sensors=$(sed -n 's/^sensors = "\(.*\)"$/\1/p' "$run/device.toml")
@@ -53,11 +53,11 @@ own = own.replace(tmp, dest)  # the boundary file is renamed with the directory
 for root, _, files in os.walk(tmp):
     for name in files:
         path = os.path.join(root, name)
-        if (root != tmp and root.startswith(os.path.join(tmp, "validate_torques"))) or name.startswith(("evaluate_walk_", "validate_torques")):
-            if name.endswith((".json", ".html", ".gp", ".log", ".csv", ".txt", ".svg")):
-                text = open(path).read()
-                if tmp in text:
-                    open(path, "w").write(text.replace(tmp, dest))
+        scored = os.path.relpath(path, tmp).startswith(("evaluate_walk_", "validate_torques"))
+        if scored and name.endswith((".json", ".html", ".gp", ".log", ".csv", ".txt", ".svg")):
+            text = open(path).read()
+            if tmp in text:
+                open(path, "w").write(text.replace(tmp, dest))
 train = json.load(open(os.path.join(tmp, "training_metadata.json")))
 ev = json.load(open(os.path.join(tmp, "evaluate_walk_device_seed1.json")))
 ev_own = json.load(open(os.path.join(tmp, "evaluate_walk_device_own_pushes_seed1.json")))
