@@ -33,6 +33,7 @@ struct RecoveryFlags {
     std::string predictor;
     std::string out;
     bool resume = false;
+    std::int64_t totalSamples = 0;  ///< 0: the config's [training] total_samples
     std::string commandLine;
 };
 
@@ -76,6 +77,11 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
     cmd->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy.exgp, device.toml)")
         ->required();
     cmd->add_flag("--resume", f->resume, "Continue from DIR's checkpoint");
+    cmd->add_option("--total-samples", f->totalSamples,
+                    "Sample budget of the run, all ranks: overrides [training] total_samples of --config (one "
+                    "config serves runs of several lengths, e.g. the design suite's devices); recorded in "
+                    "metadata.json")
+        ->check(CLI::PositiveNumber);
     return [f]() {
         // Check all input before training or writing anything.
         model::parseSensorSet(f->sensors, "--sensors");
@@ -89,6 +95,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
         } catch (const std::runtime_error& e) {
             throw InputError(e.what());
         }
+        if (f->totalSamples > 0) ppo.totalSamples = f->totalSamples;
         checkDeviceKey(f->config, "sensors", "--sensors", f->sensors);
         checkDeviceKey(f->config, "actuation", "--actuation", f->actuation);
         const learning::GateMode gate = f->predictor.empty() ? learning::GateMode::kAlways : learning::GateMode::kPredictor;
@@ -186,6 +193,8 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             meta["seed"] = ppo.seed;
             meta["commit"] = sourceCommit();
             meta["ranks"] = mpi.getSize();
+            meta["total_samples_budget"] = ppo.totalSamples;
+            meta["total_samples_from"] = f->totalSamples > 0 ? "--total-samples" : "config [training] total_samples";
             meta["samples"] = summary.samples;
             meta["iterations"] = summary.iterations;
             meta["last_mean_return"] = summary.lastMeanReturn;
