@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <atomic>
 #include <cmath>
@@ -67,6 +68,7 @@ Check inputCheck(const Thresholds& th, const std::string& name, const std::strin
 struct RegionAttempt {
   std::optional<RegionExperimentResult> result;
   std::string error;
+  bool reused = false;  ///< computed by an earlier suite of the same run (RegionMemo)
 };
 
 RegionAttempt tryRegion(const WalkingScene& scene, const RegionExperimentOptions& o) {
@@ -78,6 +80,40 @@ RegionAttempt tryRegion(const WalkingScene& scene, const RegionExperimentOptions
   }
   return a;
 }
+
+// The regions of one set of suites (one validate run), by walker, device and search. A region is a
+// deterministic function of them, the same bit for bit on any number of threads and ranks
+// (stability_experiment.h), and the suites share three: the default device at 30 % of the left swing
+// is the stability suite's "with", the timing suite's 30 % and the design suite's imu+encoder,
+// sagittal; the walker alone is the stability suite's and the design suite's reference. Each is
+// computed once. Every rank runs the suites in the same order, so every rank hits or misses alike.
+class RegionMemo {
+ public:
+  /// tryRegion(scene, o), or the attempt already made for the same directories and search (then
+  /// `reused` is set). @p device_dir: "" for the walker alone.
+  RegionAttempt get(const WalkingScene& scene, const std::string& walk_dir, const std::string& device_dir,
+                    const RegionExperimentOptions& o) {
+    // Threads and ranks are left out: they change the wall time, not the region.
+    const std::string key = fmt::format(
+        "{}|{}|{}|{:.17g}|{:.17g}|{}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}", canonical(walk_dir),
+        device_dir.empty() ? std::string("none") : canonical(device_dir), toString(o.timing), o.phase_pct,
+        o.push_duration, o.directions, o.resolution_N, o.max_magnitude_N, o.ladder_step_N, o.warmup, o.settle);
+    if (auto it = m_done.find(key); it != m_done.end()) {
+      RegionAttempt a = it->second;
+      a.reused = true;
+      return a;
+    }
+    return m_done[key] = tryRegion(scene, o);
+  }
+
+ private:
+  static std::string canonical(const std::string& dir) {
+    std::error_code ec;
+    const auto c = std::filesystem::weakly_canonical(dir, ec);
+    return ec ? dir : c.string();
+  }
+  std::map<std::string, RegionAttempt> m_done;
+};
 
 std::string slug(const std::string& s) {
   std::string o;
@@ -98,7 +134,7 @@ OutputTable regionTable(const std::string& stem, const StabilityRegion& r) {
 // walker survived the largest push tried, the boundary was cut there, the area is a lower bound and a
 // comparison of areas (device gain, timing) measures the cut rather than the walker.
 void addRegionMetrics(Section& s, const Thresholds& th, const std::string& prefix, const std::string& what,
-                      const RegionExperimentResult& r) {
+                      const RegionExperimentResult& r, bool reused) {
   s.metrics.push_back({prefix + ".area", r.region.area_N2, "N^2", "area of the stability region, " + what});
   const int censored = r.region.countCensoredDirections();
   s.metrics.push_back({prefix + ".censored_directions", static_cast<double>(censored), "1",
@@ -118,7 +154,9 @@ void addRegionMetrics(Section& s, const Thresholds& th, const std::string& prefi
   s.metrics.push_back({prefix + ".simulations", static_cast<double>(r.region.evaluations), "1",
                        fmt::format("pushed simulations of the {} search ({} on an exhaustive grid)",
                                    r.ladder_step_N > 0 ? "ladder" : "bisection", r.exhaustive_grid_evaluations)});
-  s.metrics.push_back({prefix + ".wall_time", r.wall_seconds, "s", "wall time of the region"});
+  s.metrics.push_back({prefix + ".wall_time", r.wall_seconds, "s",
+                       reused ? "wall time of the region, computed by an earlier suite of this run and reused here"
+                              : "wall time of the region"});
 }
 
 std::string regionSettings(const RegionExperimentOptions& o) {
@@ -138,7 +176,7 @@ std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"
 
 class StabilitySuite : public Suite {
  public:
-  explicit StabilitySuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  StabilitySuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}
   std::string getName() const override { return "stability"; }
   std::string getDescription() const override {
     return "stability region without and with the default recovery device (paper: +35 % area)";
@@ -166,28 +204,31 @@ class StabilitySuite : public Suite {
     s.checks.push_back(inputCheck(th, "stability.device", "recovery device " + p.device, dev_err));
     std::vector<NamedRegion> drawn;
     std::optional<RegionExperimentResult> none, with;
+    bool none_reused = false, with_reused = false;
     if (walker) {
       const WalkingScene scene(walker, nullptr);
-      RegionAttempt a = tryRegion(scene, ro);
+      RegionAttempt a = m_memo->get(scene, p.walk, "", ro);
+      none_reused = a.reused;
       s.checks.push_back(inputCheck(th, "stability.region_without_device",
                                     "the region without a device can be computed", a.error));
       none = a.result;
       if (device) {
         const WalkingScene dscene(walker, device);
-        RegionAttempt b = tryRegion(dscene, ro);
+        RegionAttempt b = m_memo->get(dscene, p.walk, p.device, ro);
         s.checks.push_back(inputCheck(th, "stability.region_with_device", "the region with the device can be computed",
                                       b.error));
         with = b.result;
+        with_reused = b.reused;
       }
     }
     if (none) {
       drawn.push_back({"no device", none->region});
-      addRegionMetrics(s, th, "stability.no_device", "walking policy alone", *none);
+      addRegionMetrics(s, th, "stability.no_device", "walking policy alone", *none, none_reused);
       res.tables.push_back(regionTable("stability_no_device", none->region));
     }
     if (with) {
       drawn.push_back({"with recovery device", with->region});
-      addRegionMetrics(s, th, "stability.with_device", "with the device " + p.device, *with);
+      addRegionMetrics(s, th, "stability.with_device", "with the device " + p.device, *with, with_reused);
       res.tables.push_back(regionTable("stability_with_device", with->region));
     }
     double gain = kNaN;
@@ -216,13 +257,14 @@ class StabilitySuite : public Suite {
 
  private:
   ExperimentSuiteOptions m_o;
+  std::shared_ptr<RegionMemo> m_memo;
 };
 
 // ---- timing ---------------------------------------------------------------------------------------
 
 class TimingSuite : public Suite {
  public:
-  explicit TimingSuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  TimingSuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}
   std::string getName() const override { return "timing"; }
   std::string getDescription() const override {
     return "stability regions with the device for pushes at 10/30/60/90 % of the left swing; COM velocity";
@@ -264,13 +306,14 @@ class TimingSuite : public Suite {
       for (double pct : m_o.timing_phases_pct) {
         ro.phase_pct = pct;
         const std::string tag = fmt::format("p{:02.0f}", pct);
-        RegionAttempt a = tryRegion(scene, ro);
+        RegionAttempt a = m_memo->get(scene, p.walk, p.device, ro);
         s.checks.push_back(inputCheck(th, "timing." + tag + ".region",
                                       fmt::format("the region at {} % of the left swing can be computed", pct), a.error));
         if (!a.result) continue;
         area[pct] = a.result->region.area_N2;
         drawn.push_back({fmt::format("{} % of left swing", pct), a.result->region});
-        addRegionMetrics(s, th, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result);
+        addRegionMetrics(s, th, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result,
+                         a.reused);
         res.tables.push_back(regionTable("timing_" + tag, a.result->region));
         // COM velocity: one recorded walk with the push, from the clip's first frame.
         const double onset = a.result->onset.time;
@@ -352,6 +395,7 @@ class TimingSuite : public Suite {
 
  private:
   ExperimentSuiteOptions m_o;
+  std::shared_ptr<RegionMemo> m_memo;
 };
 
 // ---- torques --------------------------------------------------------------------------------------
@@ -592,7 +636,7 @@ class TorquesSuite : public Suite {
 
 class DesignSuite : public Suite {
  public:
-  explicit DesignSuite(ExperimentSuiteOptions o) : m_o(std::move(o)) {}
+  DesignSuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}
   std::string getName() const override { return "design"; }
   std::string getDescription() const override {
     return "stability regions of six devices: imu / encoder / imu+encoder x sagittal / sagittal+frontal";
@@ -615,6 +659,19 @@ class DesignSuite : public Suite {
     std::string walk_err;
     const auto walker = tryWalker(p.walk, &walk_err);
     s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
+    // The walker alone, against which each design's region is measured (the stability suite's, when it ran).
+    std::optional<StabilityRegion> alone;
+    if (walker) {
+      const WalkingScene scene(walker, nullptr);
+      RegionAttempt a = m_memo->get(scene, p.walk, "", ro);
+      s.checks.push_back(inputCheck(th, "design.region_without_device", "the region without a device can be computed",
+                                    a.error));
+      if (a.result) {
+        alone = a.result->region;
+        addRegionMetrics(s, th, "design.no_device", "walking policy alone", *a.result, a.reused);
+        res.tables.push_back(regionTable("design_no_device", a.result->region));
+      }
+    }
     const std::vector<std::string> sensors{"imu", "encoder", "imu+encoder"};
     const std::vector<std::string> actuations{"sagittal", "sagittal+frontal"};
     std::map<std::pair<std::string, std::string>, StabilityRegion> got;
@@ -635,18 +692,35 @@ class DesignSuite : public Suite {
           continue;
         }
         const WalkingScene scene(walker, device);
-        RegionAttempt a = tryRegion(scene, ro);
+        RegionAttempt a = m_memo->get(scene, p.walk, dir, ro);
         s.checks.push_back(inputCheck(th, "design." + tag + ".region", "the region of " + dir + " can be computed", a.error));
         if (!a.result) {
           missing[{sen, act}] = "region of " + dir + " not computable";
           continue;
         }
         got[{sen, act}] = a.result->region;
-        addRegionMetrics(s, th, "design." + tag, sen + ", " + act, *a.result);
+        addRegionMetrics(s, th, "design." + tag, sen + ", " + act, *a.result, a.reused);
+        if (alone && alone->area_N2 > 0)
+          s.metrics.push_back({"design." + tag + ".area_change_vs_no_device",
+                               100.0 * (a.result->region.area_N2 / alone->area_N2 - 1.0), "%",
+                               "change of the region's area against the walker alone, " + sen + ", " + act});
         res.tables.push_back(regionTable("design_" + tag, a.result->region));
       }
+    {
+      std::string areas = alone ? fmt::format("Ours, areas: no device {:.4g} N^2", alone->area_N2)
+                                : std::string("Ours, areas (the region without a device could not be computed)");
+      for (const auto& act : actuations)
+        for (const auto& sen : sensors) {
+          const auto it = got.find({sen, act});
+          if (it == got.end()) continue;
+          areas += fmt::format("; {}, {} {:.4g} N^2", sen, act, it->second.area_N2);
+          if (alone && alone->area_N2 > 0) areas += fmt::format(" ({:+.1f} %)", 100.0 * (it->second.area_N2 / alone->area_N2 - 1.0));
+        }
+      s.paragraphs.push_back(areas + ".");
+    }
     for (const auto& act : actuations) {
       std::vector<NamedRegion> drawn;
+      if (alone) drawn.push_back({"no device", *alone});
       for (const auto& sen : sensors)
         if (got.count({sen, act})) drawn.push_back({sen, got[{sen, act}]});
       if (!drawn.empty())
@@ -708,6 +782,7 @@ class DesignSuite : public Suite {
 
  private:
   ExperimentSuiteOptions m_o;
+  std::shared_ptr<RegionMemo> m_memo;
 };
 
 }  // namespace
@@ -717,8 +792,9 @@ std::string getDeviceDir(const std::string& root, const std::string& sensors, co
 }
 
 std::vector<std::shared_ptr<const Suite>> makeExperimentSuites(const ExperimentSuiteOptions& o) {
-  return {std::make_shared<StabilitySuite>(o), std::make_shared<TimingSuite>(o), std::make_shared<TorquesSuite>(o),
-          std::make_shared<DesignSuite>(o)};
+  auto memo = std::make_shared<RegionMemo>();
+  return {std::make_shared<StabilitySuite>(o, memo), std::make_shared<TimingSuite>(o, memo),
+          std::make_shared<TorquesSuite>(o), std::make_shared<DesignSuite>(o, memo)};
 }
 
 }  // namespace exoguard::validation

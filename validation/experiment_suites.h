@@ -41,7 +41,9 @@ struct ExperimentSuiteOptions {
 /// DIR/recovery-SENSORS-ACTUATION, e.g. trained/recovery-imu+encoder-sagittal.
 std::string getDeviceDir(const std::string& root, const std::string& sensors, const std::string& actuation);
 
-/// The four suites, named stability, timing, torques and design.
+/// The four suites, named stability, timing, torques and design. They share the regions they have in
+/// common (the same walker, device and search): each is computed by the first suite that needs it and
+/// reused by the others, whose wall-time metric says so. Run them one after another (not concurrently).
 std::vector<std::shared_ptr<const Suite>> makeExperimentSuites(const ExperimentSuiteOptions& options);
 
 }  // namespace exoguard::validation

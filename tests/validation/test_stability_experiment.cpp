@@ -130,3 +130,43 @@ BOOST_AUTO_TEST_CASE(missing_policies_are_failed_checks_naming_the_directory) {
     }
   }
 }
+
+namespace {
+const ev::Metric* findMetric(const ev::Section& s, const std::string& name) {
+  for (const auto& m : s.metrics)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(suites_of_one_run_compute_a_shared_region_once) {
+  ev::ExperimentSuiteOptions o;
+  o.walk_policy = kWalker;
+  o.device_root = "/nonexistent/devices";  // only the walker-alone region can be computed
+  o.region = cheapOptions();
+  o.stability_phase_pct = o.region.phase_pct;
+  const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
+  const auto suites = ev::makeExperimentSuites(o);
+  BOOST_REQUIRE(suites.size() == 4u);
+  BOOST_REQUIRE(suites[0]->getName() == "stability" && suites[3]->getName() == "design");
+  const ev::SuiteResult stability = suites[0]->run(th);
+  const ev::SuiteResult design = suites[3]->run(th);
+  const ev::Metric* a = findMetric(stability.sections.at(0), "stability.no_device.area");
+  const ev::Metric* b = findMetric(design.sections.at(0), "design.no_device.area");
+  BOOST_REQUIRE(a && b);
+  BOOST_TEST(a->value > 0.0);
+  BOOST_TEST(a->value == b->value);
+  const ev::Metric* wa = findMetric(stability.sections.at(0), "stability.no_device.wall_time");
+  const ev::Metric* wb = findMetric(design.sections.at(0), "design.no_device.wall_time");
+  BOOST_REQUIRE(wa && wb);
+  BOOST_TEST(wa->description.find("reused") == std::string::npos);  // computed by the first suite
+  BOOST_TEST(wb->description.find("reused") != std::string::npos);  // and taken by the second
+  BOOST_TEST(wa->value == wb->value);
+  // A new set of suites computes it again: the memo is of one run, not of the process.
+  const auto again = ev::makeExperimentSuites(o);
+  const ev::SuiteResult design2 = again[3]->run(th);
+  const ev::Metric* wc = findMetric(design2.sections.at(0), "design.no_device.wall_time");
+  BOOST_REQUIRE(wc);
+  BOOST_TEST(wc->description.find("reused") == std::string::npos);
+  BOOST_TEST(findMetric(design2.sections.at(0), "design.no_device.area")->value == a->value);
+}
