@@ -168,7 +168,8 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
                      "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
-                     "normalize_advantages", "mirror_augmentation", "mirror_loss_weight"});
+                     "normalize_advantages", "mirror_augmentation", "mirror_loss_weight",
+                     "action_noise_correlation"});
     r.readInt("epochs", c.epochs, 1, 1000);
     r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
     r.readDouble("gamma", c.gamma, 0, 1, false, false);
@@ -183,6 +184,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readBool("normalize_advantages", c.normalizeAdvantages);
     r.readBool("mirror_augmentation", c.mirrorAugmentation);
     r.readDouble("mirror_loss_weight", c.mirrorLossWeight, 0, 1e4, false, false);
+    r.readDouble("action_noise_correlation", c.actionNoiseCorrelation, 0, 1, false, true);
   }
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
@@ -258,11 +260,12 @@ std::string formatPpoConfig(const PpoConfig& c) {
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
                    "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"
-                   "mirror_loss_weight = {}\n\n",
+                   "mirror_loss_weight = {}\naction_noise_correlation = {}\n\n",
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
                    c.klStop == KlStop::kMinibatch ? "minibatch" : "epoch",
-                   c.normalizeAdvantages, c.mirrorAugmentation, num(c.mirrorLossWeight));
+                   c.normalizeAdvantages, c.mirrorAugmentation, num(c.mirrorLossWeight),
+                   num(c.actionNoiseCorrelation));
   const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
                          : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
                                                                    : "constant";

@@ -47,6 +47,10 @@ struct PpoConfig {
   /// w of the mirror symmetry loss w·L_sym on the policy mean (ppo_loss.h, Yu, Turk & Liu 2018):
   /// needs the task's mirror maps, with an action mirror that is linear. 0 = off, [0, 1e4].
   double mirrorLossWeight = 0.0;
+  /// ρ of temporally correlated exploration noise (rollout.h): ε_t = ρ ε_{t−1} + √(1 − ρ²) ξ_t, a
+  /// stationary AR(1) with the same N(0, 1) marginal, restarted at each episode. 0 = independent
+  /// draws (the default, bit for bit the runs before), [0, 1).
+  double actionNoiseCorrelation = 0.0;
 
   // [optimizer]
   double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]

@@ -92,7 +92,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
       error = fmt::format("rank {}: {}", m_mpi.getRank(), e.what());
     }
     throwIfAnyRankFailed("building the environment", error);
-    m_worker = std::make_unique<RolloutWorker<Scalar>>(*m_env);
+    m_worker = std::make_unique<RolloutWorker<Scalar>>(*m_env, m_config.actionNoiseCorrelation);
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
     if (m_config.mirrorLossWeight > 0) m_actionMirror = makeActionMirror(k);
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));

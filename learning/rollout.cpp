@@ -1,6 +1,7 @@
 #include "learning/rollout.h"
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,14 @@ void checkObservation(const Eigen::VectorXd& o, int expected) {
     throw std::runtime_error("collectRollout: environment returned a non-finite observation");
 }
 }  // namespace
+
+template <class Scalar>
+RolloutWorker<Scalar>::RolloutWorker(Environment& env, double noiseCorrelation)
+    : m_env(env), m_rho(noiseCorrelation) {
+  if (!(noiseCorrelation >= 0.0 && noiseCorrelation < 1.0))
+    throw std::invalid_argument("RolloutWorker: noise correlation = " + std::to_string(noiseCorrelation) +
+                                ", expected [0, 1)");
+}
 
 template <class Scalar>
 RolloutBuffer<Scalar> RolloutWorker<Scalar>::collect(const GaussianPolicy<Scalar>& policy,
@@ -46,11 +55,26 @@ RolloutBuffer<Scalar> RolloutWorker<Scalar>::collect(const GaussianPolicy<Scalar
     return (normalizer ? normalizer->normalize(o) : o).template cast<Scalar>();
   };
 
+  // ε_t of the AR(1) noise (ρ > 0): fresh N(0, I) at an episode's first step, then ρ ε + √(1 − ρ²) ξ.
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double innovation = std::sqrt(1.0 - m_rho * m_rho);
+  auto sample = [&](const Vector& mean) -> Vector {
+    if (m_rho == 0.0) return policy.sampleAction(mean, rng);
+    if (m_noise.size() != k) {
+      m_noise.resize(k);
+      for (int j = 0; j < k; ++j) m_noise(j) = normal(rng);
+    } else {
+      for (int j = 0; j < k; ++j) m_noise(j) = m_rho * m_noise(j) + innovation * normal(rng);
+    }
+    return mean + (policy.getLogStd().array().exp() * m_noise.cast<Scalar>().array()).matrix();
+  };
+
   Eigen::VectorXd obs;
   if (start == EpisodeStart::kReset || !m_open) {
     obs = env.reset(rng());
     checkObservation(obs, n);
     m_episodeReturn = m_episodeLength = 0;
+    m_noise.resize(0);
   } else {
     obs = std::move(m_observation);
   }
@@ -58,7 +82,7 @@ RolloutBuffer<Scalar> RolloutWorker<Scalar>::collect(const GaussianPolicy<Scalar
   for (int t = 0; t < steps; ++t) {
     const Vector obsN = normalized(obs);
     const Vector mean = policy.calcMean(obsN);
-    const Vector action = policy.sampleAction(mean, rng);
+    const Vector action = sample(mean);
     b.rawObservations.col(t) = obs;
     b.observations.col(t) = obsN;
     b.actions.col(t) = action;
@@ -87,6 +111,7 @@ RolloutBuffer<Scalar> RolloutWorker<Scalar>::collect(const GaussianPolicy<Scalar
       obs = env.reset(rng());
       checkObservation(obs, n);
       m_episodeReturn = m_episodeLength = 0;
+      m_noise.resize(0);
     } else {
       obs = std::move(result.observation);
     }

@@ -40,10 +40,20 @@ enum class EpisodeStart {
 /// a = μ + σε with ε drawn from `rng`; after every episode end the env is reset with a new
 /// rng() seed; the episode still open at the end of the buffer is marked kTruncated for GAE and
 /// bootstrapped with V(õ_T), and the next kContinue collection carries on from o_T.
+///
+/// With a noise correlation ρ > 0 the ε of one episode are a stationary AR(1) process,
+/// ε_0 ~ N(0, I), ε_t = ρ ε_{t−1} + √(1 − ρ²) ξ_t with ξ_t ~ N(0, I): each ε_t is still N(0, I), so
+/// the stored log π(a_t|õ_t) is that of the policy's Gaussian, but the noise persists for about
+/// 1/(1 − ρ) steps. Why: where an action matters only when it is held (a torque over a few hundred
+/// ms), independent noise averages out (σ/√n over n steps) and PPO never meets a held one. Treating the
+/// correlated samples with the per-step Gaussian likelihood is the approximation of colored-noise PPO
+/// (Hollenstein, Martius & Piater, AAAI 2024). ε carries over into a kContinue collection.
 template <class Scalar>
 class RolloutWorker {
  public:
-  explicit RolloutWorker(Environment& env) : m_env(env) {}
+  /// @param noiseCorrelation ρ in [0, 1); 0 = independent draws (policy.sampleAction, bit for bit).
+  /// @throws std::invalid_argument outside [0, 1).
+  explicit RolloutWorker(Environment& env, double noiseCorrelation = 0.0);
 
   /// @param normalizer used to map o → õ; nullptr means õ = o.
   /// @throws std::runtime_error if the env returns a wrong-sized or non-finite observation or a
@@ -58,6 +68,8 @@ class RolloutWorker {
 
  private:
   Environment& m_env;
+  double m_rho = 0;            ///< noise correlation ρ
+  Eigen::VectorXd m_noise;     ///< ε of the open episode (ρ > 0); empty = draw a fresh one
   Eigen::VectorXd m_observation;
   bool m_open = false;
   double m_episodeReturn = 0, m_episodeLength = 0;

@@ -40,6 +40,7 @@ max_grad_norm = 1.0
 target_kl = 0.02
 normalize_advantages = false
 mirror_loss_weight = 2.5
+action_noise_correlation = 0.8
 [optimizer]
 learning_rate = 1e-3
 lr_schedule = "constant"
@@ -62,6 +63,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(c.clipRatio, 0.15);
   BOOST_CHECK(!c.normalizeAdvantages);
   BOOST_CHECK_EQUAL(c.mirrorLossWeight, 2.5);
+  BOOST_CHECK_EQUAL(c.actionNoiseCorrelation, 0.8);
   BOOST_CHECK(c.lrSchedule == LrSchedule::kConstant);
   BOOST_CHECK((c.valueHidden == std::vector<int>{64, 64, 32}));
   BOOST_CHECK(c.precision == Precision::kFloat);
@@ -74,6 +76,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(back.adamEpsilon, c.adamEpsilon);
   BOOST_CHECK_EQUAL(back.entropyCoef, c.entropyCoef);
   BOOST_CHECK_EQUAL(back.mirrorLossWeight, 2.5);
+  BOOST_CHECK_EQUAL(back.actionNoiseCorrelation, 0.8);
 }
 
 BOOST_AUTO_TEST_CASE(an_empty_file_gives_the_defaults) {
@@ -119,6 +122,8 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   const std::string e5 =
       errorOf(dir.write("cross.toml", "[training]\nsamples_per_iteration = 64\n[ppo]\nminibatch_size = 128\n"));
   BOOST_CHECK(contains(e5, "minibatch_size = 128") && contains(e5, "samples_per_iteration = 64"));
+  const std::string e6 = errorOf(dir.write("rho.toml", "[ppo]\naction_noise_correlation = 1.0\n"));
+  BOOST_CHECK(contains(e6, "action_noise_correlation = 1") && contains(e6, "[0, 1)"));
 }
 
 BOOST_AUTO_TEST_CASE(the_adaptive_kl_schedule_is_read_checked_and_round_trips) {

@@ -129,3 +129,79 @@ BOOST_FIXTURE_TEST_CASE(a_worker_continues_the_open_episode_into_the_next_buffer
   BOOST_CHECK_EQUAL(third.rawObservations(0, 0), 0.0);
   BOOST_CHECK_EQUAL(env.seeds.size(), 3u);
 }
+
+namespace {
+/// z_t = (a_t − μ(õ_t)) / σ of a one-action buffer: the exploration noise the worker drew.
+std::vector<double> noiseOf(const RolloutBuffer<double>& b, const GaussianPolicy<double>& policy) {
+  std::vector<double> z;
+  const double sigma = std::exp(policy.getLogStd()(0));
+  for (Eigen::Index t = 0; t < b.actions.cols(); ++t) {
+    const Eigen::VectorXd o = b.observations.col(t);
+    z.push_back((b.actions(0, t) - policy.calcMean(o)(0)) / sigma);
+  }
+  return z;
+}
+/// Pearson correlation of the pairs (x[i], y[i]).
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = double(x.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxy / std::sqrt(sxx * syy);
+}
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(correlated_noise_is_ar1_with_a_unit_marginal_and_restarts_each_episode, Nets) {
+  constexpr int kLength = 50, kEpisodes = 400;
+  FixedLengthEnv env(kLength, StepEnd::kTerminated);
+  RolloutWorker<double> worker(env, 0.9);
+  std::mt19937_64 rng(11);
+  const RolloutBuffer<double> b = worker.collect(policy, value, nullptr, kLength * kEpisodes, rng, EpisodeStart::kReset);
+  const std::vector<double> z = noiseOf(b, policy);
+  // The stored log π is the policy's Gaussian at the stored action (the marginal of ε is N(0, 1)).
+  const Eigen::VectorXd o7 = b.observations.col(7), a7 = b.actions.col(7);
+  BOOST_CHECK_EQUAL(b.logProbs[7], policy.calcLogProb(policy.calcMean(o7), a7));
+  double mean = 0, var = 0;
+  for (double v : z) mean += v / double(z.size());
+  for (double v : z) var += (v - mean) * (v - mean) / double(z.size());
+  // 20 000 draws of an AR(1) at 0.9 are worth ~1 000 independent ones: mean ±0.03, variance ±0.05 (1 σ).
+  BOOST_TEST(std::abs(mean) < 0.15);
+  BOOST_TEST(std::abs(var - 1.0) < 0.2);  // without the √(1 − ρ²) it would be 1 / (1 − ρ²) = 5.3
+  std::vector<double> x, y, last, first;
+  for (int e = 0; e < kEpisodes; ++e)
+    for (int t = 0; t + 1 < kLength; ++t) {
+      x.push_back(z[e * kLength + t]);
+      y.push_back(z[e * kLength + t + 1]);
+    }
+  BOOST_TEST(std::abs(correlation(x, y) - 0.9) < 0.03);
+  // Across an episode boundary the noise is fresh: 399 pairs, 1 σ = 0.05.
+  for (int e = 0; e + 1 < kEpisodes; ++e) {
+    last.push_back(z[e * kLength + kLength - 1]);
+    first.push_back(z[(e + 1) * kLength]);
+  }
+  BOOST_TEST(std::abs(correlation(last, first)) < 0.2);
+}
+
+BOOST_FIXTURE_TEST_CASE(uncorrelated_noise_is_independent_and_the_same_as_before, Nets) {
+  FixedLengthEnv env(50, StepEnd::kTerminated), env2(50, StepEnd::kTerminated);
+  RolloutWorker<double> worker(env, 0.0);
+  std::mt19937_64 rng(12), rng2(12);
+  const RolloutBuffer<double> b = worker.collect(policy, value, nullptr, 5000, rng, EpisodeStart::kReset);
+  const RolloutBuffer<double> c = collectRollout(env2, policy, value, nullptr, 5000, rng2);
+  BOOST_CHECK(b.actions == c.actions);  // the default worker's draws, bit for bit
+  const std::vector<double> z = noiseOf(b, policy);
+  std::vector<double> x(z.begin(), z.end() - 1), y(z.begin() + 1, z.end());
+  BOOST_TEST(std::abs(correlation(x, y)) < 0.06);  // 1 σ = 0.014
+}
+
+BOOST_AUTO_TEST_CASE(a_noise_correlation_outside_0_to_1_is_rejected) {
+  FixedLengthEnv env(3, StepEnd::kTerminated);
+  BOOST_CHECK_THROW(RolloutWorker<double>(env, 1.0), std::invalid_argument);
+  BOOST_CHECK_THROW(RolloutWorker<double>(env, -0.1), std::invalid_argument);
+  BOOST_CHECK_NO_THROW(RolloutWorker<double>(env, 0.999));
+}
