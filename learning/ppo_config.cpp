@@ -156,13 +156,14 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   PpoConfig c;
   {
     SectionReader r(sectionOf(root, "training", source, empty), "training", source,
-                    {"seed", "total_samples", "samples_per_iteration", "checkpoint_every"});
+                    {"seed", "total_samples", "samples_per_iteration", "checkpoint_every", "keep_policy_every"});
     std::int64_t seed = std::int64_t(c.seed);
     r.readInt("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
     c.seed = std::uint64_t(seed);
     r.readInt("total_samples", c.totalSamples, 1, std::int64_t(1) << 50);
     r.readInt("samples_per_iteration", c.samplesPerIteration, 1, 100'000'000);
     r.readInt("checkpoint_every", c.checkpointEvery, 1, 1'000'000);
+    r.readInt("keep_policy_every", c.keepPolicyEvery, 0, 1'000'000);
   }
   {
     SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
@@ -235,6 +236,11 @@ void validatePpoConfig(const PpoConfig& c, const std::string& source) {
         "config '{}': [ppo] minibatch_size = {} exceeds [training] samples_per_iteration = {}; "
         "expected minibatch_size <= samples_per_iteration",
         source, c.minibatchSize, c.samplesPerIteration));
+  if (c.keepPolicyEvery % c.checkpointEvery != 0)
+    throw std::runtime_error(fmt::format(
+        "config '{}': [training] keep_policy_every = {} is not a multiple of checkpoint_every = {}; "
+        "policies are kept at checkpoints",
+        source, c.keepPolicyEvery, c.checkpointEvery));
 }
 
 PpoConfig loadPpoConfig(const std::filesystem::path& path,
@@ -255,8 +261,8 @@ std::string formatPpoConfig(const PpoConfig& c) {
   auto widths = [](const std::vector<int>& w) { return fmt::format("[{}]", fmt::join(w, ", ")); };
   std::string s;
   s += fmt::format("[training]\nseed = {}\ntotal_samples = {}\nsamples_per_iteration = {}\n"
-                   "checkpoint_every = {}\n\n",
-                   c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery);
+                   "checkpoint_every = {}\nkeep_policy_every = {}\n\n",
+                   c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery, c.keepPolicyEvery);
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
                    "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"

@@ -26,6 +26,10 @@ struct PpoConfig {
   int samplesPerIteration = 4096;         ///< env steps per iteration, all ranks, [1, 1e8]
   int checkpointEvery = 10;               ///< iterations between checkpoints, [1, 1e6]; episodes
                                           ///< restart after each (see PpoTrainer)
+  /// Keep the exported policy of every checkpoint whose iteration is a multiple of this as
+  /// policies/iteration-NNNNNN.exgp, so that snapshots can be ranked after the run (a training
+  /// return does not rank them). 0 = off, [0, 1e6]; a multiple of checkpoint_every.
+  int keepPolicyEvery = 0;
 
   // [ppo]
   int epochs = 10;                 ///< passes over each iteration's data, [1, 1000]

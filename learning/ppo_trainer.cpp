@@ -189,6 +189,11 @@ class TrainerImpl final : public PpoTrainer::Impl {
           // while it goes on.
           writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
                               PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+          if (m_config.keepPolicyEvery > 0 && m_iteration % m_config.keepPolicyEvery == 0) {
+            std::filesystem::create_directories(m_options.outputDir / "policies");
+            writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
+                                PpoTrainer::getKeptPolicyPath(m_options.outputDir, m_iteration));
+          }
         });
       }
       if (m_options.onIterationEnd) m_options.onIterationEnd(row);
@@ -565,5 +570,9 @@ Eigen::VectorXd PpoTrainer::getPolicyParameters() const { return m_impl->getPoli
 Eigen::VectorXd PpoTrainer::getValueParameters() const { return m_impl->getValueParameters(); }
 const RunningNormalizer& PpoTrainer::getNormalizer() const { return m_impl->getNormalizer(); }
 std::int64_t PpoTrainer::getIteration() const { return m_impl->getIteration(); }
+
+std::filesystem::path PpoTrainer::getKeptPolicyPath(const std::filesystem::path& outputDir, std::int64_t iteration) {
+  return outputDir / "policies" / fmt::format("iteration-{:06d}.exgp", iteration);
+}
 
 }  // namespace exoguard::learning

@@ -71,8 +71,9 @@ struct TrainingSummary {
 ///
 /// Files in outputDir (written by rank 0): checkpoint.bin (every checkpointEvery iterations and
 /// at the end, atomically), log.csv, config.toml, learning_curve.{png,svg,gp} (at each
-/// checkpoint), and at the end policy.exgp (the exported policy) and summary.json (iterations,
-/// samples, ranks, last mean return, wall time).
+/// checkpoint), policy.exgp (the exported policy, at each checkpoint and at the end), with
+/// [training] keep_policy_every = N also policies/iteration-NNNNNN.exgp at every N-th iteration's
+/// checkpoint, and at the end summary.json (iterations, samples, ranks, last mean return, wall time).
 class PpoTrainer {
  public:
   /// Builds the env, the networks and, for kResume, loads the checkpoint. Collective.
@@ -98,6 +99,8 @@ class PpoTrainer {
   static std::filesystem::path getExportedPolicyPath(const std::filesystem::path& outputDir) {
     return outputDir / "policy.exgp";
   }
+  /// policies/iteration-NNNNNN.exgp: the exported policy kept at @p iteration ([training] keep_policy_every).
+  static std::filesystem::path getKeptPolicyPath(const std::filesystem::path& outputDir, std::int64_t iteration);
   static std::filesystem::path getLogPath(const std::filesystem::path& outputDir) {
     return outputDir / "log.csv";
   }

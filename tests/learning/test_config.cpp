@@ -28,6 +28,7 @@ seed = 7
 total_samples = 100000
 samples_per_iteration = 2048
 checkpoint_every = 5
+keep_policy_every = 50
 [ppo]
 epochs = 4
 minibatch_size = 128
@@ -64,6 +65,7 @@ clip = 5.0
   BOOST_CHECK(!c.normalizeAdvantages);
   BOOST_CHECK_EQUAL(c.mirrorLossWeight, 2.5);
   BOOST_CHECK_EQUAL(c.actionNoiseCorrelation, 0.8);
+  BOOST_CHECK_EQUAL(c.keepPolicyEvery, 50);
   BOOST_CHECK(c.lrSchedule == LrSchedule::kConstant);
   BOOST_CHECK((c.valueHidden == std::vector<int>{64, 64, 32}));
   BOOST_CHECK(c.precision == Precision::kFloat);
@@ -77,6 +79,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(back.entropyCoef, c.entropyCoef);
   BOOST_CHECK_EQUAL(back.mirrorLossWeight, 2.5);
   BOOST_CHECK_EQUAL(back.actionNoiseCorrelation, 0.8);
+  BOOST_CHECK_EQUAL(back.keepPolicyEvery, 50);
 }
 
 BOOST_AUTO_TEST_CASE(an_empty_file_gives_the_defaults) {
@@ -122,6 +125,9 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   const std::string e5 =
       errorOf(dir.write("cross.toml", "[training]\nsamples_per_iteration = 64\n[ppo]\nminibatch_size = 128\n"));
   BOOST_CHECK(contains(e5, "minibatch_size = 128") && contains(e5, "samples_per_iteration = 64"));
+  const std::string e7 =
+      errorOf(dir.write("keep.toml", "[training]\ncheckpoint_every = 5\nkeep_policy_every = 12\n"));
+  BOOST_CHECK(contains(e7, "keep_policy_every = 12") && contains(e7, "checkpoint_every = 5"));
   const std::string e6 = errorOf(dir.write("rho.toml", "[ppo]\naction_noise_correlation = 1.0\n"));
   BOOST_CHECK(contains(e6, "action_noise_correlation = 1") && contains(e6, "[0, 1)"));
 }

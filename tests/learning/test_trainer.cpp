@@ -127,6 +127,31 @@ BOOST_AUTO_TEST_CASE(a_run_writes_log_checkpoint_figure_and_exported_policy) {
   BOOST_CHECK_EQUAL(exported.getActionSize(), 1);
 }
 
+BOOST_AUTO_TEST_CASE(keep_policy_every_keeps_the_policies_of_those_checkpoints) {
+  ScratchDir dir("kept"), plain("kept_off");
+  PpoConfig c = smallConfig(6);
+  c.totalSamples = 6 * 512;
+  c.checkpointEvery = 1;
+  c.keepPolicyEvery = 2;
+  train(c, dir.path());
+  for (int i = 1; i <= 6; ++i)
+    BOOST_TEST(std::filesystem::exists(PpoTrainer::getKeptPolicyPath(dir.path(), i)) == (i % 2 == 0), "iteration " << i);
+  BOOST_TEST(PpoTrainer::getKeptPolicyPath(dir.path(), 4).filename() == "iteration-000004.exgp");
+  // The last one kept is the run's final export, byte for byte; earlier ones differ from it.
+  auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::string last = bytes(PpoTrainer::getExportedPolicyPath(dir.path()));
+  BOOST_TEST(bytes(PpoTrainer::getKeptPolicyPath(dir.path(), 6)) == last);
+  BOOST_TEST(bytes(PpoTrainer::getKeptPolicyPath(dir.path(), 2)) != last);
+  ExportedPolicy::load(PpoTrainer::getKeptPolicyPath(dir.path(), 2).string());  // a deployable policy
+  // Off by default: no policies/ folder.
+  c.keepPolicyEvery = 0;
+  train(c, plain.path());
+  BOOST_TEST(!std::filesystem::exists(plain.path() / "policies"));
+}
+
 BOOST_AUTO_TEST_CASE(start_mode_errors_name_the_file) {
   ScratchDir dir("start_modes");
   const std::string none = errorOfTrainer(smallConfig(1), dir.path(), StartMode::kResume);
