@@ -11,6 +11,8 @@ exe=${1:-build/cli/exoguard}; budget=${2:-307200}; ranks=${3:-2}
 designs=("imu sagittal" "encoder sagittal" "imu sagittal+frontal" "encoder sagittal+frontal"
          "imu+encoder sagittal+frontal")
 mpi=(mpirun -np "$ranks")
+# A Release Simbody outside the linker's path (tools/build_simbody_release.sh) reaches every rank.
+[ -n "${LD_LIBRARY_PATH:-}" ] && mpi+=(-x LD_LIBRARY_PATH)
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 for d in "${designs[@]}"; do
     read -r sensors actuation <<< "$d"
@@ -25,5 +27,5 @@ sys.exit(0 if m['samples'] >= int(sys.argv[2]) else 1)" "$out/metadata.json" "$b
          --predictor "trained/predictor-$sensors" --config learning/configs/recovery.toml
          --total-samples "$budget" --out "$out" "${resume[@]}")
     echo "$(date -u +%FT%TZ) ${mpi[*]} ${cmd[*]}" | tee -a "$out/stdout.log"
-    "${mpi[@]}" -x LD_LIBRARY_PATH "${cmd[@]}" >> "$out/stdout.log" 2>&1
+    "${mpi[@]}" "${cmd[@]}" >> "$out/stdout.log" 2>&1
 done
