@@ -190,9 +190,14 @@ class TrainerImpl final : public PpoTrainer::Impl {
           writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
                               PpoTrainer::getExportedPolicyPath(m_options.outputDir));
           if (m_config.keepPolicyEvery > 0 && m_iteration % m_config.keepPolicyEvery == 0) {
-            std::filesystem::create_directories(m_options.outputDir / "policies");
-            writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
-                                PpoTrainer::getKeptPolicyPath(m_options.outputDir, m_iteration));
+            // A copy of the export just written (not a second encoding), renamed into place so that
+            // a kill leaves no half-written file.
+            const auto kept = PpoTrainer::getKeptPolicyPath(m_options.outputDir, m_iteration);
+            const auto tmp = kept.string() + ".tmp";
+            std::filesystem::create_directories(kept.parent_path());
+            std::filesystem::copy_file(PpoTrainer::getExportedPolicyPath(m_options.outputDir), tmp,
+                                       std::filesystem::copy_options::overwrite_existing);
+            std::filesystem::rename(tmp, kept);
           }
         });
       }
