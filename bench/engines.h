@@ -79,7 +79,7 @@ public:
 
 struct SimbodyOptions {
     model::ExoVariant variant = model::ExoVariant::None;
-    model::PelvisAnchor anchor = model::PelvisAnchor::WeldConstraint;
+    model::PelvisAnchor anchor = model::ExoConfig{}.anchor;  ///< the model's default unless --anchor
     model::IntegratorConfig integrator;  ///< ExoGuard's defaults unless changed
 };
 

@@ -126,7 +126,9 @@ int main(int argc, char** argv) {
     bool json = false, integrators = false;
     int rounds = 3;
     MotionSpec motion;
-    std::string anchor = "weld_constraint", mjcfOut;
+    std::string anchor = exoguard::model::ExoConfig{}.anchor == exoguard::model::PelvisAnchor::RigidMount
+                             ? "rigid_mount" : "weld_constraint",
+                mjcfOut;
     double minPelvis = 0.6;
     app.add_flag("--json", json, "Machine-readable output on stdout");
     app.add_option("--rounds", rounds, "Round-robin rounds (each runs every engine and variant once)")
@@ -138,7 +140,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 1e5))->capture_default_str();
     app.add_option("--balance-c", motion.balance_c_tilt, "Ankle balance damping on pelvis tilt rate [N m s/rad]")
         ->check(CLI::Range(0.0, 1e4))->capture_default_str();
-    app.add_option("--anchor", anchor, "ExoGuard exo anchor: weld_constraint (default model) or rigid_mount")
+    app.add_option("--anchor", anchor, "ExoGuard exo anchor: rigid_mount or weld_constraint (default: the model's)")
         ->check(CLI::IsMember({"weld_constraint", "rigid_mount"}))->capture_default_str();
     app.add_option("--dart-collision", g_dartCollisionDetector, "DART collision detector: dart or fcl")
         ->check(CLI::IsMember({"dart", "fcl"}))->capture_default_str();

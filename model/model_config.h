@@ -22,15 +22,19 @@ const char* toString(ExoVariant v);
 ExoVariant parseExoVariant(const std::string& text, const std::string& what);
 int exoActuatorCount(ExoVariant v);
 
-/// How the exo's pelvis frame is held to the pelvis.
+/// How the exo's pelvis frame is held to the pelvis. Both are a rigid attachment; they differ in how
+/// Simbody enforces it.
 enum class PelvisAnchor {
-    WeldConstraint,  ///< a free body held by a Simbody Weld constraint (6 equations)
-    RigidMount,      ///< a Weld mobilizer child of the pelvis (no equations; same dynamics)
+    WeldConstraint,  ///< a free body held by a Simbody Weld constraint (6 equations, projected each sub-step)
+    RigidMount,      ///< a Weld mobilizer child of the pelvis (no equations: exact, and about 2x faster)
 };
 
 struct ExoConfig {
     ExoVariant variant = ExoVariant::None;
-    PelvisAnchor anchor = PelvisAnchor::WeldConstraint;
+    // The rigid mount since session 16: the same walk (60 s unpushed: speed, cadence and step lengths
+    // within 1 %) at 2.1-2.2x the speed of the weld constraint (bench/README.md, "The default anchor").
+    // Policies shipped before it were trained and scored on the weld constraint.
+    PelvisAnchor anchor = PelvisAnchor::RigidMount;
     double frame_mass = 3.0;          ///< pelvis frame + actuators [kg], (0, 20]
     std::array<double, 3> p_PFrameCom{-0.12, 0.0, 0.0};  ///< frame COM from pelvis origin, in P [m]
     std::array<double, 3> frame_box{0.10, 0.15, 0.40};   ///< frame inertia box [m]

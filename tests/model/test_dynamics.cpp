@@ -107,6 +107,61 @@ BOOST_AUTO_TEST_CASE(attachment_constraints_hold_during_motion) {
     }
 }
 
+// The two pelvis anchors are two ways of enforcing one rigid attachment (session 16 made the rigid
+// mount the default). Spinning free-floating limbs, with and without a 2000 N, 40 ms push on the
+// pelvis, they follow the same motion to round-off (measured: 5e-16 m, 2e-15 rad after 0.2 s) and
+// both give the push's exact impulse. Walks still part after a second or so: contact amplifies
+// round-off (validation/README.md, "One saved state").
+BOOST_AUTO_TEST_CASE(the_two_exo_anchors_give_the_same_motion) {
+    struct Run {
+        SimTK::Vec3 p_GP, dv;
+        std::array<double, 23> q;
+        double energy;
+    };
+    auto run = [](PelvisAnchor anchor, bool push) {
+        ModelConfig c = freeFloating(ExoVariant::SagittalFrontal);
+        c.exo.anchor = anchor;
+        auto sys = test::makeSystem(c);
+        SimTK::State s = sys->makeDefaultState();
+        std::array<double, 23> q{}, u{};
+        for (int k = 0; k < 23; ++k) {
+            q[k] = 0.2 * std::sin(1.0 + k);
+            u[k] = 1.5 * std::cos(2.0 + k);
+        }
+        sys->setHumanState(s, SimTK::Transform(SimTK::Rotation(0.2, SimTK::YAxis), SimTK::Vec3(0, 2, 0)),
+                           SimTK::SpatialVec(SimTK::Vec3(0.5, 0.2, -0.3), SimTK::Vec3(0.3, -0.4, 0.2)), q.data(), u.data());
+        Simulation sim(*sys);
+        sim.initialize(s);
+        if (push) sim.setPushes({Push{2000.0, -150.0 * SimTK::Pi / 180, 0.0101, 0.040}});
+        const SimTK::Vec3 v0 = sys->getMatter().calcSystemMassCenterVelocityInGround(sim.getState());
+        for (int i = 0; i < 100; ++i) BOOST_REQUIRE(sim.step() == StepStatus::Ok);  // 0.2 s
+        Run r{};
+        const SimTK::Vec3 v1 = sys->getMatter().calcSystemMassCenterVelocityInGround(sim.getState());
+        r.dv = v1 - v0 - SimTK::Vec3(0, -9.81 * sim.getTime(), 0);  // what the push alone did
+        r.p_GP = sys->getPelvis().getBodyOriginLocation(sim.getState());
+        sys->getCoordinateValues(sim.getState(), r.q.data());
+        r.energy = sys->getSystem().calcEnergy(sim.getState());
+        return r;
+    };
+    const auto sys = test::makeSystem(freeFloating(ExoVariant::SagittalFrontal));
+    const double M = sys->getHumanMass() + sys->getExoMass(), impulse = 2000.0 * 0.040;
+    for (bool push : {false, true}) {
+        const Run weld = run(PelvisAnchor::WeldConstraint, push), rigid = run(PelvisAnchor::RigidMount, push);
+        double worstQ = 0;
+        for (int k = 0; k < 23; ++k) worstQ = std::max(worstQ, std::abs(weld.q[k] - rigid.q[k]));
+        BOOST_TEST_INFO("push " << push << ": pelvis apart " << (weld.p_GP - rigid.p_GP).norm() << " m, joints apart "
+                        << worstQ << " rad, energies " << weld.energy << " / " << rigid.energy << " J, |dv| "
+                        << weld.dv.norm() << " / " << rigid.dv.norm() << " m/s");
+        BOOST_CHECK_LT((weld.p_GP - rigid.p_GP).norm(), 1e-9);
+        BOOST_CHECK_LT(worstQ, 1e-9);
+        BOOST_CHECK(test::near(weld.energy, rigid.energy, 1e-9));
+        // Newton: F dt / M (0.9895 m/s), within 0.1 % (the sub-steps sample the push's edges).
+        const double expected = push ? impulse / M : 0.0;
+        BOOST_CHECK_SMALL(weld.dv.norm() - expected, 1e-3);
+        BOOST_CHECK_SMALL(rigid.dv.norm() - expected, 1e-3);
+    }
+}
+
 // Regression (session 7): assembling the exo projected all speeds by least squares with the exo's
 // left at zero, so the person lost most of the given velocity (a 0.97 m/s walking start began at
 // 0.28 m/s) and every walker fell in 1.1 s once it wore the exo. The exo must follow the person.
