@@ -31,9 +31,10 @@ enum class PelvisAnchor {
 
 struct ExoConfig {
     ExoVariant variant = ExoVariant::None;
-    // The rigid mount since session 16: the same walk (60 s unpushed: speed, cadence and step lengths
-    // within 1 %) at 2.1-2.2x the speed of the weld constraint (bench/README.md, "The default anchor").
-    // Policies shipped before it were trained and scored on the weld constraint.
+    // The rigid mount since session 16: the same walk (60 s unpushed: speed, cadence and step
+    // lengths within 1 %) at 2.1-2.2x the speed of the weld constraint (bench/README.md, "The
+    // default anchor and constraint tolerance"). Policies shipped before it were trained and scored
+    // on the weld constraint.
     PelvisAnchor anchor = PelvisAnchor::RigidMount;
     double frame_mass = 3.0;          ///< pelvis frame + actuators [kg], (0, 20]
     std::array<double, 3> p_PFrameCom{-0.12, 0.0, 0.0};  ///< frame COM from pelvis origin, in P [m]
@@ -73,7 +74,10 @@ struct IntegratorConfig {
     double substep = 0.0005;          ///< fixed integration step [s] for fixed-step kinds; divides
                                       ///< control_interval
     double accuracy = 1e-3;           ///< error-controlled kinds [-]
-    double constraint_tolerance = 1e-8;  ///< [m or rad]
+    // [m or rad]. 1e-6 since session 16 (was 1e-8): a micrometre at the cuffs, which are straps on
+    // soft tissue, for 13 % more walking-environment steps per second; standing is no faster
+    // (bench/README.md, "The default anchor and constraint tolerance").
+    double constraint_tolerance = 1e-6;
 };
 
 struct FallConfig {

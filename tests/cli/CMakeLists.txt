@@ -2,7 +2,7 @@
 set(EXO $<TARGET_FILE:exoguard>)
 add_test(NAME cli_bad_input_exits_2
   COMMAND sh -c "rm -rf cli_bad_out; \"$0\" simulate --push magnitude=800,direction=0,start=0.5,duration=-1 --out cli_bad_out 2>err.txt; rc=$?; grep -q 'duration = -1 s' err.txt && test $rc -eq 2 && test ! -e cli_bad_out && \"$0\" simulate --no-such-flag; test $? -eq 2 && \"$0\" model --exo elbow; test $? -eq 2" ${EXO})
-add_test(NAME cli_model_json COMMAND sh -c "\"$0\" model --exo sagittal --json | grep -q '\"constraint_equations\": 8'" ${EXO})
+add_test(NAME cli_model_json COMMAND sh -c "\"$0\" model --exo sagittal --json | grep -q '\"constraint_equations\": 2'" ${EXO})
 add_test(NAME cli_simulate_writes_motion
   COMMAND sh -c "rm -rf cli_sim_out; \"$0\" simulate --duration 0.5 --out cli_sim_out --json > sim.json && grep -q endheader cli_sim_out/motion.mot && head -1 cli_sim_out/trajectory.csv | grep -q hip_flexion_l_rad && grep -q '\"fell\"' sim.json" ${EXO})
 set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion PROPERTIES LABELS unit)

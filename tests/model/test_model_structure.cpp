@@ -25,17 +25,27 @@ BOOST_AUTO_TEST_CASE(total_mass_and_dof) {
 }
 
 BOOST_AUTO_TEST_CASE(exo_variants_have_no_redundant_equations) {
-    // Sagittal: pelvis weld (6) + one point-in-plane per cuff; frontal: point-on-line (2) per cuff.
-    auto sag = test::makeSystem(test::withExo(ExoVariant::Sagittal));
-    BOOST_CHECK_EQUAL(sag->numConstraintEquations(), 8);
-    BOOST_CHECK_CLOSE(sag->getExoMass(), 4.2, 1e-9);
-    BOOST_CHECK_EQUAL(sag->numExoActuators(), 2);
-    // Mobilities: 29 human + 6 free exo frame + 2 link pins; equations 8 -> 29 free DoF remain.
-    BOOST_CHECK_EQUAL(sag->getMatter().getNumMobilities() - sag->numConstraintEquations(), 29);
-    auto sf = test::makeSystem(test::withExo(ExoVariant::SagittalFrontal));
-    BOOST_CHECK_EQUAL(sf->numConstraintEquations(), 10);
-    BOOST_CHECK_EQUAL(sf->numExoActuators(), 4);
-    BOOST_CHECK_EQUAL(sf->getMatter().getNumMobilities() - sf->numConstraintEquations(), 29);
+    // Sagittal: one point-in-plane per cuff; frontal: point-on-line (2) per cuff. On the weld
+    // constraint the frame is a free body (6 mobilities) with 6 more equations; on the rigid mount
+    // (the default) it has neither. Either way 29 free DoF remain.
+    for (PelvisAnchor anchor : {PelvisAnchor::RigidMount, PelvisAnchor::WeldConstraint}) {
+        const int weld = anchor == PelvisAnchor::WeldConstraint ? 6 : 0;
+        ModelConfig c = test::withExo(ExoVariant::Sagittal);
+        c.exo.anchor = anchor;
+        auto sag = test::makeSystem(c);
+        BOOST_TEST_INFO("weld equations " << weld);
+        BOOST_CHECK_EQUAL(sag->numConstraintEquations(), 2 + weld);
+        BOOST_CHECK_CLOSE(sag->getExoMass(), 4.2, 1e-9);
+        BOOST_CHECK_EQUAL(sag->numExoActuators(), 2);
+        BOOST_CHECK_EQUAL(sag->getMatter().getNumMobilities(), 29 + weld + 2);
+        BOOST_CHECK_EQUAL(sag->getMatter().getNumMobilities() - sag->numConstraintEquations(), 29);
+        c.exo.variant = ExoVariant::SagittalFrontal;
+        auto sf = test::makeSystem(c);
+        BOOST_CHECK_EQUAL(sf->numConstraintEquations(), 4 + weld);
+        BOOST_CHECK_EQUAL(sf->numExoActuators(), 4);
+        BOOST_CHECK_EQUAL(sf->getMatter().getNumMobilities() - sf->numConstraintEquations(), 29);
+    }
+    BOOST_CHECK(ModelConfig{}.exo.anchor == PelvisAnchor::RigidMount);
 }
 
 namespace {
