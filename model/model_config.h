@@ -25,7 +25,7 @@ int exoActuatorCount(ExoVariant v);
 /// How the exo's pelvis frame is held to the pelvis. Both are a rigid attachment; they differ in how
 /// Simbody enforces it.
 enum class PelvisAnchor {
-    WeldConstraint,  ///< a free body held by a Simbody Weld constraint (6 equations, projected each sub-step)
+    WeldConstraint,  ///< a free body held by a Simbody Weld constraint (6 equations)
     RigidMount,      ///< a Weld mobilizer child of the pelvis (no equations: exact, and about 2x faster)
 };
 
