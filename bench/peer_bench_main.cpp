@@ -126,9 +126,7 @@ int main(int argc, char** argv) {
     bool json = false, integrators = false;
     int rounds = 3;
     MotionSpec motion;
-    std::string anchor = exoguard::model::ExoConfig{}.anchor == exoguard::model::PelvisAnchor::RigidMount
-                             ? "rigid_mount" : "weld_constraint",
-                mjcfOut;
+    std::string anchor = exoguard::model::toString(exoguard::model::ExoConfig{}.anchor), mjcfOut;
     double minPelvis = 0.6;
     app.add_flag("--json", json, "Machine-readable output on stdout");
     app.add_option("--rounds", rounds, "Round-robin rounds (each runs every engine and variant once)")
@@ -157,10 +155,7 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (integrators) return runIntegratorStudy(json, rounds);
-        return runPeers(motion, rounds,
-                        anchor == "rigid_mount" ? exoguard::model::PelvisAnchor::RigidMount
-                                                : exoguard::model::PelvisAnchor::WeldConstraint,
-                        json, minPelvis);
+        return runPeers(motion, rounds, exoguard::model::parsePelvisAnchor(anchor, "--anchor"), json, minPelvis);
     } catch (const std::exception& e) {
         fmt::print(stderr, "exoguard_peer_bench: {}\n", e.what());
         return 2;

@@ -50,7 +50,7 @@ public:
         const auto& ic = m_opt.integrator;
         return fmt::format("Simbody 3.7 (Debian), exo {} ({}), {} sub-step {} ms, {} constraint equations",
                            model::toString(m_opt.variant),
-                           m_opt.anchor == model::PelvisAnchor::WeldConstraint ? "weld_constraint" : "rigid_mount",
+                           model::toString(m_opt.anchor),
                            model::toString(ic.kind), ic.substep * 1e3, m_sys->numConstraintEquations());
     }
     const model::HumanExoSystem& system() const { return *m_sys; }

@@ -27,6 +27,16 @@ ExoVariant parseExoVariant(const std::string& text, const std::string& what) {
     throw InputError(fmt::format("{} = '{}': expected none, sagittal or sagittal+frontal", what, text));
 }
 
+const char* toString(PelvisAnchor a) {
+    return a == PelvisAnchor::WeldConstraint ? "weld_constraint" : "rigid_mount";
+}
+
+PelvisAnchor parsePelvisAnchor(const std::string& text, const std::string& what) {
+    if (text == "weld_constraint") return PelvisAnchor::WeldConstraint;
+    if (text == "rigid_mount") return PelvisAnchor::RigidMount;
+    throw InputError(fmt::format("{} = '{}': expected weld_constraint or rigid_mount", what, text));
+}
+
 int exoActuatorCount(ExoVariant v) {
     return v == ExoVariant::None ? 0 : v == ExoVariant::Sagittal ? 2 : 4;
 }
@@ -119,12 +129,7 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
     };
     readSection("exo", [&](StrictTable& s) {
         if (s.has("variant")) c.exo.variant = parseExoVariant(s.requireString("variant"), s.where("variant"));
-        if (s.has("anchor")) {
-            const std::string a = s.requireString("anchor");
-            if (a == "weld_constraint") c.exo.anchor = PelvisAnchor::WeldConstraint;
-            else if (a == "rigid_mount") c.exo.anchor = PelvisAnchor::RigidMount;
-            else throw InputError(fmt::format("{} = '{}': expected weld_constraint or rigid_mount", s.where("anchor"), a));
-        }
+        if (s.has("anchor")) c.exo.anchor = parsePelvisAnchor(s.requireString("anchor"), s.where("anchor"));
     });
     readSection("contact", [&](StrictTable& s) { c.contact.enabled = s.getBool("enabled", c.contact.enabled); });
     readSection("limits", [&](StrictTable& s) {

@@ -29,6 +29,10 @@ enum class PelvisAnchor {
     RigidMount,      ///< a Weld mobilizer child of the pelvis (no equations: exact, and about 2x faster)
 };
 
+const char* toString(PelvisAnchor a);
+/// "weld_constraint" | "rigid_mount"; otherwise InputError naming `what`.
+PelvisAnchor parsePelvisAnchor(const std::string& text, const std::string& what);
+
 struct ExoConfig {
     ExoVariant variant = ExoVariant::None;
     // The rigid mount since session 16: the same walk (60 s unpushed: speed, cadence and step
