@@ -7,6 +7,7 @@ exoguard_library(model
     model_config.cpp
     human_exo_system.cpp
     push.cpp
+    semi_explicit_euler_stepper.cpp
     simulation.cpp
     reference_motion.cpp
     sensors.cpp

@@ -54,19 +54,38 @@ constexpr const char* kHumanHipAxes[4] = {"hip_flexion_l", "hip_flexion_r", "hip
 
 }  // namespace
 
-// Joint servos: a Force whose commands are a discrete state variable (so snapshots hold them),
-// evaluated at every integrator stage. Evaluating at each stage, rather than holding a torque
-// over the 2 ms control interval, keeps the light foot's PD stable with 0.5 ms sub-steps.
-class HumanExoSystem::ServoImpl : public Force::Custom::Implementation {
+// The joints' own forces, one Force element for all 23 actuated coordinates. For each, in this
+// order: passive damping -c u, the compliant limit (Simbody's MobilityLinearStop law,
+// f = -k x (1 + d qdot) past a bound, never pulling), the servo command, passive stiffness -k q. The servo's commands are a discrete state variable (so snapshots hold them) and it is
+// evaluated at every integrator stage: holding a torque over the 2 ms control interval instead
+// made the light foot's PD unstable with 0.5 ms sub-steps.
+//
+// Why one element and not Simbody's MobilityLinearDamper / Spring / Stop: 46 elements (23 dampers and 23 stops) cost the
+// force subsystem a virtual call, a state lookup and a parameter fetch each per evaluation. The
+// terms are summed in the order Simbody's force loop added the separate elements (they were
+// created in that order, the servo last), so the generalized forces are bitwise the same
+// (bench/README.md, "The lean stepper and the joint force element").
+class HumanExoSystem::JointForcesImpl : public Force::Custom::Implementation {
 public:
-    ServoImpl(const GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
-              std::vector<CoordinateHandle> coords)
-        : m_forces(forces), m_matter(matter), m_coords(std::move(coords)) {}
+    using Passive = HumanExoSystem::JointPassive;
+    JointForcesImpl(const GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
+                    std::vector<CoordinateHandle> coords, std::vector<Passive> passive)
+        : m_forces(forces), m_matter(matter), m_coords(std::move(coords)), m_passive(std::move(passive)) {}
 
     void realizeTopology(State& state) const override {
         Vector init(kCommandFields * static_cast<int>(m_coords.size()), 0.0);
         for (std::size_t i = 0; i < m_coords.size(); ++i) init[kCommandFields * i + 5] = 1e4;
         m_index = m_forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+    }
+    // The coordinates' slots in q and u are fixed once the model is: look them up once.
+    void realizeInstance(const State& state) const override {
+        m_qIndex.resize(m_coords.size());
+        m_uIndex.resize(m_coords.size());
+        for (std::size_t i = 0; i < m_coords.size(); ++i) {
+            const MobilizedBody& mb = m_matter.getMobilizedBody(m_coords[i].mobod);
+            m_qIndex[i] = mb.getFirstQIndex(state) + m_coords[i].which;
+            m_uIndex[i] = mb.getFirstUIndex(state) + m_coords[i].which;
+        }
     }
     const Vector& getCommands(const State& s) const {
         return Value<Vector>::downcast(m_forces.getDiscreteVariable(s, m_index)).get();
@@ -74,28 +93,56 @@ public:
     Vector& updCommands(State& s) const {
         return Value<Vector>::updDowncast(m_forces.updDiscreteVariable(s, m_index)).upd();
     }
-    double torque(const State& s, int i) const {
-        const Vector& c = getCommands(s);
-        const CoordinateHandle& h = m_coords[i];
-        const MobilizedBody& mb = m_matter.getMobilizedBody(h.mobod);
-        const double q = mb.getOneQ(s, h.which), u = mb.getOneU(s, h.which);
+    static double servo(const Vector& c, int i, double q, double u) {
         const int k = kCommandFields * i;
         const double tau = c[k + 2] * (c[k] - q) + c[k + 3] * (c[k + 1] - u) + c[k + 4];
         return std::clamp(tau, -c[k + 5], c[k + 5]);
     }
+    double torque(const State& s, int i) const {  // the servo's alone
+        return servo(getCommands(s), i, s.getQ()[m_qIndex[i]], s.getU()[m_uIndex[i]]);
+    }
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        const Vector& c = getCommands(s);
+        const Vector &q = s.getQ(), &u = s.getU(), &qdot = s.getQDot();
         for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
-            const CoordinateHandle& h = m_coords[i];
-            m_matter.getMobilizedBody(h.mobod).applyOneMobilityForce(s, h.which, torque(s, i), mobilityForces);
+            const Passive& p = m_passive[i];
+            const double qi = q[m_qIndex[i]], ui = u[m_uIndex[i]];
+            double f = 0;
+            if (p.damping > 0) f += -p.damping * ui;
+            if (p.stop_k > 0) {
+                const double qd = p.stop_d != 0 ? qdot[m_qIndex[i]] : 0.0;
+                if (qi > p.high) f += std::min(0.0, -(p.stop_k * (qi - p.high) * (1 + p.stop_d * qd)));
+                else if (qi < p.low) f += std::max(0.0, -(p.stop_k * (qi - p.low) * (1 - p.stop_d * qd)));
+            }
+            f += servo(c, i, qi, ui);
+            // Last: Simbody computed the (position-only) springs into a cache it added after the
+            // velocity-dependent forces.
+            if (p.stiffness > 0) f += -p.stiffness * (qi - 0.0);  // as MobilityLinearSpring, q0 = 0
+            mobilityForces[m_uIndex[i]] += f;
         }
     }
-    Real calcPotentialEnergy(const State&) const override { return 0; }
+    Real calcPotentialEnergy(const State& s) const override {
+        double e = 0;
+        for (std::size_t i = 0; i < m_coords.size(); ++i) {
+            const Passive& p = m_passive[i];
+            const double qi = s.getQ()[m_qIndex[i]];
+            if (p.stiffness > 0) e += 0.5 * p.stiffness * qi * qi;
+            if (p.stop_k > 0) {
+                const double x = qi > p.high ? qi - p.high : qi < p.low ? qi - p.low : 0.0;
+                e += 0.5 * p.stop_k * x * x;
+            }
+        }
+        return e;
+    }
 
 private:
     const GeneralForceSubsystem& m_forces;
     const SimbodyMatterSubsystem& m_matter;
     std::vector<CoordinateHandle> m_coords;
+    std::vector<Passive> m_passive;
     mutable DiscreteVariableIndex m_index;
+    mutable std::vector<int> m_qIndex;  // slots in the State's q and u
+    mutable std::vector<int> m_uIndex;
 };
 
 HumanExoSystem::HumanExoSystem(HumanDescription human, ModelConfig config)
@@ -106,7 +153,7 @@ HumanExoSystem::HumanExoSystem(HumanDescription human, ModelConfig config)
     m_discrete = Force::DiscreteForces(m_forces, m_matter);
     buildHuman();
     buildExo();
-    m_servo = new ServoImpl(m_forces, m_matter, m_coords);
+    m_servo = new JointForcesImpl(m_forces, m_matter, m_coords, m_passive);
     m_servoForce = Force::Custom(m_forces, m_servo);
     m_system.realizeTopology();
     m_defaultState = m_system.getDefaultState();
@@ -139,11 +186,17 @@ void HumanExoSystem::buildHuman() {
         for (int k = 0; k < static_cast<int>(b.coordinates.size()); ++k) {
             const auto& c = b.coordinates[k];
             m_coords.push_back({c.name, mb.getMobilizedBodyIndex(), k, c.range_low, c.range_high});
-            if (c.damping > 0 && cfg.limits.joint_damping) Force::MobilityLinearDamper(m_forces, mb, MobilizerUIndex(k), c.damping);
-            if (c.stiffness > 0) Force::MobilityLinearSpring(m_forces, mb, MobilizerQIndex(k), c.stiffness, 0.0);
-            if (cfg.limits.enabled && cfg.limits.stiffness > 0)
-                Force::MobilityLinearStop(m_forces, mb, MobilizerQIndex(k), cfg.limits.stiffness,
-                                          cfg.limits.dissipation, c.range_low, c.range_high);
+            // Applied by the joint force element (JointForcesImpl), with the servo.
+            JointPassive p;
+            if (c.damping > 0 && cfg.limits.joint_damping) p.damping = c.damping;
+            if (c.stiffness > 0) p.stiffness = c.stiffness;
+            if (cfg.limits.enabled && cfg.limits.stiffness > 0) {
+                p.stop_k = cfg.limits.stiffness;
+                p.stop_d = cfg.limits.dissipation;
+                p.low = c.range_low;
+                p.high = c.range_high;
+            }
+            m_passive.push_back(p);
         }
         m_bodies.push_back(mb);
     }

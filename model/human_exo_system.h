@@ -133,7 +133,7 @@ public:
 
 private:
     void solveExoLinkSpeeds(SimTK::State& s) const;  // exo link speeds that follow the thighs
-    class ServoImpl;
+    class JointForcesImpl;
     struct ContactSphere {
         SimTK::Force force;  // empty when contact is disabled
         int foot;  // 0 left, 1 right
@@ -154,8 +154,15 @@ private:
     std::vector<ContactSphere> m_spheres;
     std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>> m_fallSentinels;
     SimTK::Force::DiscreteForces m_discrete;
-    SimTK::Force::Custom m_servoForce;
-    ServoImpl* m_servo = nullptr;                     // owned by m_servoForce
+    SimTK::Force::Custom m_servoForce;                // the joints' passive forces and servos
+    JointForcesImpl* m_servo = nullptr;               // owned by m_servoForce
+    struct JointPassive {                             // per actuated coordinate; 0: the term is off
+        double damping = 0;                           // c [N m s/rad]
+        double stiffness = 0;                         // k [N m/rad] about q = 0
+        double stop_k = 0, stop_d = 0;                // limit stiffness [N m/rad], dissipation [s/rad]
+        double low = 0, high = 0;                     // limit bounds [rad]
+    };
+    std::vector<JointPassive> m_passive;
     // Exo
     SimTK::MobilizedBody m_exoFrame;
     std::array<SimTK::MobilizedBody, 2> m_exoLinks;

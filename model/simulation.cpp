@@ -24,8 +24,6 @@ std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const 
     std::unique_ptr<Integrator> integ;
     switch (c.kind) {
         case IntegratorKind::SemiExplicitEuler:
-            // Fixed sub-steps: 4 x 0.5 ms per 2 ms control step was stable with the light foot
-            // where a single 2 ms step blew up (DEPENDENCY_NOTES).
             integ = std::make_unique<SemiExplicitEulerIntegrator>(system, c.substep);
             break;
         case IntegratorKind::RungeKuttaMerson:
@@ -54,39 +52,53 @@ bool finite(const Vector& v) {
 
 Simulation::Simulation(const HumanExoSystem& model)
     : m_model(model), m_dt(model.getConfig().integrator.control_interval) {
-    m_integrator = makeIntegrator(model.getSystem(), model.getConfig().integrator);
+    const IntegratorConfig& c = model.getConfig().integrator;
+    if (c.kind == IntegratorKind::SemiExplicitEuler)
+        // Fixed sub-steps: 4 x 0.5 ms per 2 ms control step was stable with the light foot
+        // where a single 2 ms step blew up (DEPENDENCY_NOTES). Simbody's own integrator gives the
+        // same trajectory, bit for bit, but realizes each sub-step's kinematics twice.
+        m_stepper = std::make_unique<SemiExplicitEulerStepper>(model.getSystem(), c.substep, c.constraint_tolerance);
+    else
+        m_integrator = makeIntegrator(model.getSystem(), c);
 }
 
 void Simulation::initialize(const State& state) {
-    m_integrator->initialize(state);
+    if (m_stepper) m_stepper->initialize(state);
+    else m_integrator->initialize(state);
     m_divergence.clear();
 }
 
 StepStatus Simulation::step() {
     if (!m_divergence.empty()) return StepStatus::Diverged;
-    const double t0 = m_integrator->getTime(), t1 = t0 + m_dt;
-    State& s = m_integrator->updAdvancedState();
-    m_model.setPelvisWrench(s, m_assist + SpatialVec(Vec3(0), calcAveragePushForce(m_pushes, t0, t1)));
+    const double t0 = getTime(), t1 = t0 + m_dt;
+    m_model.setPelvisWrench(updCommandState(), m_assist + SpatialVec(Vec3(0), calcAveragePushForce(m_pushes, t0, t1)));
     try {
-        // Step until exactly t1 (report time); events are not used.
-        while (m_integrator->getTime() < t1 - 1e-12) {
-            Integrator::SuccessfulStepStatus st = m_integrator->stepTo(t1);
-            if (st == Integrator::EndOfSimulation) {
-                m_divergence = fmt::format("integrator stopped at t = {:.4f} s: {}", m_integrator->getTime(),
-                                           m_integrator->getTerminationReasonString(m_integrator->getTerminationReason()));
+        if (m_stepper) {
+            if (!m_stepper->stepTo(t1)) {
+                m_divergence = "integrator failed: " + m_stepper->getFailure();
                 return StepStatus::Diverged;
+            }
+        } else {
+            // Step until exactly t1 (report time); events are not used.
+            while (m_integrator->getTime() < t1 - 1e-12) {
+                Integrator::SuccessfulStepStatus st = m_integrator->stepTo(t1);
+                if (st == Integrator::EndOfSimulation) {
+                    m_divergence = fmt::format("integrator stopped at t = {:.4f} s: {}", m_integrator->getTime(),
+                                               m_integrator->getTerminationReasonString(m_integrator->getTerminationReason()));
+                    return StepStatus::Diverged;
+                }
             }
         }
         // The integrator leaves its state realized after a clean step. Under wild random actions a
         // Release build of Simbody once returned one whose Velocity-stage cache was stale (the first
         // rollout of a fresh `train walk` threw reading the COM velocity); realizing here costs
         // nothing when it is current and turns such a step into a reported divergence otherwise.
-        m_model.getSystem().realize(m_integrator->getState(), Stage::Velocity);
+        m_model.getSystem().realize(getState(), Stage::Velocity);
     } catch (const std::exception& e) {
         m_divergence = fmt::format("integrator failed at t = {:.4f} s: {}", t0, e.what());
         return StepStatus::Diverged;
     }
-    const State& after = m_integrator->getState();
+    const State& after = getState();
     if (!finite(after.getQ()) || !finite(after.getU())) {
         m_divergence = fmt::format("state became non-finite at t = {:.4f} s", t1);
         return StepStatus::Diverged;
@@ -95,11 +107,11 @@ StepStatus Simulation::step() {
     return StepStatus::Ok;
 }
 
-const State& Simulation::getState() const { return m_integrator->getState(); }
-State& Simulation::updCommandState() { return m_integrator->updAdvancedState(); }
-double Simulation::getTime() const { return m_integrator->getTime(); }
+const State& Simulation::getState() const { return m_stepper ? m_stepper->getState() : m_integrator->getState(); }
+State& Simulation::updCommandState() { return m_stepper ? m_stepper->updState() : m_integrator->updAdvancedState(); }
+double Simulation::getTime() const { return getState().getTime(); }
 
-Snapshot Simulation::saveSnapshot() const { return Snapshot{m_integrator->getState()}; }
+Snapshot Simulation::saveSnapshot() const { return Snapshot{getState()}; }
 
 void Simulation::restoreSnapshot(const Snapshot& snapshot) { initialize(snapshot.state); }
 

@@ -10,6 +10,7 @@
 
 #include "model/human_exo_system.h"
 #include "model/push.h"
+#include "model/semi_explicit_euler_stepper.h"
 
 namespace exoguard::model {
 
@@ -56,6 +57,9 @@ public:
 
 private:
     const HumanExoSystem& m_model;
+    // Exactly one of the two: the lean stepper for the fixed-step semi-explicit Euler (the
+    // default), a Simbody integrator for the error-controlled kinds.
+    std::unique_ptr<SemiExplicitEulerStepper> m_stepper;
     std::unique_ptr<SimTK::Integrator> m_integrator;
     std::vector<Push> m_pushes;
     SimTK::SpatialVec m_assist{SimTK::Vec3(0), SimTK::Vec3(0)};

@@ -164,6 +164,149 @@ BOOST_AUTO_TEST_CASE(the_two_exo_anchors_give_the_same_motion) {
     }
 }
 
+// The lean stepper (model/semi_explicit_euler_stepper.h) claims Simbody's semi-explicit Euler step,
+// operation for operation, minus a repeated Position realization. Standing on the ground under PD
+// towards a pose that swings the legs, pushed hard mid-run, the whole state must match
+// SimTK::SemiExplicitEulerIntegrator's (driven as Simulation drove it before session 17) bit for
+// bit at every control step: any change in the arithmetic shows up here, amplified by contact.
+BOOST_AUTO_TEST_CASE(the_lean_stepper_matches_simbodys_integrator) {
+    struct Case { ExoVariant variant; PelvisAnchor anchor; };
+    for (const Case& k : {Case{ExoVariant::None, PelvisAnchor::RigidMount},
+                          Case{ExoVariant::Sagittal, PelvisAnchor::RigidMount},
+                          Case{ExoVariant::SagittalFrontal, PelvisAnchor::WeldConstraint}}) {
+        ModelConfig c = test::withExo(k.variant);
+        c.exo.anchor = k.anchor;
+        auto sys = test::makeSystem(c);
+        SimTK::State s0 = sys->makeDefaultState();
+        std::array<double, 23> pose{};
+        sys->getCoordinateValues(s0, pose.data());
+        pose[0] = 0.5;    // a hip flexed, the other side abducted: the feet slide and lift
+        pose[1] = -0.2;
+        pose[6] = -0.3;
+        const auto gains = controllers::defaultPdGains();
+        std::vector<JointCommand> commands(23);
+        for (int i = 0; i < 23; ++i) commands[i] = {pose[i], 0.0, gains.kp[i], gains.kd[i], 0.0, gains.tau_max[i]};
+        sys->setJointCommands(s0, commands);
+        if (sys->hasExo()) sys->setExoTorques(s0, std::vector<double>(sys->numExoActuators(), 12.0));
+        const std::vector<Push> pushes{Push{600.0, 0.4, 0.2031, 0.05}};
+
+        Simulation lean(*sys);
+        lean.initialize(s0);
+        lean.setPushes(pushes);
+        SimTK::SemiExplicitEulerIntegrator simbody(sys->getSystem(), c.integrator.substep);
+        simbody.setConstraintTolerance(c.integrator.constraint_tolerance);
+        simbody.setAllowInterpolation(false);
+        simbody.setReturnEveryInternalStep(false);
+        simbody.setProjectInterpolatedStates(false);
+        simbody.initialize(s0);
+
+        const double dt = c.integrator.control_interval;
+        int firstMismatch = -1;
+        double worst = 0;
+        for (int step = 0; step < 300; ++step) {  // 0.6 s
+            const double t0 = simbody.getTime(), t1 = t0 + dt;
+            sys->setPelvisWrench(simbody.updAdvancedState(),
+                                 SimTK::SpatialVec(SimTK::Vec3(0), calcAveragePushForce(pushes, t0, t1)));
+            while (simbody.getTime() < t1 - 1e-12) simbody.stepTo(t1);
+            BOOST_REQUIRE(lean.step() == StepStatus::Ok);
+            const SimTK::Vector d = lean.getState().getY() - simbody.getState().getY();
+            const double err = SimTK::max(SimTK::abs(d));
+            worst = std::max(worst, err);
+            if (firstMismatch < 0 && (err != 0 || lean.getTime() != simbody.getTime())) firstMismatch = step;
+        }
+        // The motion is not trivial: the push moved the pelvis.
+        const SimTK::Vec3 p_GP = sys->getPelvis().getBodyOriginLocation(lean.getState());
+        const SimTK::Vec3 p_GP0 = sys->getPelvis().getBodyOriginLocation(s0);
+        BOOST_TEST_INFO(toString(k.variant) << " / " << toString(k.anchor) << ": first mismatch at step " << firstMismatch
+                        << ", worst |dy| " << worst << ", pelvis moved " << (p_GP - p_GP0).norm() << " m");
+        BOOST_CHECK_EQUAL(firstMismatch, -1);
+        BOOST_CHECK_GT((p_GP - p_GP0).norm(), 0.05);
+    }
+}
+
+// The joint force element (HumanExoSystem::JointForcesImpl) replaced Simbody's MobilityLinearDamper,
+// MobilityLinearSpring and MobilityLinearStop elements in session 17. Each coordinate's generalized
+// force must be the sum of their laws and the servo's: checked here against the formulas, with
+// every coordinate past a bound (alternately above and below), moving, and commanded, and with the
+// limits and damping switched off by the config.
+BOOST_AUTO_TEST_CASE(the_joint_forces_follow_the_damper_spring_stop_and_servo_laws) {
+    for (bool passiveOn : {true, false}) {
+        ModelConfig c = freeFloating();
+        c.limits.enabled = passiveOn;
+        c.limits.joint_damping = passiveOn;
+        auto sys = test::makeSystem(c);
+        const HumanDescription& human = sys->getHuman();
+        SimTK::State s = sys->makeDefaultState();
+        std::array<double, 23> q{}, u{};
+        std::vector<JointCommand> commands(23);
+        for (int i = 0; i < 23; ++i) {
+            const auto& h = sys->getCoordinates()[i];
+            q[i] = i % 2 ? h.range_high + 0.05 + 0.01 * i : h.range_low - 0.04 - 0.01 * i;
+            u[i] = 0.3 * std::sin(1.0 + i);
+            commands[i] = {0.1 * i, -0.2, 100.0 + i, 5.0, 1.5, i == 3 ? 2.0 : 1e4};  // one saturates
+        }
+        sys->setHumanState(s, SimTK::Transform(SimTK::Vec3(0, 2, 0)), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)),
+                           q.data(), u.data());
+        sys->setJointCommands(s, commands);
+        sys->getSystem().realize(s, SimTK::Stage::Dynamics);
+        const SimTK::Vector& f = sys->getSystem().getMobilityForces(s, SimTK::Stage::Dynamics);
+        double worst = 0;
+        int engaged = 0;
+        for (int i = 0; i < 23; ++i) {
+            const auto& h = sys->getCoordinates()[i];
+            const auto& mb = sys->getMatter().getMobilizedBody(h.mobod);
+            const double qi = mb.getOneQ(s, h.which), ui = mb.getOneU(s, h.which);
+            const CoordinateDescription* cd = nullptr;
+            for (const auto& b : human.bodies)
+                for (const auto& cc : b.coordinates)
+                    if (cc.name == h.name) cd = &cc;
+            BOOST_REQUIRE(cd);
+            double expected = std::clamp(commands[i].kp * (commands[i].q_target - qi) + commands[i].kd * (commands[i].u_target - ui) +
+                                             commands[i].tau_ff, -commands[i].tau_max, commands[i].tau_max);
+            expected += -cd->stiffness * qi;
+            if (passiveOn) {
+                expected += -cd->damping * ui;
+                const double k = c.limits.stiffness, d = c.limits.dissipation;
+                if (qi > h.range_high) expected += std::min(0.0, -k * (qi - h.range_high) * (1 + d * ui)), ++engaged;
+                if (qi < h.range_low) expected += std::max(0.0, -k * (qi - h.range_low) * (1 - d * ui)), ++engaged;
+            }
+            worst = std::max(worst, std::abs(mb.getOneFromUPartition(s, h.which, f) - expected));
+        }
+        BOOST_TEST_INFO("passive " << passiveOn << ": worst |f - law| " << worst << " N m");
+        BOOST_CHECK_LT(worst, 1e-9);
+        BOOST_CHECK_EQUAL(engaged, passiveOn ? 23 : 0);
+        // The potential energy holds the springs' and engaged stops' 1/2 k x^2.
+        if (passiveOn) {
+            double pe = 0;
+            for (int i = 0; i < 23; ++i) {
+                const auto& h = sys->getCoordinates()[i];
+                const double x = q[i] > h.range_high ? q[i] - h.range_high : q[i] - h.range_low;
+                pe += 0.5 * c.limits.stiffness * x * x;
+            }
+            for (const auto& b : human.bodies)
+                for (const auto& cc : b.coordinates)
+                    if (cc.stiffness > 0) pe += 0.5 * cc.stiffness * q[sys->findCoordinate(cc.name)] * q[sys->findCoordinate(cc.name)];
+            const double gravityPe = sys->getHumanMass() * 9.81 * sys->calcHumanComPosition(s)[1];
+            BOOST_TEST_INFO("potential energy " << sys->getSystem().calcPotentialEnergy(s) << " J, joints " << pe << " J");
+            BOOST_CHECK(test::near(sys->getSystem().calcPotentialEnergy(s), gravityPe + pe, 1e-12, 1e-9));
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(the_lean_stepper_takes_the_configured_substeps_and_rejects_bad_ones) {
+    auto sys = test::makeSystem();
+    SemiExplicitEulerStepper stepper(sys->getSystem(), 0.0005, 1e-6);
+    stepper.initialize(sys->makeDefaultState());
+    BOOST_REQUIRE(stepper.stepTo(0.002));
+    BOOST_CHECK_EQUAL(stepper.getSubstepCount(), 4);
+    BOOST_CHECK_EQUAL(stepper.getTime(), 0.002);
+    BOOST_REQUIRE(stepper.stepTo(0.0031));  // 2 full sub-steps and one of 0.1 ms, landing exactly
+    BOOST_CHECK_EQUAL(stepper.getSubstepCount(), 7);
+    BOOST_CHECK_EQUAL(stepper.getTime(), 0.0031);
+    BOOST_CHECK_THROW(SemiExplicitEulerStepper(sys->getSystem(), 0.0, 1e-6), std::invalid_argument);
+    BOOST_CHECK_THROW(SemiExplicitEulerStepper(sys->getSystem(), 0.0005, -1.0), std::invalid_argument);
+}
+
 // Regression (session 7): assembling the exo projected all speeds by least squares with the exo's
 // left at zero, so the person lost most of the given velocity (a 0.97 m/s walking start began at
 // 0.28 m/s) and every walker fell in 1.1 s once it wore the exo. The exo must follow the person.
