@@ -23,6 +23,7 @@ struct StabilityFlags {
     std::string device = "none";
     std::string phase_of = "left-swing";
     validation::RegionExperimentOptions region;
+    int onsets = 1;
     std::string out;
     bool json = false;
 };
@@ -52,7 +53,12 @@ Runner addStabilityCommand(CLI::App& app) {
     cmd->add_option("--threads", r.threads, "Simulations in parallel on each rank")->capture_default_str();
     cmd->add_option("--warmup", r.warmup, "Walking before the interval of the push may start [s]")->capture_default_str();
     cmd->add_option("--settle", r.settle, "Walking after the push that counts as survived [s]")->capture_default_str();
-    cmd->add_option("--out", f->out, "Write region.csv, region.json and the polar figure here");
+    cmd->add_option("--onsets", f->onsets,
+                    "Regions at this many successive intervals of the walk (the first after --warmup), with the "
+                    "mean and spread of their areas: one saved state is one sample")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    cmd->add_option("--out", f->out, "Write region.csv (region_onsetK.csv), region.json and the polar figure here");
     cmd->add_flag("--json", f->json, "area_N2, max_survived_N_by_direction, cost and timing on stdout");
     return [f]() {
         validation::RegionExperimentOptions o = f->region;
@@ -63,7 +69,15 @@ Runner addStabilityCommand(CLI::App& app) {
         if (f->device != "none")
             device = std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
         const validation::WalkingScene scene(walker, device);
-        const validation::RegionExperimentResult res = validation::computeSceneStabilityRegion(scene, o);
+        const std::vector<double> warmups =
+            validation::successiveOnsetWarmups(scene, o.timing, o.phase_pct, o.warmup, f->onsets, "--onsets");
+        std::vector<validation::RegionExperimentResult> results;
+        for (double w : warmups) {
+            validation::RegionExperimentOptions ok = o;
+            ok.warmup = w;
+            results.push_back(validation::computeSceneStabilityRegion(scene, ok));
+        }
+        const validation::RegionExperimentResult& res = results.front();
         const bool root = !validation::isLaunchedWithSeveralRanks() || learning::MpiContext::get().isRoot();
         if (!root) return 0;
         nlohmann::ordered_json j = res.toJson();
@@ -73,21 +87,51 @@ Runner addStabilityCommand(CLI::App& app) {
         j["phase_of"] = f->phase_of;
         j["push_duration_s"] = o.push_duration;
         j["settle_s"] = o.settle;
+        std::vector<double> areas;
+        double wall = 0;
+        for (const auto& r : results) areas.push_back(r.region.area_N2), wall += r.wall_seconds;
+        const validation::SampleSummary sum = validation::summarize(areas);
+        if (results.size() > 1) {
+            // The top-level fields are the first onset's, as with one; these add the others.
+            nlohmann::ordered_json on = nlohmann::ordered_json::array();
+            for (std::size_t k = 0; k < results.size(); ++k)
+                on.push_back({{"warmup_s", warmups[k]}, {"push_time_s", results[k].onset.time},
+                              {"interval_s", {results[k].onset.interval_start, results[k].onset.interval_end}},
+                              {"area_N2", results[k].region.area_N2}, {"evaluations", results[k].region.evaluations},
+                              {"censored_directions", results[k].region.countCensoredDirections()},
+                              {"wall_seconds", results[k].wall_seconds}});
+            j["onsets"] = on;
+            j["area_N2_over_onsets"] = {{"count", sum.count}, {"mean", sum.mean}, {"sd", sum.sd}, {"min", sum.min},
+                                        {"max", sum.max}};
+            j["wall_seconds_all_onsets"] = wall;
+        }
         if (!f->out.empty()) {
             std::filesystem::create_directories(f->out);
-            validation::writeRegionCsv(std::filesystem::path(f->out) / "region.csv", res.region);
-            std::ofstream(std::filesystem::path(f->out) / "region.json") << j.dump(2) << "\n";
+            std::vector<validation::NamedRegion> drawn;
             const std::string name = device ? "with device " + f->device : std::string("walking policy, no device");
-            const std::string err = validation::writeStabilityRegionFigure({{name, res.region}}, f->out, "stability_region",
-                                                                           "Stability region");
+            for (std::size_t k = 0; k < results.size(); ++k) {
+                const std::string csv = k == 0 ? "region.csv" : fmt::format("region_onset{}.csv", k + 1);
+                validation::writeRegionCsv(std::filesystem::path(f->out) / csv, results[k].region);
+                drawn.push_back({results.size() == 1 ? name : fmt::format("{}, push at {:.3f} s", name, results[k].onset.time),
+                                 results[k].region});
+            }
+            std::ofstream(std::filesystem::path(f->out) / "region.json") << j.dump(2) << "\n";
+            const std::string err = validation::writeStabilityRegionFigure(drawn, f->out, "stability_region", "Stability region");
             if (!err.empty()) std::cerr << "figure: " << err << "\n";
         }
-        if (f->json) std::cout << j.dump(2) << "\n";
-        else fmt::print("area {:.0f} N^2 from {} simulations ({} on an exhaustive grid, {:.1f} %) in {:.1f} s on {} "
-                        "rank(s) x {} thread(s); push at {:.3f} s\n",
-                        res.region.area_N2, res.region.evaluations, res.exhaustive_grid_evaluations,
-                        100.0 * res.region.evaluations / static_cast<double>(res.exhaustive_grid_evaluations),
-                        res.wall_seconds, res.ranks, res.threads, res.onset.time);
+        if (f->json) {
+            std::cout << j.dump(2) << "\n";
+            return 0;
+        }
+        for (const auto& r : results)
+            fmt::print("area {:.0f} N^2 from {} simulations ({} on an exhaustive grid, {:.1f} %) in {:.1f} s on {} "
+                       "rank(s) x {} thread(s); push at {:.3f} s\n",
+                       r.region.area_N2, r.region.evaluations, r.exhaustive_grid_evaluations,
+                       100.0 * r.region.evaluations / static_cast<double>(r.exhaustive_grid_evaluations), r.wall_seconds,
+                       r.ranks, r.threads, r.onset.time);
+        if (results.size() > 1)
+            fmt::print("over {} onsets: area {:.0f} +- {:.0f} N^2 (sd), {:.0f} to {:.0f}; {:.1f} s in all\n", sum.count,
+                       sum.mean, sum.sd, sum.min, sum.max, wall);
         return 0;
     };
 }

@@ -165,6 +165,11 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--stability-settle", ex.region.settle, "Walking after a push that counts as survived [s]")
         ->capture_default_str();
     cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel")->capture_default_str();
+    cmd->add_option("--stability-onsets", ex.stability_onsets,
+                    "The stability suite's with/without pair at this many successive left swings; its paper check on "
+                    "the mean area change (each region costs about as much as one)")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
         // The shipped walker is what `exoguard validate` validates unless told otherwise.

@@ -28,6 +28,10 @@ struct ExperimentSuiteOptions {
   /// phase are set by each suite: 30 % of the left swing (stability, design), 10/30/60/90 % (timing).
   RegionExperimentOptions region;
   double stability_phase_pct = 30.0;          ///< % of the left swing for the stability and design suites
+  /// Onsets of the stability suite: its with/without pair at this many successive left swings (the
+  /// first after region.warmup), the paper check on the mean of their area changes. 1: one saved
+  /// state, as the other suites (validation/README.md, "One saved state is one sample").
+  int stability_onsets = 1;
   std::vector<double> timing_phases_pct{10, 30, 60, 90};
   double timing_push_N = 300.0;               ///< COM-velocity push of the timing suite, forward, 40 ms
   int torque_trials = 50;

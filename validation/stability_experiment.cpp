@@ -169,6 +169,31 @@ PushOnset WalkingScene::findPushOnset(PushTiming timing, double pct, double warm
       ev.fall_time >= 0 ? fmt::format("; the walker fell at {:.3f} s", ev.fall_time) : std::string()));
 }
 
+std::vector<double> successiveOnsetWarmups(const WalkingScene& scene, PushTiming timing, double pct, double warmup,
+                                           int count, const std::string& what) {
+  if (count < 1 || count > 20)
+    throw InputError(fmt::format("{} = {}: expected a number of onsets in [1, 20]", what, count));
+  std::vector<double> warmups{warmup};
+  for (int k = 1; k < count; ++k) warmups.push_back(scene.findPushOnset(timing, pct, warmups.back()).interval_end);
+  return warmups;
+}
+
+SampleSummary summarize(const std::vector<double>& v) {
+  SampleSummary s;
+  s.count = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
 // ---- PushBrancher -------------------------------------------------------------------------------
 
 struct PushBrancher::Slot {

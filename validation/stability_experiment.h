@@ -181,6 +181,21 @@ struct RegionExperimentResult {
 /// definition, not by the pushes), and searches every direction (ladder or bisection).
 RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, const RegionExperimentOptions& options);
 
+/// The warm-ups that put @p count onsets (at @p pct of the interval @p timing names) in @p count
+/// successive intervals of the scene's unpushed walk: the first is @p warmup, each next one the end of the
+/// previous onset's interval. A region from each (RegionExperimentOptions::warmup) samples the walk at
+/// several states instead of one (validation/README.md, "One saved state is one sample").
+/// @throws InputError if @p count is outside [1, 20] (naming @p what) or the walk has too few intervals.
+std::vector<double> successiveOnsetWarmups(const WalkingScene& scene, PushTiming timing, double pct, double warmup,
+                                           int count, const std::string& what);
+
+/// Mean, sample standard deviation (0 for one value), min and max.
+struct SampleSummary {
+  double mean = 0, sd = 0, min = 0, max = 0;
+  int count = 0;
+};
+SampleSummary summarize(const std::vector<double>& values);
+
 /// True when this process was started by mpirun/mpiexec with more than one rank (Open MPI or PMI
 /// environment), so that commands can distribute work without initialising MPI otherwise.
 bool isLaunchedWithSeveralRanks();

@@ -170,3 +170,44 @@ BOOST_AUTO_TEST_CASE(suites_of_one_run_compute_a_shared_region_once) {
   BOOST_TEST(wc->description.find("reused") == std::string::npos);
   BOOST_TEST(findMetric(design2.sections.at(0), "design.no_device.area")->value == a->value);
 }
+
+// `exoguard stability --onsets K` and `validate --stability-onsets K`: the K onsets lie in K
+// successive left swings of the unpushed walk (the shipped walker, which walks on; the interim one
+// falls in its second stride, so asking it for three is an input error).
+BOOST_AUTO_TEST_CASE(successive_onsets_fall_in_successive_left_swings) {
+  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(exoguard::dataPath("trained/walk")));
+  const ev::WalkingScene scene(walker, nullptr);
+  const std::vector<double> w = ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 3, "--onsets");
+  BOOST_REQUIRE_EQUAL(w.size(), 3u);
+  BOOST_TEST(w[0] == 1.0);
+  const ev::LeftGaitEvents events = scene.findLeftGaitEvents(8.0);
+  std::vector<std::ptrdiff_t> which;
+  for (double x : w) {
+    const ev::PushOnset o = scene.findPushOnset(ev::PushTiming::LeftSwing, 30, x);
+    const auto it = std::find(events.toe_off.begin(), events.toe_off.end(), o.interval_start);
+    BOOST_REQUIRE(it != events.toe_off.end());
+    which.push_back(it - events.toe_off.begin());
+    BOOST_TEST(o.time > o.interval_start);
+    BOOST_TEST(o.time < o.interval_end);
+  }
+  BOOST_TEST(which[1] == which[0] + 1);
+  BOOST_TEST(which[2] == which[1] + 1);
+  BOOST_CHECK_THROW(ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 0, "--onsets"), exoguard::InputError);
+  BOOST_CHECK_THROW(ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 21, "--onsets"), exoguard::InputError);
+  auto interim = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  const ev::WalkingScene falls(interim, nullptr);
+  BOOST_CHECK_THROW(ev::successiveOnsetWarmups(falls, ev::PushTiming::LeftSwing, 30, 0.0, 3, "--onsets"), exoguard::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(sample_summary_of_areas) {
+  const ev::SampleSummary s = ev::summarize({1.0, 2.0, 3.0, 4.0});
+  BOOST_TEST(s.count == 4);
+  BOOST_TEST(s.mean == 2.5);
+  BOOST_TEST(std::abs(s.sd - std::sqrt(5.0 / 3.0)) < 1e-15);
+  BOOST_TEST(s.min == 1.0);
+  BOOST_TEST(s.max == 4.0);
+  const ev::SampleSummary one = ev::summarize({7.0});
+  BOOST_TEST(one.sd == 0.0);
+  BOOST_TEST(one.mean == 7.0);
+  BOOST_TEST(ev::summarize({}).count == 0);
+}
