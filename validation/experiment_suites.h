@@ -29,9 +29,11 @@ struct ExperimentSuiteOptions {
   RegionExperimentOptions region;
   double stability_phase_pct = 30.0;          ///< % of the left swing for the stability and design suites
   /// Onsets of the stability suite: its with/without pair at this many successive left swings (the
-  /// first after region.warmup), the paper check on the mean of their area changes. 1: one saved
-  /// state, as the other suites (validation/README.md, "One saved state is one sample").
-  int stability_onsets = 1;
+  /// first after region.warmup), the paper check on the mean of their area changes. 4 since session
+  /// 17: the walker's region alone moved by 65 % between four swings while the default device's
+  /// change moved by a few points (validation/README.md, "One saved state is one sample"), so one
+  /// onset gives a number without its spread. The timing and design suites keep one.
+  int stability_onsets = 4;
   std::vector<double> timing_phases_pct{10, 30, 60, 90};
   double timing_push_N = 300.0;               ///< COM-velocity push of the timing suite, forward, 40 ms
   int torque_trials = 50;

@@ -211,3 +211,41 @@ BOOST_AUTO_TEST_CASE(sample_summary_of_areas) {
   BOOST_TEST(one.mean == 7.0);
   BOOST_TEST(ev::summarize({}).count == 0);
 }
+
+// validate --stability-onsets 2 on the shipped walker and default device, cheaply (3 directions,
+// 400 N steps): each onset's pair is reported and the paper check is made on the mean change.
+BOOST_AUTO_TEST_CASE(the_stability_suite_at_two_onsets_checks_the_mean_change) {
+  ev::ExperimentSuiteOptions o;
+  o.region = cheapOptions();
+  o.region.warmup = 1.0;
+  o.region.resolution_N = 400;
+  o.region.ladder_step_N = 400;
+  o.region.max_magnitude_N = 2000;
+  o.region.threads = 2;
+  o.stability_onsets = 2;
+  const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
+  const auto suites = ev::makeExperimentSuites(o);
+  BOOST_REQUIRE(suites[0]->getName() == "stability");
+  const ev::SuiteResult r = suites[0]->run(th);
+  const ev::Section& s = r.sections.at(0);
+  const ev::Metric* g1 = findMetric(s, "stability.onset1.area_gain");
+  const ev::Metric* g2 = findMetric(s, "stability.onset2.area_gain");
+  const ev::Metric* mean = findMetric(s, "stability.area_gain_mean");
+  const ev::Metric* t1 = findMetric(s, "stability.no_device.push_time");
+  const ev::Metric* t2 = findMetric(s, "stability.onset2.no_device.push_time");
+  BOOST_REQUIRE(g1 && g2 && mean && t1 && t2);
+  BOOST_TEST(t2->value > t1->value + 0.8);  // the next left swing, about a stride later
+  BOOST_TEST(std::abs(mean->value - 0.5 * (g1->value + g2->value)) < 1e-9);
+  const ev::Metric* a1 = findMetric(s, "stability.no_device.area");
+  const ev::Metric* w1 = findMetric(s, "stability.with_device.area");
+  BOOST_REQUIRE(a1 && w1);
+  BOOST_TEST(std::abs(g1->value - 100.0 * (w1->value / a1->value - 1.0)) < 1e-9);
+  bool checked = false;
+  for (const auto& c : s.checks)
+    if (c.name == "stability.area_gain") {
+      checked = true;
+      BOOST_TEST(c.value == mean->value);
+    }
+  BOOST_TEST(checked);
+  BOOST_TEST(r.tables.size() == 4u);  // both regions at both onsets
+}
