@@ -55,16 +55,17 @@ constexpr const char* kHumanHipAxes[4] = {"hip_flexion_l", "hip_flexion_r", "hip
 }  // namespace
 
 // The joints' own forces, one Force element for all 23 actuated coordinates. For each, in this
-// order: passive damping -c u, the compliant limit (Simbody's MobilityLinearStop law,
-// f = -k x (1 + d qdot) past a bound, never pulling), the servo command, passive stiffness -k q. The servo's commands are a discrete state variable (so snapshots hold them) and it is
-// evaluated at every integrator stage: holding a torque over the 2 ms control interval instead
-// made the light foot's PD unstable with 0.5 ms sub-steps.
+// order: passive damping -c u; the compliant limit (Simbody's MobilityLinearStop law,
+// f = -k x (1 + d qdot) past a bound, never pulling); the servo command; passive stiffness -k q.
+// The servo's commands are a discrete state variable (so snapshots hold them) and it is evaluated
+// at every integrator stage: holding a torque over the 2 ms control interval instead made the
+// light foot's PD unstable with 0.5 ms sub-steps.
 //
-// Why one element and not Simbody's MobilityLinearDamper / Spring / Stop: 46 elements (23 dampers and 23 stops) cost the
-// force subsystem a virtual call, a state lookup and a parameter fetch each per evaluation. The
-// terms are summed in the order Simbody's force loop added the separate elements (they were
-// created in that order, the servo last), so the generalized forces are bitwise the same
-// (bench/README.md, "The lean stepper and the joint force element").
+// Why one element and not Simbody's MobilityLinearDamper / Spring / Stop: their 48 elements cost
+// the force subsystem a virtual call, a state lookup and a parameter fetch each per evaluation.
+// The terms are summed in the order Simbody's force loop added the separate elements (created in
+// that order, the servo last; the springs, position-only, from a cache added after the others),
+// so the generalized forces are bitwise the same (bench/README.md, "The lean step").
 class HumanExoSystem::JointForcesImpl : public Force::Custom::Implementation {
 public:
     using Passive = HumanExoSystem::JointPassive;
