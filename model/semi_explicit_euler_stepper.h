@@ -35,8 +35,8 @@ public:
 
     /// Takes fixed sub-steps until time t_end (the last one shortened or stretched to land on it,
     /// as Simbody's stepTo). Returns false, with the reason in getFailure(), if a projection
-    /// failed; the state is then the one reached before the failing sub-step. Simbody's own
-    /// exceptions (e.g. a singular mass matrix) propagate.
+    /// failed (Simbody's fixed-step integrator accepts such a step silently); the state is then
+    /// left where the failed projection put it. Simbody's own exceptions propagate.
     bool stepTo(double t_end);
 
     const SimTK::State& getState() const { return m_state; }
