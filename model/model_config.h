@@ -61,7 +61,8 @@ struct ContactConfig {
     double sphere_radius = 0.03;      ///< [m], [0.005, 0.1]
 };
 
-/// Compliant joint limits (Force::MobilityLinearStop), f = -k x (1 + d qdot) past a bound.
+/// Compliant joint limits, Simbody's MobilityLinearStop law f = -k x (1 + d qdot) past a bound
+/// (applied by HumanExoSystem's joint force element since session 17).
 struct JointLimitConfig {
     bool enabled = true;
     bool joint_damping = true;        ///< the description's joint damping (false: for energy tests)

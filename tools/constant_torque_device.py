@@ -15,21 +15,10 @@ Sagittal devices only (two actuators). Writes learning/exported_policy.h's forma
 """
 import os
 import re
-import shutil
-import struct
 import sys
 
-# learning/exported_policy.cpp's FNV-1a offset basis (not the published 14695981039346656037).
-FNV_BASIS = 1469598103934665603
-FNV_PRIME = 1099511628211
-
-
-def fnv1a64(data: bytes) -> int:
-    h = FNV_BASIS
-    for c in data:
-        h ^= c
-        h = (h * FNV_PRIME) & 0xFFFFFFFFFFFFFFFF
-    return h
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from device_policy_file import read_policy, write_device_copy  # noqa: E402
 
 
 def main(argv):
@@ -43,46 +32,21 @@ def main(argv):
         sys.exit(f"constant_torque_device: {e}: TAU_0, TAU_1 and ON_PROBABILITY must be numbers")
     if on is not None and not 0 < on < 1:
         sys.exit(f"constant_torque_device: ON_PROBABILITY = {on}: expected in (0, 1)")
-    path = os.path.join(src, "policy.exgp")
-    try:
-        b = open(path, "rb").read()
-    except OSError as e:
-        sys.exit(f"constant_torque_device: {path}: {e}")
-    if b[:8] != b"EXGPOLCY" or len(b) < 32:
-        sys.exit(f"constant_torque_device: {path}: field 'magic': not an exported policy file")
-    version, n, k, layers = struct.unpack_from("<4I", b, 8)
-    if version != 1:
-        sys.exit(f"constant_torque_device: {path}: field 'version': {version}, expected 1")
-    if k != 2:
-        sys.exit(f"constant_torque_device: {path}: field 'action_size': {k}, expected 2 (a sagittal device)")
-    sizes = struct.unpack_from(f"<{layers + 1}I", b, 24)
-    head_end = 24 + 4 * (layers + 1) + 8 * n + 4  # header, sizes, mean, invStd, clip
-    count = sum(sizes[i] * sizes[i + 1] + sizes[i + 1] for i in range(layers))
-    theta = [0.0] * count
-    theta[-k:] = tau  # the output layer's bias comes last
-    log_std = b[head_end + 4 * count: head_end + 4 * count + 4 * k]
-    body = b[:head_end] + struct.pack(f"<{count}f", *theta) + log_std
-    if len(body) + 8 != len(b):
-        sys.exit(f"constant_torque_device: {path}: {len(b)} bytes, expected {len(body) + 8} for sizes {sizes}")
-    tmp = dst + ".tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    os.makedirs(tmp)
-    for name in ("device.toml", "train_config.toml", "predictor"):
-        p = os.path.join(src, name)
-        if os.path.isdir(p):
-            shutil.copytree(p, os.path.join(tmp, name))
-        elif os.path.exists(p):
-            shutil.copy(p, tmp)
-    with open(os.path.join(tmp, "policy.exgp"), "wb") as f:
-        f.write(body + struct.pack("<Q", fnv1a64(body)))
-    if on is not None:
+    policy = read_policy(src, "constant_torque_device")
+    if policy.action_size != 2:
+        sys.exit(f"constant_torque_device: {src}/policy.exgp: field 'action_size': {policy.action_size}, "
+                 "expected 2 (a sagittal device)")
+    policy.theta = [0.0] * len(policy.theta)
+    policy.theta[-2:] = tau  # the output layer's bias comes last
+
+    def set_gate(tmp):
         toml = os.path.join(tmp, "device.toml")
         t = open(toml).read()
         t = re.sub(r"(?m)^on_probability = .*$", f"on_probability = {on!r}", t)
         t = re.sub(r"(?m)^off_probability = .*$", f"off_probability = {0.4 * on!r}", t)
         open(toml, "w").write(t)
-    shutil.rmtree(dst, ignore_errors=True)
-    os.rename(tmp, dst)
+
+    write_device_copy(src, dst, policy, set_gate if on is not None else None)
     print(f"{dst}: constant torques {tau} N m behind {src}'s gate" + (f" at on_probability {on}" if on else ""))
 
 
