@@ -170,6 +170,15 @@ Runner addValidateCommand(CLI::App& app) {
                     "the mean area change (each region costs about as much as one)")
         ->check(CLI::Range(1, 20))
         ->capture_default_str();
+    cmd->add_option("--timing-onsets", ex.timing_onsets,
+                    "The timing suite's regions at this many successive left swings; its checks on the mean areas")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
+    cmd->add_option("--design-onsets", ex.design_onsets,
+                    "The design suite's regions (the walker alone and six devices) at this many successive left "
+                    "swings; its findings on the mean areas and mean boundaries")
+        ->check(CLI::Range(1, 20))
+        ->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
         // The shipped walker is what `exoguard validate` validates unless told otherwise.

@@ -172,6 +172,45 @@ std::string regionSettings(const RegionExperimentOptions& o) {
 
 std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }
 
+// The warm-ups of a suite's @p count onsets: the walker alone's successive left swings from ro.warmup
+// (successiveOnsetWarmups), as the stability suite takes them, so that the suites share the regions they
+// have in common. For one onset {ro.warmup}; if the walk has too few swings, {ro.warmup} and *error.
+std::vector<double> onsetWarmups(const std::shared_ptr<const WalkerPolicy>& walker, const RegionExperimentOptions& ro,
+                                 int count, const std::string& what, std::string* error) {
+  if (count <= 1) return {ro.warmup};
+  try {
+    return successiveOnsetWarmups(WalkingScene(walker, nullptr), ro.timing, ro.phase_pct, ro.warmup, count, what);
+  } catch (const InputError& e) {
+    *error = e.what();
+    return {ro.warmup};
+  }
+}
+
+// The prefix of onset k's (0-based) metrics and checks: "design" for the first, "design.onset2" for the second.
+std::string onsetPrefix(const std::string& suite, std::size_t k) {
+  return k == 0 ? suite : fmt::format("{}.onset{}", suite, k + 1);
+}
+
+// One scene's regions at several onsets (the same directions), summarised for a suite's findings: the mean
+// area and, per direction, the mean boundary. One region is its own mean.
+struct OnsetMean {
+  double area_N2 = 0, area_sd_N2 = 0;
+  std::vector<double> max_survived_N;
+};
+
+OnsetMean meanOverOnsets(const std::vector<StabilityRegion>& regions) {
+  OnsetMean m;
+  std::vector<double> areas;
+  for (const auto& r : regions) areas.push_back(r.area_N2);
+  const SampleSummary a = summarize(areas);
+  m.area_N2 = a.mean;
+  m.area_sd_N2 = a.sd;
+  m.max_survived_N.assign(regions.at(0).max_survived_N.size(), 0.0);
+  for (const auto& r : regions)
+    for (std::size_t i = 0; i < m.max_survived_N.size(); ++i) m.max_survived_N[i] += r.max_survived_N.at(i) / regions.size();
+  return m;
+}
+
 // ---- stability ------------------------------------------------------------------------------------
 
 class StabilitySuite : public Suite {
@@ -351,6 +390,7 @@ class TimingSuite : public Suite {
         m_o.timing_push_N, ro.push_duration * 1000);
     std::string plot = "set xlabel 'gait cycles from the start of the pushed cycle p'\nset ylabel 'forward COM velocity "
                        "(m/s)'\nset key bottom left\nset xrange [-2:3]\nplot ";
+    const int K = m_o.timing_onsets;
     if (walker && device) {
       const WalkingScene scene(walker, device);
       const double T = scene.getReference().getPeriod();
@@ -366,6 +406,36 @@ class TimingSuite : public Suite {
         addRegionMetrics(s, th, "timing." + tag, fmt::format("pushes at {} % of the left swing", pct), *a.result,
                          a.reused);
         res.tables.push_back(regionTable("timing_" + tag, a.result->region));
+        if (K > 1) {  // the same timing at the next left swings; the checks take the mean area
+          std::string onset_error;
+          const std::vector<double> warmups = onsetWarmups(walker, ro, K, "--timing-onsets", &onset_error);
+          s.checks.push_back(inputCheck(th, "timing." + tag + ".onsets",
+                                        fmt::format("the walk has {} successive left swings", K), onset_error));
+          std::vector<double> areas{a.result->region.area_N2};
+          for (std::size_t k = 1; k < warmups.size(); ++k) {
+            RegionExperimentOptions rk = ro;
+            rk.warmup = warmups[k];
+            const RegionAttempt b = m_memo->get(scene, p.walk, p.device, rk);
+            const std::string pre = onsetPrefix("timing", k) + "." + tag;
+            s.checks.push_back(inputCheck(th, pre + ".region",
+                                          fmt::format("the region at {} % of the left swing, onset {}, can be computed", pct, k + 1),
+                                          b.error));
+            if (!b.result) break;
+            addRegionMetrics(s, th, pre, fmt::format("pushes at {} % of the left swing, onset {}", pct, k + 1), *b.result,
+                             b.reused);
+            res.tables.push_back(regionTable(slug(onsetPrefix("timing", k)) + "_" + tag, b.result->region));
+            areas.push_back(b.result->region.area_N2);
+          }
+          if (static_cast<int>(areas.size()) == K) {
+            const SampleSummary m = summarize(areas);
+            area[pct] = m.mean;
+            s.metrics.push_back({"timing." + tag + ".area_mean", m.mean, "N^2",
+                                 fmt::format("mean area at {} % of the left swing over {} onsets", pct, K)});
+            s.metrics.push_back({"timing." + tag + ".area_sd", m.sd, "N^2", fmt::format("its sample SD ({} onsets)", K)});
+          } else {
+            area.erase(pct);
+          }
+        }
         // COM velocity: one recorded walk with the push, from the clip's first frame.
         const double onset = a.result->onset.time;
         const model::Push push{m_o.timing_push_N, 0.0, onset, ro.push_duration};
@@ -432,8 +502,9 @@ class TimingSuite : public Suite {
       std::string areas;
       for (const auto& [pct, a] : area) areas += fmt::format("{}{} %: {:.0f} N^2", areas.empty() ? "" : ", ", pct, a);
       s.paragraphs.push_back(fmt::format(
-          "Ours: {}. Largest at {} % ({} with the paper's 30 %), smallest at {} % ({} with the paper's 90 %); the 30 % "
+          "Ours{}: {}. Largest at {} % ({} with the paper's 30 %), smallest at {} % ({} with the paper's 90 %); the 30 % "
           "region is {:.1f} % larger than the 90 % one relative to the 30 % area ({} with the paper's ~28 %, band {}).",
+          K > 1 ? fmt::format(" (mean areas over {} successive left swings, each from its own saved state)", K) : "",
           areas, largest->first, agreeWord(c1.pass), smallest->first, agreeWord(c2.pass), diff, agreeWord(c3.pass),
           c3.formatThreshold()));
       s.checks.push_back(c1);
@@ -707,25 +778,58 @@ class DesignSuite : public Suite {
         "only; the IMU matters more than the hip encoders; IMU and encoders together are best. Devices from {}/"
         "recovery-SENSORS-ACTUATION; pushes at {} % of the left swing; {}",
         p.root, ro.phase_pct, regionSettings(ro)));
-    std::string walk_err;
+    const int K = m_o.design_onsets;
+    if (K > 1)
+      s.paragraphs.push_back(fmt::format(
+          "Each region is computed at {} successive left swings, each from its own saved walking state (one saved state "
+          "is one sample: validation/README.md). The findings compare the mean areas and, per direction, the mean "
+          "boundaries; the figures show the first onset.",
+          K));
+    std::string walk_err, onset_error;
     const auto walker = tryWalker(p.walk, &walk_err);
     s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
+    const std::vector<double> warmups =
+        walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error) : std::vector<double>{ro.warmup};
+    if (K > 1 && walker)
+      s.checks.push_back(inputCheck(th, "design.onsets", fmt::format("the walk has {} successive left swings", K), onset_error));
+    // One scene's regions at every onset, with their metrics, checks and tables (leaf: "no_device" or the design's
+    // tag); empty, with *why, if one cannot be computed.
+    auto regionsAtOnsets = [&](const WalkingScene& scene, const std::string& dir, const std::string& leaf,
+                               const std::string& check_leaf, const std::string& label, const std::string& what,
+                               std::string* why) {
+      std::vector<StabilityRegion> out;
+      if (static_cast<int>(warmups.size()) < K) {
+        *why = "too few left swings for " + std::to_string(K) + " onsets";
+        return out;
+      }
+      for (std::size_t k = 0; k < warmups.size(); ++k) {
+        RegionExperimentOptions rk = ro;
+        rk.warmup = warmups[k];
+        const RegionAttempt a = m_memo->get(scene, p.walk, dir, rk);
+        const std::string pre = onsetPrefix("design", k), on = k == 0 ? "" : fmt::format(", onset {}", k + 1);
+        s.checks.push_back(inputCheck(th, pre + "." + check_leaf, "the region of " + what + on + " can be computed", a.error));
+        if (!a.result) {
+          *why = "region of " + what + on + " not computable";
+          return std::vector<StabilityRegion>{};
+        }
+        addRegionMetrics(s, th, pre + "." + leaf, label + on, *a.result, a.reused);
+        res.tables.push_back(regionTable(slug(pre) + "_" + leaf, a.result->region));
+        out.push_back(a.result->region);
+      }
+      return out;
+    };
     // The walker alone, against which each design's region is measured (the stability suite's, when it ran).
-    std::optional<StabilityRegion> alone;
+    std::vector<StabilityRegion> alone;
     if (walker) {
       const WalkingScene scene(walker, nullptr);
-      RegionAttempt a = m_memo->get(scene, p.walk, "", ro);
-      s.checks.push_back(inputCheck(th, "design.region_without_device", "the region without a device can be computed",
-                                    a.error));
-      if (a.result) {
-        alone = a.result->region;
-        addRegionMetrics(s, th, "design.no_device", "walking policy alone", *a.result, a.reused);
-        res.tables.push_back(regionTable("design_no_device", a.result->region));
-      }
+      std::string why;
+      alone = regionsAtOnsets(scene, "", "no_device", "region_without_device", "walking policy alone",
+                              "the walking policy alone", &why);
     }
     const std::vector<std::string> sensors{"imu", "encoder", "imu+encoder"};
     const std::vector<std::string> actuations{"sagittal", "sagittal+frontal"};
-    std::map<std::pair<std::string, std::string>, StabilityRegion> got;
+    std::map<std::pair<std::string, std::string>, std::vector<StabilityRegion>> at;  // by design, one per onset
+    std::map<std::pair<std::string, std::string>, OnsetMean> got;
     std::map<std::pair<std::string, std::string>, std::string> missing;
     for (const auto& act : actuations)
       for (const auto& sen : sensors) {
@@ -743,37 +847,53 @@ class DesignSuite : public Suite {
           continue;
         }
         const WalkingScene scene(walker, device);
-        RegionAttempt a = m_memo->get(scene, p.walk, dir, ro);
-        s.checks.push_back(inputCheck(th, "design." + tag + ".region", "the region of " + dir + " can be computed", a.error));
-        if (!a.result) {
-          missing[{sen, act}] = "region of " + dir + " not computable";
+        std::string why;
+        std::vector<StabilityRegion> rs = regionsAtOnsets(scene, dir, tag, tag + ".region", sen + ", " + act, dir, &why);
+        if (rs.empty()) {
+          missing[{sen, act}] = why;
           continue;
         }
-        got[{sen, act}] = a.result->region;
-        addRegionMetrics(s, th, "design." + tag, sen + ", " + act, *a.result, a.reused);
-        if (alone && alone->area_N2 > 0)
-          s.metrics.push_back({"design." + tag + ".area_change_vs_no_device",
-                               100.0 * (a.result->region.area_N2 / alone->area_N2 - 1.0), "%",
-                               "change of the region's area against the walker alone, " + sen + ", " + act});
-        res.tables.push_back(regionTable("design_" + tag, a.result->region));
+        std::vector<double> changes;
+        for (std::size_t k = 0; k < rs.size() && alone.size() == rs.size(); ++k) {
+          if (alone[k].area_N2 <= 0) break;
+          changes.push_back(100.0 * (rs[k].area_N2 / alone[k].area_N2 - 1.0));
+          s.metrics.push_back({onsetPrefix("design", k) + "." + tag + ".area_change_vs_no_device", changes.back(), "%",
+                               "change of the region's area against the walker alone, " + sen + ", " + act +
+                                   (k == 0 ? std::string() : fmt::format(", onset {}", k + 1))});
+        }
+        if (K > 1 && static_cast<int>(changes.size()) == K) {
+          const SampleSummary c = summarize(changes);
+          s.metrics.push_back({"design." + tag + ".area_change_vs_no_device_mean", c.mean, "%",
+                               fmt::format("mean of the area changes at {} onsets, {}, {}", K, sen, act)});
+          s.metrics.push_back({"design." + tag + ".area_change_vs_no_device_sd", c.sd, "%",
+                               fmt::format("their sample standard deviation ({} onsets)", K)});
+        }
+        got[{sen, act}] = meanOverOnsets(rs);
+        at[{sen, act}] = std::move(rs);
       }
     {
-      std::string areas = alone ? fmt::format("Ours, areas: no device {:.4g} N^2", alone->area_N2)
-                                : std::string("Ours, areas (the region without a device could not be computed)");
+      const std::string mean = K > 1 ? fmt::format("mean (SD) over {} onsets", K) : std::string();
+      auto area = [&](const OnsetMean& m) {
+        return K > 1 ? fmt::format("{:.4g} ({:.2g}) N^2", m.area_N2, m.area_sd_N2) : fmt::format("{:.4g} N^2", m.area_N2);
+      };
+      const std::optional<OnsetMean> alone_mean = alone.empty() ? std::nullopt : std::optional<OnsetMean>(meanOverOnsets(alone));
+      std::string areas = alone_mean ? fmt::format("Ours, areas{}: no device {}", K > 1 ? ", " + mean : "", area(*alone_mean))
+                                     : std::string("Ours, areas (the region without a device could not be computed)");
       for (const auto& act : actuations)
         for (const auto& sen : sensors) {
           const auto it = got.find({sen, act});
           if (it == got.end()) continue;
-          areas += fmt::format("; {}, {} {:.4g} N^2", sen, act, it->second.area_N2);
-          if (alone && alone->area_N2 > 0) areas += fmt::format(" ({:+.1f} %)", 100.0 * (it->second.area_N2 / alone->area_N2 - 1.0));
+          areas += fmt::format("; {}, {} {}", sen, act, area(it->second));
+          if (alone_mean && alone_mean->area_N2 > 0)
+            areas += fmt::format(" ({:+.1f} %)", 100.0 * (it->second.area_N2 / alone_mean->area_N2 - 1.0));
         }
       s.paragraphs.push_back(areas + ".");
     }
     for (const auto& act : actuations) {
       std::vector<NamedRegion> drawn;
-      if (alone) drawn.push_back({"no device", *alone});
+      if (!alone.empty()) drawn.push_back({"no device", alone.front()});
       for (const auto& sen : sensors)
-        if (got.count({sen, act})) drawn.push_back({sen, got[{sen, act}]});
+        if (at.count({sen, act})) drawn.push_back({sen, at[{sen, act}].front()});
       if (!drawn.empty())
         s.figures.push_back(makeStabilityRegionFigure(drawn, "design_" + slug(act), "Stability region, " + act + " actuation"));
     }

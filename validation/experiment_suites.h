@@ -32,8 +32,17 @@ struct ExperimentSuiteOptions {
   /// first after region.warmup), the paper check on the mean of their area changes. 4 since session
   /// 17: the walker's region alone moved by 65 % between four swings while the default device's
   /// change moved by a few points (validation/README.md, "One saved state is one sample"), so one
-  /// onset gives a number without its spread. The timing and design suites keep one.
+  /// onset gives a number without its spread. The timing and design suites keep one by default
+  /// (timing_onsets, design_onsets).
   int stability_onsets = 4;
+  /// Onsets of the timing suite: each timing's region at this many successive left swings (the
+  /// warm-ups of the walker alone, as for the stability suite), its checks on the mean areas. 1 by
+  /// default: 4 regions a timing cost about 20 minutes more on two cores.
+  int timing_onsets = 1;
+  /// Onsets of the design suite: the walker's and each device's region at this many successive left
+  /// swings, its findings on the mean areas and the per-direction mean boundaries. 1 by default: 4
+  /// would add about 35 minutes on two cores.
+  int design_onsets = 1;
   std::vector<double> timing_phases_pct{10, 30, 60, 90};
   double timing_push_N = 300.0;               ///< COM-velocity push of the timing suite, forward, 40 ms
   int torque_trials = 50;

@@ -65,6 +65,11 @@ add_test(NAME cli_stability_onsets
   COMMAND sh -c "set -e; rm -rf cli_onsets; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out cli_onsets --json > on.json; test $(grep -c '\"warmup_s\"' on.json) -eq 2; grep -q '\"area_N2_over_onsets\"' on.json; grep -q '\"wall_seconds_all_onsets\"' on.json; test -s cli_onsets/region.csv; test -s cli_onsets/region_onset2.csv; set +e; \"$0\" stability --onsets 21 2>e.txt; test $? -eq 2 && grep -q 'onsets' e.txt"
   ${EXO})
 set_tests_properties(cli_stability_onsets PROPERTIES LABELS unit TIMEOUT 300)
+# validate --timing-onsets / --design-onsets: a count outside [1, 20] exits 2 naming the flag, before any simulation.
+add_test(NAME cli_validate_onsets_bad_counts_exit_2
+  COMMAND sh -c "rm -rf cli_val_onsets; \"$0\" validate --suite design --design-onsets 21 --out cli_val_onsets 2>e.txt; test $? -eq 2 && grep -q 'design-onsets' e.txt && test ! -e cli_val_onsets && \"$0\" validate --suite timing --timing-onsets 0 --out cli_val_onsets 2>e.txt; test $? -eq 2 && grep -q 'timing-onsets' e.txt && test ! -e cli_val_onsets"
+  ${EXO})
+set_tests_properties(cli_validate_onsets_bad_counts_exit_2 PROPERTIES LABELS unit)
 # The fall dataset and predictor (issue 7): bad input exits 2; 2 ranks write what 1 rank writes.
 add_test(NAME cli_fall_predictor_bad_input_exits_2
   COMMAND sh -c "rm -f cli_falls_bad.csv; \"$0\" dataset falls --samples 0 --policy standing --out cli_falls_bad.csv 2>e1.txt; test $? -eq 2 && grep -q 'samples = 0' e1.txt && test ! -e cli_falls_bad.csv && \"$0\" train predictor --sensors elbow --data x.csv --out y 2>e2.txt; test $? -eq 2 && grep -q elbow e2.txt && \"$0\" evaluate predictor /nonexistent/pred 2>e3.txt; test $? -eq 2 && grep -q /nonexistent/pred e3.txt" ${EXO})

@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "model/data_paths.h"
 #include "model/input_error.h"
 #include "validation/experiment_suites.h"
@@ -248,4 +250,73 @@ BOOST_AUTO_TEST_CASE(the_stability_suite_at_two_onsets_checks_the_mean_change) {
     }
   BOOST_TEST(checked);
   BOOST_TEST(r.tables.size() == 4u);  // both regions at both onsets
+}
+
+// validate --timing-onsets 2 --design-onsets 2 on the shipped walker and devices, cheaply (3
+// directions, 400 N steps, two timings): each timing's and each design's region is computed at two
+// successive left swings, and the timing checks and the design findings take the mean areas.
+BOOST_AUTO_TEST_CASE(the_timing_and_design_suites_at_two_onsets_use_the_mean_areas) {
+  ev::ExperimentSuiteOptions o;
+  o.region = cheapOptions();
+  o.region.warmup = 1.0;
+  o.region.resolution_N = 400;
+  o.region.ladder_step_N = 400;
+  o.region.max_magnitude_N = 2000;
+  o.region.threads = 2;
+  o.timing_onsets = 2;
+  o.design_onsets = 2;
+  o.timing_phases_pct = {30, 90};
+  const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
+  const auto suites = ev::makeExperimentSuites(o);
+  BOOST_REQUIRE(suites[1]->getName() == "timing" && suites[3]->getName() == "design");
+  auto value = [](const ev::Section& s, const std::string& name) {
+    const ev::Metric* m = findMetric(s, name);
+    BOOST_REQUIRE_MESSAGE(m, "metric " << name);
+    return m->value;
+  };
+  auto check = [](const ev::Section& s, const std::string& name) {
+    for (const auto& c : s.checks)
+      if (c.name == name) return c;
+    BOOST_FAIL("check " << name);
+    return ev::Check{};
+  };
+  const ev::SuiteResult timing = suites[1]->run(th);
+  const ev::Section& t = timing.sections.at(0);
+  double mean[2];
+  int i = 0;
+  for (const std::string tag : {"p30", "p90"}) {
+    BOOST_TEST(check(t, "timing." + tag + ".onsets").pass);
+    const double a1 = value(t, "timing." + tag + ".area"), a2 = value(t, "timing.onset2." + tag + ".area");
+    mean[i] = value(t, "timing." + tag + ".area_mean");
+    BOOST_TEST(std::abs(mean[i] - 0.5 * (a1 + a2)) <= 1e-9 * mean[i]);
+    BOOST_TEST(value(t, "timing.onset2." + tag + ".push_time") > value(t, "timing." + tag + ".push_time") + 0.8);
+    ++i;
+  }
+  BOOST_TEST(check(t, "timing.difference_30_90").value == 100.0 * (mean[0] - mean[1]) / mean[0]);
+  BOOST_TEST(check(t, "timing.largest_at_30").pass == (mean[0] > mean[1]));
+  BOOST_TEST(timing.tables.size() == 4u);  // two timings at two onsets
+
+  const ev::SuiteResult design = suites[3]->run(th);
+  const ev::Section& d = design.sections.at(0);
+  BOOST_TEST(check(d, "design.onsets").pass);
+  BOOST_TEST(value(d, "design.onset2.no_device.push_time") > value(d, "design.no_device.push_time") + 0.8);
+  double area[2];
+  i = 0;
+  for (const std::string tag : {"imu_sagittal", "encoder_sagittal"}) {
+    const double c1 = value(d, "design." + tag + ".area_change_vs_no_device");
+    const double c2 = value(d, "design.onset2." + tag + ".area_change_vs_no_device");
+    BOOST_TEST(std::abs(value(d, "design." + tag + ".area_change_vs_no_device_mean") - 0.5 * (c1 + c2)) < 1e-9);
+    BOOST_TEST(std::abs(c2 - 100.0 * (value(d, "design.onset2." + tag + ".area") /
+                                          value(d, "design.onset2.no_device.area") - 1.0)) < 1e-9);
+    area[i++] = 0.5 * (value(d, "design." + tag + ".area") + value(d, "design.onset2." + tag + ".area"));
+  }
+  BOOST_TEST(check(d, "design.imu_over_encoder.sagittal").pass == (area[0] > area[1]));
+  // The frontal finding compares the mean areas too (and the mean boundaries, direction by direction).
+  const double frontal = 0.5 * (value(d, "design.imu_sagittal_frontal.area") + value(d, "design.onset2.imu_sagittal_frontal.area"));
+  const std::string said = fmt::format("area {:.0f} -> {:.0f} N^2", area[0], frontal);
+  BOOST_TEST(std::count_if(d.paragraphs.begin(), d.paragraphs.end(), [&](const std::string& p) {
+               return p.rfind("Frontal actuation enlarges the region in all directions (imu)", 0) == 0 &&
+                      p.find(said) != std::string::npos;
+             }) == 1);
+  BOOST_TEST(design.tables.size() == 14u);  // the walker alone and six devices at two onsets
 }
