@@ -65,6 +65,12 @@ add_test(NAME cli_stability_onsets
   COMMAND sh -c "set -e; rm -rf cli_onsets; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out cli_onsets --json > on.json; test $(grep -c '\"warmup_s\"' on.json) -eq 2; grep -q '\"area_N2_over_onsets\"' on.json; grep -q '\"wall_seconds_all_onsets\"' on.json; test -s cli_onsets/region.csv; test -s cli_onsets/region_onset2.csv; set +e; \"$0\" stability --onsets 21 2>e.txt; test $? -eq 2 && grep -q 'onsets' e.txt"
   ${EXO})
 set_tests_properties(cli_stability_onsets PROPERTIES LABELS unit TIMEOUT 300)
+# tools/region_change.py on two `stability --onsets 2` outputs: a region against itself changes by 0 % in
+# every direction; onset 1's area x 1.1 gives +10 % and a mean of +5 %; pushes at other times exit 2.
+add_test(NAME cli_region_change_tool
+  COMMAND sh -c "set -e; rm -rf rc_a rc_b; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out rc_a > /dev/null; \"$1\" rc_a rc_a > same.txt; grep -q 'mean +0.0 +- 0.0 %' same.txt; grep -q '0 better, 0 worse, 6 the same' same.txt; cp -r rc_a rc_b; python3 -c 'import json,sys; p=sys.argv[1]; d=json.load(open(p)); d[\"onsets\"][0][\"area_N2\"]*=1.1; json.dump(d,open(p,\"w\"))' rc_b/region.json; \"$1\" rc_a rc_b > up.txt; grep -q '+10.0 %' up.txt; grep -q 'mean +5.0' up.txt; python3 -c 'import json,sys; p=sys.argv[1]; d=json.load(open(p)); d[\"onsets\"][1][\"push_time_s\"]+=0.002; json.dump(d,open(p,\"w\"))' rc_b/region.json; set +e; \"$1\" rc_a rc_b 2>e.txt; test $? -eq 2 && grep -q 'not paired' e.txt"
+  ${EXO} ${PROJECT_SOURCE_DIR}/tools/region_change.py)
+set_tests_properties(cli_region_change_tool PROPERTIES LABELS unit TIMEOUT 300)
 # validate --timing-onsets / --design-onsets: a count outside [1, 20] exits 2 naming the flag, before any simulation.
 add_test(NAME cli_validate_onsets_bad_counts_exit_2
   COMMAND sh -c "rm -rf cli_val_onsets; \"$0\" validate --suite design --design-onsets 21 --out cli_val_onsets 2>e.txt; test $? -eq 2 && grep -q 'design-onsets' e.txt && test ! -e cli_val_onsets && \"$0\" validate --suite timing --timing-onsets 0 --out cli_val_onsets 2>e.txt; test $? -eq 2 && grep -q 'timing-onsets' e.txt && test ! -e cli_val_onsets"
