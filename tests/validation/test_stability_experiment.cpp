@@ -38,6 +38,19 @@ ev::RegionExperimentOptions cheapOptions() {
   return o;
 }
 
+// The experiment suites on the shipped walker and devices, cheaply: 3 directions, 400 N steps up to
+// 2000 N, the first onset after 1 s of walking.
+ev::ExperimentSuiteOptions shippedWalkerSuiteOptions() {
+  ev::ExperimentSuiteOptions o;
+  o.region = cheapOptions();
+  o.region.warmup = 1.0;
+  o.region.resolution_N = 400;
+  o.region.ladder_step_N = 400;
+  o.region.max_magnitude_N = 2000;
+  o.region.threads = 2;
+  return o;
+}
+
 void checkIdentical(const ev::StabilityRegion& a, const ev::StabilityRegion& b) {
   BOOST_TEST(a.directions_rad == b.directions_rad);
   BOOST_TEST(a.max_survived_N == b.max_survived_N);
@@ -217,13 +230,7 @@ BOOST_AUTO_TEST_CASE(sample_summary_of_areas) {
 // validate --stability-onsets 2 on the shipped walker and default device, cheaply (3 directions,
 // 400 N steps): each onset's pair is reported and the paper check is made on the mean change.
 BOOST_AUTO_TEST_CASE(the_stability_suite_at_two_onsets_checks_the_mean_change) {
-  ev::ExperimentSuiteOptions o;
-  o.region = cheapOptions();
-  o.region.warmup = 1.0;
-  o.region.resolution_N = 400;
-  o.region.ladder_step_N = 400;
-  o.region.max_magnitude_N = 2000;
-  o.region.threads = 2;
+  ev::ExperimentSuiteOptions o = shippedWalkerSuiteOptions();
   o.stability_onsets = 2;
   const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
   const auto suites = ev::makeExperimentSuites(o);
@@ -256,13 +263,7 @@ BOOST_AUTO_TEST_CASE(the_stability_suite_at_two_onsets_checks_the_mean_change) {
 // directions, 400 N steps, two timings): each timing's and each design's region is computed at two
 // successive left swings, and the timing checks and the design findings take the mean areas.
 BOOST_AUTO_TEST_CASE(the_timing_and_design_suites_at_two_onsets_use_the_mean_areas) {
-  ev::ExperimentSuiteOptions o;
-  o.region = cheapOptions();
-  o.region.warmup = 1.0;
-  o.region.resolution_N = 400;
-  o.region.ladder_step_N = 400;
-  o.region.max_magnitude_N = 2000;
-  o.region.threads = 2;
+  ev::ExperimentSuiteOptions o = shippedWalkerSuiteOptions();
   o.timing_onsets = 2;
   o.design_onsets = 2;
   o.timing_phases_pct = {30, 90};
