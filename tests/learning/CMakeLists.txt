@@ -60,3 +60,6 @@ exoguard_add_test(learning_fall_dataset SOURCES test_fall_dataset.cpp LABELS uni
 # Pushes near a stability region's boundary (issue 8's recovery task): interpolation, files, config.
 exoguard_add_test(learning_push_boundary SOURCES test_push_boundary.cpp LABELS unit DEPS exoguard::learning)
 exoguard_add_test(learning_paired_outcomes SOURCES test_paired_outcomes.cpp LABELS unit DEPS exoguard::learning)
+
+# Every shipped training config (learning/configs, trained/*/train_config.toml) reads with the code.
+exoguard_add_test(learning_shipped_configs SOURCES test_shipped_configs.cpp LABELS regression DEPS exoguard::learning)
