@@ -112,3 +112,9 @@ foreach(cli_test IN LISTS cli_tests)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
   set_tests_properties(${cli_test} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
 endforeach()
+# tools/hip_authority.sh: a held +30 N m flexes both hips and the walker's own hip torque answers
+# against it; a held 0 N m changes nothing (the two walks are the same); a missing policy exits 2.
+add_test(NAME cli_hip_authority_tool
+  COMMAND sh -c "set -e; \"$0\" \"$2\" \"$1\" \"$3\" 30 > auth30.json; \"$0\" \"$2\" \"$1\" \"$3\" 0 > auth0.json; python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); z=json.load(open(sys.argv[2])); h=[a[k] for k in (\"hip_l\",\"hip_r\")]; assert all(x[\"dq_mean_deg\"] > 1 and x[\"own_torque_change_mean_Nm\"] < -10 and abs(x[\"exo_mean_Nm\"] - 30) < 1 for x in h), a; assert all(z[k][\"dq_mean_deg\"] == 0 and z[k][\"own_torque_change_mean_Nm\"] == 0 and z[k][\"exo_mean_Nm\"] == 0 for k in (\"hip_l\",\"hip_r\")), z' auth30.json auth0.json; set +e; \"$0\" /nonexistent/walker \"$1\" 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walker e.txt"
+  ${PROJECT_SOURCE_DIR}/tools/hip_authority.sh ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
+set_tests_properties(cli_hip_authority_tool PROPERTIES LABELS unit TIMEOUT 300)
