@@ -118,3 +118,16 @@ add_test(NAME cli_hip_authority_tool
   COMMAND sh -c "set -e; \"$0\" \"$2\" \"$1\" \"$3\" 30 > auth30.json; \"$0\" \"$2\" \"$1\" \"$3\" 0 > auth0.json; python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); z=json.load(open(sys.argv[2])); h=[a[k] for k in (\"hip_l\",\"hip_r\")]; assert all(x[\"dq_mean_deg\"] > 1 and x[\"own_torque_change_mean_Nm\"] < -10 and abs(x[\"exo_mean_Nm\"] - 30) < 1 for x in h), a; assert all(z[k][\"dq_mean_deg\"] == 0 and z[k][\"own_torque_change_mean_Nm\"] == 0 and z[k][\"exo_mean_Nm\"] == 0 for k in (\"hip_l\",\"hip_r\")), z' auth30.json auth0.json; set +e; \"$0\" /nonexistent/walker \"$1\" 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walker e.txt"
   ${PROJECT_SOURCE_DIR}/tools/hip_authority.sh ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
 set_tests_properties(cli_hip_authority_tool PROPERTIES LABELS unit TIMEOUT 300)
+# tools/paired_probe_table.py: the union of two devices' saves on the same pushes ({1, 2} and {2, 3}
+# save 3 of the walker's falls); files of other pushes, or without the paired part, exit 2.
+add_test(NAME cli_paired_probe_table_tool
+  COMMAND sh -c "set -e; python3 -c 'import json; mk=lambda s, seed=7: {\"policy\": \"w\", \"seed\": seed, \"pushes\": 10, \"push_distribution\": {\"a\": 1}, \"survival_rate\": 0.6, \"with_device\": {\"survival_rate\": 0.7, \"saved_by_device\": [{\"trial\": t} for t in s], \"lost_with_device\": [{\"trial\": 9}], \"mcnemar_exact_p\": 0.62}}; json.dump(mk([1, 2]), open(\"pa.json\", \"w\")); json.dump(mk([2, 3]), open(\"pb.json\", \"w\")); json.dump(mk([1], 8), open(\"pc.json\", \"w\")); json.dump({\"survival_rate\": 0.6}, open(\"pd.json\", \"w\"))'; python3 \"$0\" pa.json pb.json > t.txt; grep -q 'saves 3 of the 4 falls' t.txt; grep -q '| pa | 60 % | 70 % | 2 | 1 | 0.62 |' t.txt; set +e; python3 \"$0\" pa.json pc.json 2>e.txt; test $? -eq 2 && grep -q 'pc.json: not the pushes' e.txt || exit 1; python3 \"$0\" pd.json 2>e.txt; test $? -eq 2 && grep -q 'with_device' e.txt"
+  ${PROJECT_SOURCE_DIR}/tools/paired_probe_table.py)
+set_tests_properties(cli_paired_probe_table_tool PROPERTIES LABELS unit)
+# tools/snapshot_scores_table.py on a copy of two committed snapshots of the quarter-gain fine-tune,
+# one of them with its scores removed: a row each (that one "not scored") and one for the reference;
+# a missing directory exits 2.
+add_test(NAME cli_snapshot_scores_table_tool
+  COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5700\" \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5800\" snaps/; rm snaps/5800/metadata.json; python3 \"$0\" snaps --reference \"$1/trained/walk\" > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'trained/walk | 60 s | 93.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
+  ${PROJECT_SOURCE_DIR}/tools/snapshot_scores_table.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_snapshot_scores_table_tool PROPERTIES LABELS unit)
