@@ -11,6 +11,7 @@
 #include "learning/ppo_update.h"
 #include "learning/rollout.h"
 #include "learning/value_network.h"
+#include "model/input_error.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -505,8 +506,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
     m_mpi.broadcastFromRoot(bytes);
     const std::string file = path.string();
     const TrainingCheckpoint c = decodeCheckpoint(std::move(bytes), file);
+    // A checkpoint that does not fit the run is the user's input (another config or rank count),
+    // not an internal failure: InputError, which the program reports as bad input (exit 2).
     auto mismatch = [&](const char* field, const std::string& found, const std::string& expected) {
-      return std::runtime_error(fmt::format(
+      return InputError(fmt::format(
           "checkpoint '{}': field '{}': {} does not match this run's {}; resume with the same "
           "network, environment and MPI rank count",
           file, field, found, expected));

@@ -15,6 +15,11 @@ add_test(NAME cli_train_walk_2ranks
   COMMAND sh -c "rm -rf cli_train_out; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --out cli_train_out > train.txt 2>&1 || { cat train.txt; exit 1; }; test -s cli_train_out/policy.exgp && grep -q '\"ranks\": 2' cli_train_out/metadata.json && test $(wc -l < cli_train_out/curriculum.csv) -eq 5 && tail -1 cli_train_out/curriculum.csv | grep -q '^4,0,'"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_train_walk_2ranks PROPERTIES LABELS unit TIMEOUT 300)
+# Resuming a 1-rank run on 2 ranks is bad input: exit 2, an error that names the checkpoint's field.
+add_test(NAME cli_train_walk_resume_on_other_ranks_exits_2
+  COMMAND sh -c "rm -rf cli_resume_out; \"$1\" train walk --config \"$2\" --out cli_resume_out > r1.txt 2>&1 || { cat r1.txt; exit 1; }; test -s cli_resume_out/checkpoint.bin || exit 1; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --resume --out cli_resume_out > r2.txt 2>&1; rc=$?; if test $rc -ne 2; then cat r2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q \"exoguard: error: checkpoint.*field 'rank_count'\" r2.txt || { cat r2.txt; exit 1; }"
+  ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
+set_tests_properties(cli_train_walk_resume_on_other_ranks_exits_2 PROPERTIES LABELS unit TIMEOUT 300)
 # The recovery device (issue 8): train two iterations on the walking policy snapshot, resume for a
 # third (--total-samples 384 over the config's 256), run it with simulate --device and evaluate
 # walk --device (an always-on device: on in every trial); bad device flags exit 2.
