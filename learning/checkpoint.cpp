@@ -36,6 +36,7 @@ std::string encodeCheckpoint(const TrainingCheckpoint& c) {
   w.writeInt("precision", std::int64_t(c.precision));
   w.writeInt("observation_size", c.observationSize);
   w.writeInt("action_size", c.actionSize);
+  w.writeInt("critic_observation_size", c.criticObservationSize);
   w.writeInts("policy_hidden", toInts(c.policyHidden));
   w.writeInts("value_hidden", toInts(c.valueHidden));
   w.writeInt("rank_count", c.rankCount);
@@ -69,6 +70,10 @@ TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source
   c.actionSize = int(r.readInt("action_size"));
   if (c.observationSize < 1 || c.actionSize < 1)
     throw r.makeError("observation_size", "sizes must be >= 1");
+  if (r.getVersion() >= 3) c.criticObservationSize = int(r.readInt("critic_observation_size"));
+  if (c.criticObservationSize < 0)
+    throw r.makeError("critic_observation_size", "value " + std::to_string(c.criticObservationSize) + ", expected >= 0");
+  const int valueInputs = c.observationSize + c.criticObservationSize;
   c.policyHidden = toWidths(r, "policy_hidden");
   c.valueHidden = toWidths(r, "value_hidden");
   c.rankCount = int(r.readInt("rank_count"));
@@ -78,7 +83,7 @@ TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source
   if (c.iteration < 0 || c.samplesDone < 0) throw r.makeError("iteration", "negative counter");
   c.wallTime_s = r.readDouble("wall_time_s");
   const auto nPolicy = paramCount(c.observationSize, c.policyHidden, c.actionSize) + c.actionSize;
-  const auto nValue = paramCount(c.observationSize, c.valueHidden, 1);
+  const auto nValue = paramCount(valueInputs, c.valueHidden, 1);
   c.policyParameters = r.readDoubles("policy.parameters", nPolicy);
   c.valueParameters = r.readDoubles("value.parameters", nValue);
   c.adamFirstMoment = r.readDoubles("adam.m", nPolicy + nValue);
@@ -86,8 +91,8 @@ TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source
   c.adamStepCount = r.readInt("adam.t");
   if (r.getVersion() >= 2) c.adaptiveLearningRate = r.readDouble("adam.rate");
   c.normalizerCount = r.readDouble("normalizer.count");
-  c.normalizerMean = r.readDoubles("normalizer.mean", c.observationSize);
-  c.normalizerM2 = r.readDoubles("normalizer.m2", c.observationSize);
+  c.normalizerMean = r.readDoubles("normalizer.mean", valueInputs);
+  c.normalizerM2 = r.readDoubles("normalizer.m2", valueInputs);
   c.updateRngState = r.readBytes("rng.update");
   for (int k = 0; k < c.rankCount; ++k)
     c.rolloutRngStates.push_back(r.readBytes("rng.rollout." + std::to_string(k)));

@@ -18,6 +18,9 @@ namespace exoguard::learning {
 struct TrainingCheckpoint {
   Precision precision = Precision::kDouble;
   int observationSize = 0, actionSize = 0;
+  /// m, the privileged critic inputs ([ppo] asymmetric_critic; version ≥ 3, else 0): the value
+  /// network takes observationSize + m inputs.
+  int criticObservationSize = 0;
   std::vector<int> policyHidden, valueHidden;
   int rankCount = 1;               ///< MPI ranks of the run (resume needs the same number)
   std::int64_t iteration = 0;      ///< iterations completed
@@ -31,15 +34,16 @@ struct TrainingCheckpoint {
   /// (a version-1 file, or another schedule): the run starts from [optimizer] learning_rate.
   double adaptiveLearningRate = std::numeric_limits<double>::quiet_NaN();
   double normalizerCount = 0;
-  Eigen::VectorXd normalizerMean, normalizerM2;  ///< (observationSize)
+  Eigen::VectorXd normalizerMean, normalizerM2;  ///< (observationSize + criticObservationSize)
   std::string updateRngState;                 ///< minibatch shuffling RNG (std::mt19937_64 text)
   std::vector<std::string> rolloutRngStates;  ///< one per rank, rank order
   std::string configToml;                     ///< formatPpoConfig() of the run, for the record
 };
 
 /// Current format version of checkpoint files.
-/// 2 adds "adam.rate" (the adaptive learning rate); version-1 files still load.
-constexpr std::uint32_t kCheckpointVersion = 2;
+/// 2 adds "adam.rate" (the adaptive learning rate); 3 adds "critic_observation_size" (the
+/// asymmetric critic). Version-1 and -2 files still load.
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 /// Bytes of a checkpoint: magic "EXGCKPT\n", u32 version, named fields (binary_io.h), checksum.
 std::string encodeCheckpoint(const TrainingCheckpoint& checkpoint);

@@ -43,6 +43,17 @@ class Environment {
   /// Applies `action` (getActionSize()) for one control interval.
   /// @pre reset() was called and the last step did not end the episode.
   virtual StepResult step(const Eigen::VectorXd& action) = 0;
+
+  /// Privileged inputs of the critic ([ppo] asymmetric_critic): what the simulation knows about the
+  /// current state and the policy's observation does not (e.g. the undelayed full state behind a
+  /// delayed sensor reading). Only the value function sees them, and only in training, so the
+  /// policy that is deployed still acts on its observation alone [Pinto et al. 2018, "Asymmetric
+  /// actor critic for image-based robot learning", RSS]. 0 (the default): the task has none.
+  virtual int getCriticObservationSize() const { return 0; }
+  /// The critic's inputs (getCriticObservationSize()) for the state of the observation that the
+  /// last reset() or step() returned (for an episode end, the final state, used for bootstrapping).
+  /// Called at most once per reset() and step(). The default has none.
+  virtual Eigen::VectorXd getCriticObservation() const { return {}; }
 };
 
 /// Builds the environment of one worker. `rank` is the MPI rank (0 without mpirun); factories

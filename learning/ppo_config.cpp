@@ -170,7 +170,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
                      "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
                      "normalize_advantages", "mirror_augmentation", "mirror_loss_weight",
-                     "action_noise_correlation"});
+                     "action_noise_correlation", "asymmetric_critic"});
     r.readInt("epochs", c.epochs, 1, 1000);
     r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
     r.readDouble("gamma", c.gamma, 0, 1, false, false);
@@ -186,6 +186,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readBool("mirror_augmentation", c.mirrorAugmentation);
     r.readDouble("mirror_loss_weight", c.mirrorLossWeight, 0, 1e4, false, false);
     r.readDouble("action_noise_correlation", c.actionNoiseCorrelation, 0, 1, false, true);
+    r.readBool("asymmetric_critic", c.asymmetricCritic);
   }
   {
     SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
@@ -236,6 +237,11 @@ void validatePpoConfig(const PpoConfig& c, const std::string& source) {
         "config '{}': [ppo] minibatch_size = {} exceeds [training] samples_per_iteration = {}; "
         "expected minibatch_size <= samples_per_iteration",
         source, c.minibatchSize, c.samplesPerIteration));
+  if (c.asymmetricCritic && c.mirrorAugmentation)
+    throw std::runtime_error(fmt::format(
+        "config '{}': [ppo] asymmetric_critic = true with mirror_augmentation = true; the mirrored "
+        "samples have no mirrored privileged inputs: expected at most one of them",
+        source));
   if (c.keepPolicyEvery % c.checkpointEvery != 0)
     throw std::runtime_error(fmt::format(
         "config '{}': [training] keep_policy_every = {} is not a multiple of checkpoint_every = {}; "
@@ -266,12 +272,12 @@ std::string formatPpoConfig(const PpoConfig& c) {
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
                    "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"
-                   "mirror_loss_weight = {}\naction_noise_correlation = {}\n\n",
+                   "mirror_loss_weight = {}\naction_noise_correlation = {}\nasymmetric_critic = {}\n\n",
                    c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
                    num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
                    c.klStop == KlStop::kMinibatch ? "minibatch" : "epoch",
                    c.normalizeAdvantages, c.mirrorAugmentation, num(c.mirrorLossWeight),
-                   num(c.actionNoiseCorrelation));
+                   num(c.actionNoiseCorrelation), c.asymmetricCritic);
   const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
                          : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
                                                                    : "constant";

@@ -55,6 +55,12 @@ struct PpoConfig {
   /// stationary AR(1) with the same N(0, 1) marginal, restarted at each episode. 0 = independent
   /// draws (the default, bit for bit the runs before), [0, 1).
   double actionNoiseCorrelation = 0.0;
+  /// Asymmetric actor-critic (Pinto et al. 2018): the value network also sees the task's privileged
+  /// inputs (Environment::getCriticObservation), normalised with the observation; the policy, and so
+  /// the exported one, sees the observation alone. Needs a task that has them; not with
+  /// mirror_augmentation (mirrored samples would need mirrored privileged inputs). false = the
+  /// runs before, bit for bit.
+  bool asymmetricCritic = false;
 
   // [optimizer]
   double learningRate = 3e-4;           ///< α₀ of Adam, (0, 1]

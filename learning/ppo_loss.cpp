@@ -46,10 +46,12 @@ Scalar calcValueLoss(const ValueNetwork<Scalar>& value, const PpoMinibatch<Scala
                      typename Mlp<Scalar>::Vector* gradient) {
   using Vector = typename Mlp<Scalar>::Vector;
   const Eigen::Index B = batch.observations.cols();
-  if (B == 0 || batch.returns.size() != B)
+  const bool privileged = batch.criticObservations.size() > 0;
+  if (B == 0 || batch.returns.size() != B || (privileged && batch.criticObservations.cols() != B))
     throw std::invalid_argument("calcValueLoss: empty or inconsistent minibatch");
   typename Mlp<Scalar>::Cache cache;
-  const Vector v = value.calcValues(batch.observations, gradient ? &cache : nullptr);
+  const Vector v = value.calcValues(privileged ? batch.criticObservations : batch.observations,
+                                    gradient ? &cache : nullptr);
   const Vector error = v - batch.returns;
   if (gradient) value.addValueGradient(cache, error / Scalar(B), *gradient);
   return Scalar(0.5) * error.squaredNorm() / Scalar(B);

@@ -14,6 +14,9 @@ struct PpoMinibatch {
   typename Mlp<Scalar>::Vector logProbOld;    ///< log π_old(a|õ) (B)
   typename Mlp<Scalar>::Vector advantages;    ///< Â (B), normalised or not (the caller decides)
   typename Mlp<Scalar>::Vector returns;       ///< R = Â_raw + V_old, value targets (B)
+  /// The value network's inputs [õ; c̃] with the privileged critic inputs ((n + m) × B, rollout.h);
+  /// empty: the value network sees `observations`, as the policy does.
+  typename Mlp<Scalar>::Matrix criticObservations;
   /// For the mirror symmetry loss only (PpoLossWeights::mirrorLossWeight > 0), else empty:
   /// õ' (n × B), the normalised mirror image of each sample's raw observation, and P (k × k),
   /// the action mirror as a matrix (its own inverse).
@@ -38,7 +41,8 @@ Scalar calcClippedSurrogateLoss(const GaussianPolicy<Scalar>& policy,
                                 typename Mlp<Scalar>::Vector* gradient,
                                 SurrogateDiagnostics* diagnostics = nullptr);
 
-/// Value loss L_V = (1/B) Σ_i ½ (V_ψ(õ_i) − R_i)², ∂L_V/∂V_i = (V_i − R_i)/B.
+/// Value loss L_V = (1/B) Σ_i ½ (V_ψ(õ_i) − R_i)², ∂L_V/∂V_i = (V_i − R_i)/B; V of
+/// batch.criticObservations instead of õ when there are any.
 /// @param gradient if not null, ∂L_V/∂ψ is ADDED to it (value.getParameterCount()).
 template <class Scalar>
 Scalar calcValueLoss(const ValueNetwork<Scalar>& value, const PpoMinibatch<Scalar>& batch,

@@ -95,15 +95,23 @@ class TrainerImpl final : public PpoTrainer::Impl {
     throwIfAnyRankFailed("building the environment", error);
     m_worker = std::make_unique<RolloutWorker<Scalar>>(*m_env, m_config.actionNoiseCorrelation);
     const int n = m_env->getObservationSize(), k = m_env->getActionSize();
+    if (m_config.asymmetricCritic) {
+      m_criticSize = m_env->getCriticObservationSize();
+      if (m_criticSize < 1)
+        throw std::runtime_error(
+            "PpoTrainer: [ppo] asymmetric_critic = true, but this task gives the critic no privileged "
+            "inputs; expected asymmetric_critic = false");
+    }
     if (m_config.mirrorLossWeight > 0) m_actionMirror = makeActionMirror(k);
     m_policy = GaussianPolicy<Scalar>(n, m_config.policyHidden, k, Scalar(m_config.initLogStd));
-    m_value = ValueNetwork<Scalar>(n, m_config.valueHidden);
+    // The policy is drawn first, so an asymmetric critic leaves the initial policy as it was.
+    m_value = ValueNetwork<Scalar>(n + m_criticSize, m_config.valueHidden);
     std::mt19937_64 initRng = makeRng(m_config.seed, 1, 0);
     m_policy.initialize(initRng);
     m_value.initialize(initRng);
     m_adam = Adam<Scalar>(m_policy.getParameterCount() + m_value.getParameterCount(),
                           AdamSettings{m_config.adamBeta1, m_config.adamBeta2, m_config.adamEpsilon});
-    m_normalizer = RunningNormalizer(n, m_config.observationClip);
+    m_normalizer = RunningNormalizer(n + m_criticSize, m_config.observationClip);
     m_rolloutRng = makeRng(m_config.seed, 2, std::uint32_t(m_mpi.getRank()));
     m_updateRng = makeRng(m_config.seed, 3, 0);
 
@@ -188,8 +196,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
           writeFigure();
           // The deployable policy of every checkpoint, so a long run can be evaluated (and shipped)
           // while it goes on.
-          writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
-                              PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+          writeExport();
           if (m_config.keepPolicyEvery > 0 && m_iteration % m_config.keepPolicyEvery == 0) {
             // A copy of the export just written (not a second encoding), renamed into place so that
             // a kill leaves no half-written file.
@@ -208,14 +215,14 @@ class TrainerImpl final : public PpoTrainer::Impl {
     m_mpi.broadcastFromRoot(last);
     summary.lastMeanReturn = last[0];
     onRoot([&] {
-      writeExportedPolicy(m_policy, m_config.normalizeObservations ? &m_normalizer : nullptr,
-                          PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+      writeExport();
       nlohmann::json json;
       json["iterations"] = m_iteration;
       json["samples"] = m_samplesDone;
       json["mpi_ranks"] = m_mpi.getSize();
       json["seed"] = m_config.seed;
       json["precision"] = m_config.precision == Precision::kFloat ? "float" : "double";
+      json["critic_observation_size"] = m_criticSize;
       if (std::isfinite(summary.lastMeanReturn)) json["last_mean_return"] = summary.lastMeanReturn;
       else json["last_mean_return"] = nullptr;
       json["wall_time_s"] = m_wallTime_s;
@@ -237,8 +244,21 @@ class TrainerImpl final : public PpoTrainer::Impl {
   std::int64_t getIteration() const override { return m_iteration; }
 
  private:
-  // Layout of one rank's message: T, then õ (n×T), a (k×T), log π (T), Â (T), R (T),
-  // normaliser statistics of the raw o (count, mean n, M2 n), E, returns (E), lengths (E).
+  // The normaliser of the policy's inputs: the first n components of m_normalizer.
+  RunningNormalizer policyNormalizer() const {
+    return m_criticSize == 0 ? m_normalizer : m_normalizer.head(m_policy.getObservationSize());
+  }
+
+  // policy.exgp: the policy with its own normaliser (never the critic's inputs).
+  void writeExport() const {
+    const RunningNormalizer normalizer = policyNormalizer();
+    writeExportedPolicy(m_policy, m_config.normalizeObservations ? &normalizer : nullptr,
+                        PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+  }
+
+  // Layout of one rank's message: T, then õ (n×T), [õ; c̃] ((n+m)×T, only with m privileged critic
+  // inputs), a (k×T), log π (T), Â (T), R (T), normaliser statistics of the raw [o; c] (count,
+  // mean n+m, M2 n+m), E, returns (E), lengths (E).
   std::vector<double> collectAndPack(int steps) {
     // Episodes carry over iterations, except after a checkpoint: a resumed run starts fresh
     // episodes there, and so does the uninterrupted one.
@@ -253,14 +273,16 @@ class TrainerImpl final : public PpoTrainer::Impl {
         calcGae(b.rewards, b.values, b.ends, b.bootstrapValues, m_config.gamma, m_config.gaeLambda);
     RunningNormalizer local(m_normalizer.getSize(), m_config.observationClip);
     local.update(b.rawObservations);
-    const int n = int(b.observations.rows()), k = int(b.actions.rows());
+    const int n = int(b.observations.rows()), k = int(b.actions.rows()), nm = n + m_criticSize;
     std::vector<double> out;
-    out.reserve(std::size_t(steps) * (n + k + 3) + 2 * n + 8 + 2 * b.episodeReturns.size());
+    out.reserve(std::size_t(steps) * (n + k + 3 + (m_criticSize ? nm : 0)) + 2 * nm + 8 +
+                2 * b.episodeReturns.size());
     out.push_back(steps);
     auto append = [&out](const auto& m) {
       for (Eigen::Index i = 0; i < m.size(); ++i) out.push_back(double(m.data()[i]));
     };
     append(b.observations);
+    if (m_criticSize > 0) append(b.criticObservations);
     append(b.actions);
     out.insert(out.end(), b.logProbs.begin(), b.logProbs.end());
     out.insert(out.end(), gae.advantages.begin(), gae.advantages.end());
@@ -275,12 +297,13 @@ class TrainerImpl final : public PpoTrainer::Impl {
   }
 
   void update(const std::vector<std::vector<double>>& gathered, IterationLog& row) {
-    const int n = m_policy.getObservationSize(), k = m_policy.getActionSize();
+    const int n = m_policy.getObservationSize(), k = m_policy.getActionSize(), nm = n + m_criticSize;
     Eigen::Index total = 0;
     for (const auto& m : gathered) total += Eigen::Index(m.at(0));
-    const RunningNormalizer normalizerOfRollout = m_normalizer;  // what normalised this data
+    const RunningNormalizer normalizerOfRollout = policyNormalizer();  // what normalised this data
     PpoMinibatch<Scalar> data;
     data.observations.resize(n, total);
+    if (m_criticSize > 0) data.criticObservations.resize(nm, total);
     data.actions.resize(k, total);
     data.logProbOld.resize(total);
     data.advantages.resize(total);
@@ -294,24 +317,26 @@ class TrainerImpl final : public PpoTrainer::Impl {
       auto take = [&](auto& block) {
         for (Eigen::Index i = 0; i < block.size(); ++i) block.data()[i] = Scalar(m[p++]);
       };
-      Matrix obs(n, T), act(k, T);
+      Matrix obs(n, T), critic(m_criticSize > 0 ? nm : 0, T), act(k, T);
       Vector lp(T), adv(T), ret(T);
       take(obs);
+      take(critic);
       take(act);
       take(lp);
       take(adv);
       take(ret);
       data.observations.middleCols(col, T) = obs;
+      if (m_criticSize > 0) data.criticObservations.middleCols(col, T) = critic;
       data.actions.middleCols(col, T) = act;
       data.logProbOld.segment(col, T) = lp;
       data.advantages.segment(col, T) = adv;
       data.returns.segment(col, T) = ret;
       col += T;
-      RunningNormalizer local(n, m_config.observationClip);
+      RunningNormalizer local(nm, m_config.observationClip);
       const double count = m[p++];
-      Eigen::VectorXd mean(n), m2(n);
-      for (int i = 0; i < n; ++i) mean(i) = m[p++];
-      for (int i = 0; i < n; ++i) m2(i) = m[p++];
+      Eigen::VectorXd mean(nm), m2(nm);
+      for (int i = 0; i < nm; ++i) mean(i) = m[p++];
+      for (int i = 0; i < nm; ++i) m2(i) = m[p++];
       local.setState(count, mean, m2);
       if (m_config.normalizeObservations) m_normalizer.merge(local);
       const std::size_t E = std::size_t(m[p++]);
@@ -478,6 +503,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     c.precision = m_config.precision;
     c.observationSize = m_policy.getObservationSize();
     c.actionSize = m_policy.getActionSize();
+    c.criticObservationSize = m_criticSize;
     c.policyHidden = m_config.policyHidden;
     c.valueHidden = m_config.valueHidden;
     c.rankCount = m_mpi.getSize();
@@ -522,6 +548,9 @@ class TrainerImpl final : public PpoTrainer::Impl {
       throw mismatch("observation_size",
                      fmt::format("{}/{}", c.observationSize, c.actionSize),
                      fmt::format("{}/{}", m_policy.getObservationSize(), m_policy.getActionSize()));
+    if (c.criticObservationSize != m_criticSize)
+      throw mismatch("critic_observation_size", std::to_string(c.criticObservationSize),
+                     fmt::format("{} ([ppo] asymmetric_critic = {})", m_criticSize, m_config.asymmetricCritic));
     if (c.policyHidden != m_config.policyHidden)
       throw mismatch("policy_hidden", fmt::format("[{}]", fmt::join(c.policyHidden, ", ")),
                      fmt::format("[network] policy_hidden = [{}]", fmt::join(m_config.policyHidden, ", ")));
@@ -553,7 +582,9 @@ class TrainerImpl final : public PpoTrainer::Impl {
   GaussianPolicy<Scalar> m_policy;
   ValueNetwork<Scalar> m_value;
   Adam<Scalar> m_adam;
+  /// Over [o; c]: n + m components with m privileged critic inputs (the policy's are the first n).
   RunningNormalizer m_normalizer;
+  int m_criticSize = 0;  ///< m: 0 unless [ppo] asymmetric_critic
   Matrix m_actionMirror;  // P for [ppo] mirror_loss_weight > 0 (makeActionMirror)
   std::mt19937_64 m_rolloutRng, m_updateRng;
   std::int64_t m_iteration = 0, m_samplesDone = 0;

@@ -65,7 +65,11 @@ struct TrainingSummary {
 /// checkpointEvery iterations (so each rank's checkpointEvery × samplesPerIteration / size steps
 /// should exceed a typical episode).
 ///
-/// Resuming needs the same network sizes, precision and rank count (checked, with an error
+/// With [ppo] asymmetric_critic the value network takes [o; c], the env's m privileged critic
+/// inputs appended (Environment::getCriticObservation), and the normaliser covers all n + m
+/// components; the policy, its export and the mirror maps see only o and its n components.
+///
+/// Resuming needs the same network sizes, critic inputs, precision and rank count (checked, with an error
 /// naming the checkpoint field). Other config values may change (e.g. a larger total_samples to
 /// extend a run), but then the run is no longer identical to an uninterrupted one.
 ///
@@ -90,6 +94,7 @@ class PpoTrainer {
   /// φ = [θ, log σ] and ψ, converted to double; identical on every rank after run().
   Eigen::VectorXd getPolicyParameters() const;
   Eigen::VectorXd getValueParameters() const;
+  /// Over [o; c]: n + m components with an asymmetric critic, of which the policy's are the first n.
   const RunningNormalizer& getNormalizer() const;
   std::int64_t getIteration() const;
 

@@ -26,6 +26,11 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
   const bool withMirrorLoss = config.mirrorLossWeight > 0;
   if (withMirrorLoss && data.mirroredObservations.cols() != N)
     throw std::invalid_argument("runPpoUpdate: [ppo] mirror_loss_weight > 0 needs the mirrored observation of every sample");
+  const bool privileged = data.criticObservations.size() > 0;
+  if (privileged && data.criticObservations.cols() != N)
+    throw std::invalid_argument("runPpoUpdate: critic observations for " +
+                                std::to_string(data.criticObservations.cols()) + " of " +
+                                std::to_string(N) + " samples");
   const Eigen::Index M = std::min<Eigen::Index>(config.minibatchSize, N);
 
   std::vector<Eigen::Index> order(N);
@@ -49,6 +54,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       mb.logProbOld.resize(B);
       mb.advantages.resize(B);
       mb.returns.resize(B);
+      if (privileged) mb.criticObservations.resize(data.criticObservations.rows(), B);
       if (withMirrorLoss) {
         mb.mirroredObservations.resize(data.mirroredObservations.rows(), B);
         mb.actionMirror = data.actionMirror;
@@ -56,6 +62,7 @@ PpoUpdateStats runPpoUpdate(GaussianPolicy<Scalar>& policy, ValueNetwork<Scalar>
       for (Eigen::Index i = 0; i < B; ++i) {
         const Eigen::Index j = order[start + i];
         mb.observations.col(i) = data.observations.col(j);
+        if (privileged) mb.criticObservations.col(i) = data.criticObservations.col(j);
         mb.actions.col(i) = data.actions.col(j);
         mb.logProbOld(i) = data.logProbOld(j);
         mb.advantages(i) = data.advantages(j);

@@ -1,6 +1,7 @@
 #include "learning/recovery_task.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -215,6 +216,14 @@ SimTK::Vec3 RecoveryReward::calcReferenceComVelocity(const SimTK::State& s) cons
     return m_system.calcHumanComVelocity(m_scratch);
 }
 
+void RecoveryReward::calcReferenceCom(const SimTK::State& s, SimTK::Vec3& p_GComRef, SimTK::Vec3& v_GComRef) const {
+    model::applyReferencePose(m_system, m_reference.sample(m_walk.clipTime(s)), m_scratch);
+    p_GComRef = m_system.calcHumanComPosition(m_scratch);
+    v_GComRef = m_system.calcHumanComVelocity(m_scratch);
+}
+
+double RecoveryReward::calcPhase(const SimTK::State& s) const { return m_reference.phaseAt(m_walk.clipTime(s)); }
+
 double RecoveryReward::calcReward(const SimTK::State& s, const std::vector<double>& torques) const {
     const double dv = (m_system.calcHumanComVelocity(s) - calcReferenceComVelocity(s)).norm();
     const double w = m_system.calcHumanComAngularVelocity(s).norm();
@@ -306,6 +315,35 @@ Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
     // The first observation: the delayed sensors at the switch-on (a snapshot restore leaves them as they are).
     const std::vector<double> f = features();
     return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+}
+
+Eigen::VectorXd RecoveryEnv::getCriticObservation() const {
+    const SimTK::State& s = m_sim->getState();
+    Eigen::VectorXd c(kRecoveryCriticObservationSize);
+    const std::array<double, 52> human = model::calcHumanObservation(*m_system, s);
+    for (int k = 0; k < 52; ++k) c[k] = human[k];
+    const SimTK::Transform& X_GP = m_system->getPelvis().getBodyTransform(s);
+    c[52] = X_GP.p()[1];
+    const SimTK::Vec3 y_GP = X_GP.R().y().asVec3();
+    for (int k = 0; k < 3; ++k) c[53 + k] = y_GP[k];
+    SimTK::Vec3 p_GComRef, v_GComRef;
+    m_reward->calcReferenceCom(s, p_GComRef, v_GComRef);
+    const SimTK::Vec3 dp = m_system->calcHumanComPosition(s) - p_GComRef;
+    const SimTK::Vec3 dv = m_system->calcHumanComVelocity(s) - v_GComRef;
+    c[56] = dp[0];
+    c[57] = dp[2];
+    for (int k = 0; k < 3; ++k) c[58 + k] = dv[k];
+    const double phase = 2 * SimTK::Pi * m_reward->calcPhase(s);
+    c[61] = std::sin(phase);
+    c[62] = std::cos(phase);
+    const double t = s.getTime();
+    c[63] = m_gate.isOn() ? t - m_gate.getOnTime() : 0.0;
+    c[64] = t - m_push.start;
+    const bool pushing = t >= m_push.start && t < m_push.start + m_push.duration;
+    const SimTK::Vec3 F_G = pushing ? m_push.forceInGround() : SimTK::Vec3(0);
+    c[65] = F_G[0];
+    c[66] = F_G[2];
+    return c;
 }
 
 RecoveryEnv::Start RecoveryEnv::saveStart() const {

@@ -173,6 +173,10 @@ public:
     double calcWalkReward(const SimTK::State& state) const { return m_walk.reward(state); }
     /// Reference COM velocity at the state's clip time, in G [m/s].
     SimTK::Vec3 calcReferenceComVelocity(const SimTK::State& state) const;
+    /// Reference COM position and velocity at the state's clip time, in G [m, m/s] (one pose, both).
+    void calcReferenceCom(const SimTK::State& state, SimTK::Vec3& p_GComRef, SimTK::Vec3& v_GComRef) const;
+    /// The reference gait's phase at the state's clip time, [0, 1).
+    double calcPhase(const SimTK::State& state) const;
     double calcComDeviation(const SimTK::State& state) const { return m_walk.comDeviation(state); }
 
 private:
@@ -197,6 +201,9 @@ struct RecoveryEpisodeStats {
     long long active_control_steps = 0;  ///< 2 ms steps simulated with the policy on
 };
 
+/// Number of the critic's privileged inputs of RecoveryEnv (RecoveryEnv::getCriticObservation).
+constexpr int kRecoveryCriticObservationSize = 67;
+
 /// The training environment: the person walks with the walking policy wearing the device; each
 /// episode is one gate activation, from switch-on (the first observation) to switch-off
 /// (truncation: the world goes on, V is bootstrapped), a fall (termination) or the time limit.
@@ -215,6 +222,18 @@ public:
     int getActionSize() const override { return m_config.getActionSize(); }
     Eigen::VectorXd reset(std::uint64_t seed) override;
     StepResult step(const Eigen::VectorXd& action) override;
+    /// What the device cannot sense and decides the outcome, for [ppo] asymmetric_critic: the
+    /// current (undelayed) state, in G and SI. Layout (kRecoveryCriticObservationSize):
+    ///   [0, 52)  the walking policy's 52 physical inputs of now (model::calcHumanObservation:
+    ///            23 joint angles, 23 speeds, COM velocity, COM angular velocity), not 40 ms ago;
+    ///   52       pelvis origin height [m]; 53-55 the pelvis y axis in G (its tilt);
+    ///   56, 57   COM minus the reference COM, x and z [m] (the reference at the same clip time);
+    ///   58-60    COM velocity minus the reference's [m/s];
+    ///   61, 62   sin and cos of 2π × the reference phase;
+    ///   63       time since the switch-on [s] (what is left of max_active_seconds);
+    ///   64       time since the push began [s]; 65, 66 the push force still acting, x and z [N].
+    int getCriticObservationSize() const override { return kRecoveryCriticObservationSize; }
+    Eigen::VectorXd getCriticObservation() const override;
 
     const model::HumanExoSystem& getSystem() const { return *m_system; }
     const model::Simulation& getSimulation() const { return *m_sim; }

@@ -16,11 +16,15 @@ namespace exoguard::learning {
 /// T consecutive steps of one worker, one column or entry per step t.
 template <class Scalar>
 struct RolloutBuffer {
-  Eigen::MatrixXd rawObservations;              ///< o_t as the env returned it (n × T)
-  typename Mlp<Scalar>::Matrix observations;    ///< õ_t, normalised (n × T)
+  /// o_t as the env returned it (n × T); with a critic of privileged inputs (m of them), [o_t; c_t]
+  /// ((n + m) × T): the normaliser's statistics cover both.
+  Eigen::MatrixXd rawObservations;
+  typename Mlp<Scalar>::Matrix observations;    ///< õ_t, normalised: the policy's input (n × T)
+  /// The value network's input [õ_t; c̃_t], normalised ((n + m) × T); empty without privileged inputs.
+  typename Mlp<Scalar>::Matrix criticObservations;
   typename Mlp<Scalar>::Matrix actions;         ///< a_t, unclipped samples (k × T)
   std::vector<double> logProbs;                 ///< log π(a_t|õ_t) (T)
-  std::vector<double> values;                   ///< V(õ_t) (T)
+  std::vector<double> values;                   ///< V(õ_t), or V([õ_t; c̃_t]) (T)
   std::vector<double> rewards;                  ///< r_t (T)
   std::vector<StepEnd> ends;                    ///< (T); the last is never kContinue
   std::vector<double> bootstrapValues;          ///< V(õ_{t+1}) where ends[t] == kTruncated, else 0
@@ -48,6 +52,11 @@ enum class EpisodeStart {
 /// ms), independent noise averages out (σ/√n over n steps) and PPO never meets a held one. Treating the
 /// correlated samples with the per-step Gaussian likelihood is the approximation of colored-noise PPO
 /// (Hollenstein, Martius & Piater, AAAI 2024). ε carries over into a kContinue collection.
+///
+/// Asymmetric critic: when the value network's input is n + m wide, m = env.getCriticObservationSize()
+/// > 0, it is fed [o; c] with c = env.getCriticObservation() of the same state, through one
+/// normaliser of n + m components; the policy sees the first n of them. The normaliser is
+/// per-component, so the policy's inputs are exactly those of a normaliser of o alone.
 template <class Scalar>
 class RolloutWorker {
  public:
@@ -55,9 +64,9 @@ class RolloutWorker {
   /// @throws std::invalid_argument outside [0, 1).
   explicit RolloutWorker(Environment& env, double noiseCorrelation = 0.0);
 
-  /// @param normalizer used to map o → õ; nullptr means õ = o.
-  /// @throws std::runtime_error if the env returns a wrong-sized or non-finite observation or a
-  /// non-finite reward, or its sizes differ from the networks'.
+  /// @param normalizer used to map o → õ (n, or n + m with privileged critic inputs); nullptr means õ = o.
+  /// @throws std::runtime_error if the env returns a wrong-sized or non-finite observation, critic
+  /// observation or reward, or its sizes differ from the networks' or the normaliser's.
   RolloutBuffer<Scalar> collect(const GaussianPolicy<Scalar>& policy,
                                 const ValueNetwork<Scalar>& value,
                                 const RunningNormalizer* normalizer, int steps,
@@ -70,7 +79,7 @@ class RolloutWorker {
   Environment& m_env;
   double m_rho = 0;            ///< noise correlation ρ
   Eigen::VectorXd m_noise;     ///< ε of the open episode (ρ > 0); empty = draw a fresh one
-  Eigen::VectorXd m_observation;
+  Eigen::VectorXd m_observation;  ///< o_T (or [o_T; c_T]) of the open episode
   bool m_open = false;
   double m_episodeReturn = 0, m_episodeLength = 0;
 };

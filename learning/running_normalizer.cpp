@@ -14,6 +14,15 @@ RunningNormalizer::RunningNormalizer(int size, double clip, double epsilon)
                                 ": expected size >= 1, clip > 0, epsilon > 0");
 }
 
+RunningNormalizer RunningNormalizer::head(int size) const {
+  if (size < 1 || size > getSize())
+    throw std::invalid_argument("RunningNormalizer::head: " + std::to_string(size) + " components of " +
+                                std::to_string(getSize()) + ", expected [1, " + std::to_string(getSize()) + "]");
+  RunningNormalizer h(size, m_clip, m_epsilon);
+  h.setState(m_count, m_mean.head(size), m_m2.head(size));
+  return h;
+}
+
 Eigen::VectorXd RunningNormalizer::calcVariance() const {
   if (m_count <= 0) return Eigen::VectorXd::Constant(getSize(), 1.0 + m_epsilon);
   return (m_m2 / m_count).array() + m_epsilon;

@@ -33,6 +33,10 @@ class RunningNormalizer {
   /// Restores a saved state. @throws std::invalid_argument on a size mismatch or count < 0.
   void setState(double count, const Eigen::VectorXd& mean, const Eigen::VectorXd& m2);
 
+  /// The statistics of the first `size` components alone, same clip and ε: normalises them exactly
+  /// as this one does (the map is per component). @throws std::invalid_argument outside [1, n].
+  RunningNormalizer head(int size) const;
+
   /// õ for one observation (n).
   Eigen::VectorXd normalize(const Eigen::VectorXd& observation) const;
   /// Inverse of normalize() for values inside the clip (mean + z·σ); clipped entries come back

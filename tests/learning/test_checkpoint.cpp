@@ -133,8 +133,77 @@ BOOST_AUTO_TEST_CASE(version_1_checkpoints_load_without_an_adaptive_rate) {
   BOOST_CHECK_EQUAL(d.adamStepCount, 96);
   BOOST_CHECK(std::isnan(d.adaptiveLearningRate));
   BOOST_CHECK_EQUAL(d.configToml, c.configToml);
-  // The current version writes the field: its encoding is longer by exactly that field.
-  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), w.finish().size() + (2 + 9) + 1 + 8 + 8);
+  BOOST_CHECK_EQUAL(d.criticObservationSize, 0);
+  // The current version writes the field, and "critic_observation_size" (version 3): its encoding
+  // is longer by exactly those two fields (name length, name, type, count, value).
+  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), w.finish().size() + (2 + 9 + 1 + 8 + 8) + (2 + 23 + 1 + 8 + 8));
+}
+
+// A version-2 file (the runs of trained/ from session 9 on) loads with no critic inputs; its
+// sizes are those of a plain critic.
+BOOST_AUTO_TEST_CASE(version_2_checkpoints_load_with_a_plain_critic) {
+  const TrainingCheckpoint c = makeCheckpoint();
+  FieldWriter w("EXGCKPT\n", 2);
+  w.writeInt("precision", std::int64_t(c.precision));
+  w.writeInt("observation_size", c.observationSize);
+  w.writeInt("action_size", c.actionSize);
+  w.writeInts("policy_hidden", {4});
+  w.writeInts("value_hidden", {5, 2});
+  w.writeInt("rank_count", c.rankCount);
+  w.writeInt("iteration", c.iteration);
+  w.writeInt("samples_done", c.samplesDone);
+  w.writeDouble("wall_time_s", c.wallTime_s);
+  w.writeDoubles("policy.parameters", c.policyParameters);
+  w.writeDoubles("value.parameters", c.valueParameters);
+  w.writeDoubles("adam.m", c.adamFirstMoment);
+  w.writeDoubles("adam.v", c.adamSecondMoment);
+  w.writeInt("adam.t", c.adamStepCount);
+  w.writeDouble("adam.rate", c.adaptiveLearningRate);
+  w.writeDouble("normalizer.count", c.normalizerCount);
+  w.writeDoubles("normalizer.mean", c.normalizerMean);
+  w.writeDoubles("normalizer.m2", c.normalizerM2);
+  w.writeBytes("rng.update", c.updateRngState);
+  w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
+  w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
+  w.writeBytes("config", c.configToml);
+  const TrainingCheckpoint d = decodeCheckpoint(w.finish(), "v2.bin");
+  BOOST_CHECK_EQUAL(d.criticObservationSize, 0);
+  BOOST_CHECK(d.valueParameters == c.valueParameters);
+  BOOST_CHECK_EQUAL(d.adaptiveLearningRate, 2.5e-4);
+  BOOST_CHECK(d.normalizerM2 == c.normalizerM2);
+}
+
+// With m privileged critic inputs the value network has n + m inputs and the normaliser n + m
+// components; both round-trip, and sizes of the plain critic are an error naming the field.
+BOOST_AUTO_TEST_CASE(critic_inputs_size_the_value_network_and_the_normaliser) {
+  TrainingCheckpoint c = makeCheckpoint();
+  c.criticObservationSize = 2;  // value network 5 -> 5 -> 2 -> 1
+  const Eigen::Index nP = c.policyParameters.size(), nV = (5 * 5 + 5) + (5 * 2 + 2) + (2 + 1);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> normal;
+  auto random = [&](Eigen::Index n) {
+    Eigen::VectorXd v(n);
+    for (auto& x : v) x = normal(rng);
+    return v;
+  };
+  c.valueParameters = random(nV);
+  c.adamFirstMoment = random(nP + nV);
+  c.adamSecondMoment = random(nP + nV).cwiseAbs();
+  c.normalizerMean = random(5);
+  c.normalizerM2 = random(5).cwiseAbs();
+  const TrainingCheckpoint d = decodeCheckpoint(encodeCheckpoint(c), "critic.bin");
+  BOOST_CHECK_EQUAL(d.criticObservationSize, 2);
+  BOOST_CHECK_EQUAL(d.observationSize, 3);
+  BOOST_CHECK(d.valueParameters == c.valueParameters);
+  BOOST_CHECK(d.normalizerMean == c.normalizerMean && d.normalizerM2 == c.normalizerM2);
+  TrainingCheckpoint plainSizes = makeCheckpoint();
+  plainSizes.criticObservationSize = 2;
+  const std::string e = errorOfDecode(encodeCheckpoint(plainSizes), "sizes.bin");
+  BOOST_TEST_MESSAGE(e);
+  BOOST_CHECK(contains(e, "'sizes.bin'") && contains(e, "'value.parameters'"));
+  TrainingCheckpoint negative = c;
+  negative.criticObservationSize = -1;
+  BOOST_CHECK(contains(errorOfDecode(encodeCheckpoint(negative), "neg.bin"), "'critic_observation_size'"));
 }
 
 BOOST_AUTO_TEST_CASE(corrupt_checkpoints_are_errors_naming_file_and_field) {

@@ -42,6 +42,7 @@ target_kl = 0.02
 normalize_advantages = false
 mirror_loss_weight = 2.5
 action_noise_correlation = 0.8
+asymmetric_critic = true
 [optimizer]
 learning_rate = 1e-3
 lr_schedule = "constant"
@@ -65,6 +66,8 @@ clip = 5.0
   BOOST_CHECK(!c.normalizeAdvantages);
   BOOST_CHECK_EQUAL(c.mirrorLossWeight, 2.5);
   BOOST_CHECK_EQUAL(c.actionNoiseCorrelation, 0.8);
+  BOOST_CHECK(c.asymmetricCritic);
+  BOOST_CHECK(!PpoConfig{}.asymmetricCritic);  // off by default: the runs before are unchanged
   BOOST_CHECK_EQUAL(c.keepPolicyEvery, 50);
   BOOST_CHECK(c.lrSchedule == LrSchedule::kConstant);
   BOOST_CHECK((c.valueHidden == std::vector<int>{64, 64, 32}));
@@ -79,6 +82,7 @@ clip = 5.0
   BOOST_CHECK_EQUAL(back.entropyCoef, c.entropyCoef);
   BOOST_CHECK_EQUAL(back.mirrorLossWeight, 2.5);
   BOOST_CHECK_EQUAL(back.actionNoiseCorrelation, 0.8);
+  BOOST_CHECK(back.asymmetricCritic);
   BOOST_CHECK_EQUAL(back.keepPolicyEvery, 50);
 }
 
@@ -130,6 +134,11 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   BOOST_CHECK(contains(e7, "keep_policy_every = 12") && contains(e7, "checkpoint_every = 5"));
   const std::string e6 = errorOf(dir.write("rho.toml", "[ppo]\naction_noise_correlation = 1.0\n"));
   BOOST_CHECK(contains(e6, "action_noise_correlation = 1") && contains(e6, "[0, 1)"));
+  const std::string e8 =
+      errorOf(dir.write("asym.toml", "[ppo]\nasymmetric_critic = true\nmirror_augmentation = true\n"));
+  BOOST_CHECK(contains(e8, "asymmetric_critic = true") && contains(e8, "mirror_augmentation = true") &&
+              contains(e8, "asym.toml"));
+  BOOST_CHECK(contains(errorOf(dir.write("asym_type.toml", "[ppo]\nasymmetric_critic = 1\n")), "asymmetric_critic"));
 }
 
 BOOST_AUTO_TEST_CASE(the_adaptive_kl_schedule_is_read_checked_and_round_trips) {

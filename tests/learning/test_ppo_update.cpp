@@ -178,3 +178,46 @@ BOOST_FIXTURE_TEST_CASE(adaptive_kl_rate_falls_after_big_steps_and_rises_after_s
   std::mt19937_64 rng(1);
   BOOST_CHECK_EQUAL(runPpoUpdate(p, v, adam, data, config, 5e-2, rng).learningRate, 5e-2);
 }
+
+// The asymmetric critic's update: the value network is fitted on batch.criticObservations (here
+// the observations plus the return itself, which they do not contain), the policy on the
+// observations; the value loss is the plain loss evaluated on those inputs.
+BOOST_FIXTURE_TEST_CASE(the_value_network_is_fitted_on_the_critic_observations, Problem) {
+  const Eigen::Index N = data.observations.cols();
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> normal;
+  for (Eigen::Index i = 0; i < N; ++i) data.returns(i) = 2.0 * normal(rng);  // unseen by o
+  PpoMinibatch<double> privileged = data;
+  privileged.criticObservations.resize(5, N);
+  privileged.criticObservations << data.observations, data.returns.transpose();
+  ValueNetwork<double> wide(5, {16});
+  wide.initialize(rng);
+  // calcValueLoss of the critic inputs is the loss of a batch whose observations they are.
+  PpoMinibatch<double> asObservations = data;
+  asObservations.observations = privileged.criticObservations;
+  Eigen::VectorXd g1 = Eigen::VectorXd::Zero(wide.getParameterCount()), g2 = g1;
+  BOOST_CHECK_EQUAL(calcValueLoss(wide, privileged, &g1), calcValueLoss(wide, asObservations, &g2));
+  BOOST_CHECK(g1 == g2);
+  // Fitted for 30 epochs: the critic that sees the return explains it; the plain one cannot.
+  auto fittedValueLoss = [&](const PpoMinibatch<double>& batch, ValueNetwork<double> v) {
+    GaussianPolicy<double> p = policy;
+    Adam<double> adam(p.getParameterCount() + v.getParameterCount(), AdamSettings{});
+    PpoConfig c = config;
+    c.epochs = 30;
+    std::mt19937_64 shuffle(1);
+    runPpoUpdate(p, v, adam, batch, c, 3e-3, shuffle);
+    return calcValueLoss(v, batch, nullptr);
+  };
+  const double plain = fittedValueLoss(data, value), asymmetric = fittedValueLoss(privileged, wide);
+  BOOST_TEST_MESSAGE("value loss after fitting: plain " << plain << ", with the critic inputs " << asymmetric);
+  BOOST_CHECK_GT(plain, 1.0);              // about half the returns' variance (4) is left
+  BOOST_CHECK_LT(asymmetric, 0.1 * plain);
+  // Critic inputs for another number of samples are an error.
+  PpoMinibatch<double> bad = privileged;
+  bad.criticObservations.conservativeResize(5, N - 1);
+  GaussianPolicy<double> p = policy;
+  ValueNetwork<double> v = wide;
+  Adam<double> adam(p.getParameterCount() + v.getParameterCount(), AdamSettings{});
+  std::mt19937_64 shuffle(1);
+  BOOST_CHECK_THROW(runPpoUpdate(p, v, adam, bad, config, 1e-3, shuffle), std::invalid_argument);
+}

@@ -542,3 +542,49 @@ BOOST_AUTO_TEST_CASE(a_device_directory_runs_its_policy_behind_its_own_predictor
     BOOST_CHECK_EXCEPTION(loadRecoveryDevice(dev.string()), InputError,
                           [](const InputError& e) { return test::contains(e.what(), "predictor") && test::contains(e.what(), "missing"); });
 }
+
+// The critic's privileged inputs ([ppo] asymmetric_critic): the state now, not the delayed
+// reading the device acts on; the time since the switch-on; the push while it acts.
+BOOST_AUTO_TEST_CASE(the_critic_sees_the_current_state_the_device_senses_late) {
+    RecoveryTaskConfig c = alwaysOn();
+    c.push_time_min = c.push_time_max = 0.05;
+    c.push_min = c.push_max = 300.0;
+    RecoveryEnv env(c, zeroWalker(), WalkTaskConfig{}, nullptr);
+    BOOST_REQUIRE_EQUAL(env.getCriticObservationSize(), kRecoveryCriticObservationSize);
+    env.reset(11);
+    Eigen::VectorXd act(2);
+    act << 3.0, -2.0;
+    int pushedSteps = 0, differentFromDelayed = 0;
+    for (int k = 0; k <= 12; ++k) {
+        const Eigen::VectorXd crit = env.getCriticObservation();
+        BOOST_REQUIRE_EQUAL(crit.size(), kRecoveryCriticObservationSize);
+        BOOST_REQUIRE(crit.allFinite());
+        const SimTK::State& s = env.getSimulation().getState();
+        const std::array<double, 52> now = model::calcHumanObservation(env.getSystem(), s);
+        for (int i = 0; i < 52; ++i) BOOST_REQUIRE_EQUAL(crit[i], now[i]);
+        const double t = s.getTime();
+        BOOST_CHECK_CLOSE(crit[52], env.getSystem().getPelvis().getBodyTransform(s).p()[1], 1e-12);
+        BOOST_CHECK_SMALL(Eigen::Vector3d(crit[53], crit[54], crit[55]).norm() - 1.0, 1e-9);
+        BOOST_CHECK_GT(crit[54], 0.9);  // upright
+        BOOST_CHECK_CLOSE(std::hypot(crit[61], crit[62]), 1.0, 1e-9);
+        BOOST_CHECK_SMALL(crit[63] - (t - env.getGate().getOnTime()), 1e-12);
+        BOOST_CHECK_SMALL(crit[63] - k * 0.016, 1e-9);  // 8 steps of 2 ms per decision
+        BOOST_CHECK_SMALL(crit[64] - (t - 0.05), 1e-12);
+        const double force = std::hypot(crit[65], crit[66]);
+        if (force > 0) {
+            ++pushedSteps;
+            BOOST_CHECK_CLOSE(force, 300.0, 1e-9);
+            BOOST_CHECK(t >= 0.05 && t < 0.1);
+        }
+        if (k == 12) break;
+        const StepResult r = env.step(act);
+        BOOST_REQUIRE(r.end == StepEnd::kContinue);
+        // The device's left hip flexion (feature 6 of imu+encoder) is 40 ms old; the critic's is not.
+        const int hip = env.getSystem().findCoordinate("hip_flexion_l");
+        BOOST_REQUIRE_GE(hip, 0);
+        const std::array<double, 52> after = model::calcHumanObservation(env.getSystem(), env.getSimulation().getState());
+        if (std::abs(r.observation[6] - after[hip]) > 1e-4) ++differentFromDelayed;
+    }
+    BOOST_CHECK_GE(pushedSteps, 3);  // 0.05 s of push seen at decisions every 0.016 s
+    BOOST_CHECK_GE(differentFromDelayed, 10);
+}

@@ -205,3 +205,119 @@ BOOST_AUTO_TEST_CASE(a_noise_correlation_outside_0_to_1_is_rejected) {
   BOOST_CHECK_THROW(RolloutWorker<double>(env, -0.1), std::invalid_argument);
   BOOST_CHECK_NO_THROW(RolloutWorker<double>(env, 0.999));
 }
+
+namespace {
+
+/// FixedLengthEnv with privileged critic inputs c = (10·steps + 1, seed mod 7, −steps): known to the
+/// test, invisible in o. `badCritic` makes it return a wrong-sized (1) or non-finite (2) c.
+class PrivilegedEnv final : public Environment {
+ public:
+  explicit PrivilegedEnv(int length, int badCritic = 0) : m_inner(length, StepEnd::kTerminated), m_bad(badCritic) {}
+  int getObservationSize() const override { return m_inner.getObservationSize(); }
+  int getActionSize() const override { return m_inner.getActionSize(); }
+  int getCriticObservationSize() const override { return 3; }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    m_step = 0;
+    m_seed = double(seed % 7);
+    ++criticCallsExpected;
+    return m_inner.reset(seed);
+  }
+  StepResult step(const Eigen::VectorXd& a) override {
+    ++m_step;
+    ++criticCallsExpected;
+    return m_inner.step(a);
+  }
+  Eigen::VectorXd getCriticObservation() const override {
+    ++criticCalls;
+    if (m_bad == 1) return Eigen::VectorXd::Zero(2);
+    if (m_bad == 2) return Eigen::Vector3d(0, std::nan(""), 0);
+    return Eigen::Vector3d(10.0 * m_step + 1, m_seed, -m_step);
+  }
+  mutable int criticCalls = 0;
+  int criticCallsExpected = 0;
+
+ private:
+  FixedLengthEnv m_inner;
+  int m_bad;
+  int m_step = 0;
+  double m_seed = 0;
+};
+
+/// A normaliser of `n` components with made-up statistics, and its extension by `m` more.
+RunningNormalizer statsNormalizer(int n, int m) {
+  RunningNormalizer r(n + m, 5.0);
+  Eigen::VectorXd mean(n + m), m2(n + m);
+  for (int i = 0; i < n + m; ++i) {
+    mean(i) = 0.5 * i - 1.0;
+    m2(i) = 40.0 * (i + 1);
+  }
+  r.setState(20, mean, m2);
+  return r;
+}
+
+}  // namespace
+
+// The asymmetric critic: the value network sees [õ; c̃], the policy õ alone, and the policy's side
+// of the collection (observations, actions, log π) is bit for bit that of a plain critic.
+BOOST_FIXTURE_TEST_CASE(a_privileged_critic_leaves_what_the_policy_sees_and_does_unchanged, Nets) {
+  ValueNetwork<double> wide(2 + 3, {4});
+  std::mt19937_64 init(2);
+  wide.initialize(init);
+  const RunningNormalizer both = statsNormalizer(2, 3), own = both.head(2);
+  PrivilegedEnv envA(4), envB(4);
+  std::mt19937_64 rngA(9), rngB(9);
+  const RolloutBuffer<double> a = collectRollout(envA, policy, wide, &both, 10, rngA);
+  const RolloutBuffer<double> b = collectRollout(envB, policy, value, &own, 10, rngB);
+  BOOST_CHECK(a.observations == b.observations);
+  BOOST_CHECK(a.actions == b.actions);
+  BOOST_CHECK(a.logProbs == b.logProbs);
+  BOOST_CHECK(a.ends == b.ends);
+  BOOST_CHECK(a.rewards == b.rewards);
+  BOOST_CHECK(b.criticObservations.size() == 0);  // a plain critic stores none
+  BOOST_CHECK(envB.criticCalls == 0);              // and asks for none
+  BOOST_CHECK_EQUAL(envA.criticCalls, envA.criticCallsExpected);  // one per reset and step
+  // The critic's inputs: [õ; c̃] of the raw [o; c], through the one normaliser.
+  BOOST_REQUIRE_EQUAL(a.criticObservations.rows(), 5);
+  BOOST_REQUIRE_EQUAL(a.rawObservations.rows(), 5);
+  for (int t = 0; t < 10; ++t) {
+    const Eigen::VectorXd raw = a.rawObservations.col(t);
+    const double step = raw(0);
+    BOOST_CHECK_EQUAL(raw(2), 10.0 * step + 1);  // c of the same state as o
+    BOOST_CHECK_EQUAL(raw(4), -step);
+    BOOST_CHECK(Eigen::VectorXd(a.criticObservations.col(t)) == both.normalize(raw));
+    BOOST_CHECK(Eigen::VectorXd(a.criticObservations.col(t).head(2)) == Eigen::VectorXd(a.observations.col(t)));
+    BOOST_CHECK_EQUAL(a.values[t], wide.calcValue(both.normalize(raw)));
+  }
+  // The buffer's last step is cut: bootstrapped with V of [õ_T; c̃_T] (step 2 of the third episode).
+  BOOST_CHECK(a.ends[9] == StepEnd::kTruncated);
+  const Eigen::VectorXd last = a.rawObservations.col(9);
+  Eigen::VectorXd next(5);
+  next << last(0) + 1, last(1), 10.0 * (last(0) + 1) + 1, last(3), -(last(0) + 1);
+  BOOST_CHECK_EQUAL(a.bootstrapValues[9], wide.calcValue(both.normalize(next)));
+}
+
+BOOST_FIXTURE_TEST_CASE(wrong_critic_sizes_and_bad_critic_inputs_are_errors, Nets) {
+  auto errorOf = [&](Environment& env, const ValueNetwork<double>& v, const RunningNormalizer* nz) {
+    std::mt19937_64 rng(1);
+    try {
+      collectRollout(env, policy, v, nz, 6, rng);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  ValueNetwork<double> wide(5, {4}), tooWide(6, {4});
+  std::mt19937_64 init(2);
+  wide.initialize(init);
+  tooWide.initialize(init);
+  PrivilegedEnv env(4), shortCritic(4, 1), nanCritic(4, 2);
+  FixedLengthEnv plain(4, StepEnd::kTerminated);
+  const RunningNormalizer both = statsNormalizer(2, 3), own = both.head(2);
+  auto has = [](const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; };
+  BOOST_CHECK(has(errorOf(env, tooWide, nullptr), "value network takes 6 inputs"));
+  BOOST_CHECK(has(errorOf(plain, wide, nullptr), "the environment's 0 critic inputs"));
+  BOOST_CHECK(has(errorOf(env, wide, &own), "normaliser has 2 components, expected 5"));
+  BOOST_CHECK(has(errorOf(shortCritic, wide, &both), "critic observation of size 2, expected 3"));
+  BOOST_CHECK(has(errorOf(nanCritic, wide, &both), "non-finite critic observation"));
+  BOOST_CHECK_EQUAL(errorOf(env, wide, &both), "(no error)");
+}

@@ -7,6 +7,7 @@
 #include "learning/checkpoint.h"
 #include "learning/envs/cartpole_env.h"
 #include "learning/exported_policy.h"
+#include "learning/gaussian_policy.h"
 #include "learning/policy_evaluation.h"
 #include "learning/ppo_trainer.h"
 #include "tests/learning/scratch_dir.h"
@@ -330,4 +331,147 @@ BOOST_AUTO_TEST_CASE(the_update_adaptive_rate_moves_once_per_iteration) {
   const std::vector<double> falling = ratesOf(c, down.path());
   BOOST_CHECK_CLOSE(falling[1], 1e-4 / 1.5, 1e-6);
   BOOST_CHECK_CLOSE(falling[2], 5e-5, 1e-6);  // clamped at lr_min
+}
+
+// ---- The asymmetric critic ([ppo] asymmetric_critic) ------------------------------------------
+
+namespace {
+
+// Episodes of 8 steps whose reward h = ±1 (drawn at reset) the observation (the step count) does
+// not show; the critic's privileged input is h itself. Actions cost −0.1 a², so the policy learns.
+class HiddenSignEnv : public Environment {
+ public:
+  int getObservationSize() const override { return 1; }
+  int getActionSize() const override { return 1; }
+  int getCriticObservationSize() const override { return 1; }
+  Eigen::VectorXd reset(std::uint64_t seed) override {
+    std::mt19937_64 rng(seed);
+    m_sign = std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0;
+    m_step = 0;
+    return Eigen::VectorXd::Constant(1, 0.0);
+  }
+  StepResult step(const Eigen::VectorXd& a) override {
+    StepResult r;
+    ++m_step;
+    r.reward = m_sign - 0.1 * a[0] * a[0];
+    r.end = m_step == 8 ? StepEnd::kTerminated : StepEnd::kContinue;
+    r.observation = Eigen::VectorXd::Constant(1, double(m_step));
+    return r;
+  }
+  Eigen::VectorXd getCriticObservation() const override { return Eigen::VectorXd::Constant(1, m_sign); }
+
+ private:
+  double m_sign = 1;
+  int m_step = 0;
+};
+
+PpoConfig hiddenSignConfig(bool asymmetric) {
+  PpoConfig c = smallConfig(21);
+  c.totalSamples = 24 * 512;
+  c.learningRate = 3e-3;
+  c.asymmetricCritic = asymmetric;
+  return c;
+}
+
+// Trains on HiddenSignEnv; returns the value loss of the last iteration.
+double trainHiddenSign(const PpoConfig& c, const std::filesystem::path& dir, StartMode start = StartMode::kFresh,
+                       RunResult* result = nullptr) {
+  TrainerOptions options;
+  options.outputDir = dir;
+  options.progress = ProgressOutput::kSilent;
+  options.start = start;
+  double valueLoss = 0;
+  options.onIterationEnd = [&](const IterationLog& row) { valueLoss = row.valueLoss; };
+  PpoTrainer trainer([](int) { return std::make_unique<HiddenSignEnv>(); }, c, options);
+  trainer.run();
+  if (result) *result = {trainer.getPolicyParameters(), trainer.getValueParameters(), trainer.getNormalizer().getMean()};
+  return valueLoss;
+}
+
+}  // namespace
+
+// The point of the privileged inputs: returns that the observation cannot tell apart become
+// predictable, so the value loss (and the noise in the advantages) falls.
+BOOST_AUTO_TEST_CASE(an_asymmetric_critic_predicts_returns_the_observation_cannot_tell) {
+  ScratchDir plainDir("asym_plain"), asymDir("asym_on");
+  const double plain = trainHiddenSign(hiddenSignConfig(false), plainDir.path());
+  const double asymmetric = trainHiddenSign(hiddenSignConfig(true), asymDir.path());
+  BOOST_TEST_MESSAGE("last value loss: plain " << plain << ", asymmetric " << asymmetric);
+  // Returns Σ h over the steps left: the plain critic is left with their variance, about 10.
+  BOOST_CHECK_GT(plain, 3.0);
+  BOOST_CHECK_LT(asymmetric, 0.2 * plain);
+}
+
+// The policy and its export see the observation alone: the exported policy has the task's 1 input
+// and the normaliser of that input, and the checkpoint records the critic's extra input.
+BOOST_AUTO_TEST_CASE(an_asymmetric_run_exports_the_policy_with_its_own_normaliser) {
+  ScratchDir dir("asym_export");
+  PpoConfig c = hiddenSignConfig(true);
+  c.totalSamples = 2 * 512;
+  TrainerOptions options;
+  options.outputDir = dir.path();
+  options.progress = ProgressOutput::kSilent;
+  PpoTrainer trainer([](int) { return std::make_unique<HiddenSignEnv>(); }, c, options);
+  trainer.run();
+  BOOST_REQUIRE_EQUAL(trainer.getNormalizer().getSize(), 2);  // [o; c]
+  BOOST_CHECK_GT(trainer.getNormalizer().calcVariance()(1), 0.5);  // c = ±1 was seen
+  const ExportedPolicy exported = ExportedPolicy::load(PpoTrainer::getExportedPolicyPath(dir.path()).string());
+  BOOST_REQUIRE_EQUAL(exported.getObservationSize(), 1);
+  GaussianPolicy<double> policy(1, c.policyHidden, 1, 0.0);
+  policy.setParameters(trainer.getPolicyParameters());
+  const RunningNormalizer own = trainer.getNormalizer().head(1);
+  for (double o : {0.0, 3.0, 7.0}) {
+    const double expected = policy.calcMean(own.normalize(Eigen::VectorXd::Constant(1, o)))(0);
+    BOOST_CHECK_SMALL(double(exported.calcAction(Eigen::VectorXf::Constant(1, float(o)))(0)) - expected, 1e-5);
+  }
+  const TrainingCheckpoint ckpt = readCheckpoint(PpoTrainer::getCheckpointPath(dir.path()));
+  BOOST_CHECK_EQUAL(ckpt.observationSize, 1);
+  BOOST_CHECK_EQUAL(ckpt.criticObservationSize, 1);
+  BOOST_CHECK_EQUAL(ckpt.normalizerMean.size(), 2);
+  BOOST_CHECK_EQUAL(trainer.getValueParameters().size(), (2 * 16 + 16) + (16 * 16 + 16) + (16 + 1));
+  std::ifstream summary(dir.path() / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(summary)), {});
+  BOOST_CHECK(contains(json, "\"critic_observation_size\": 1"));
+}
+
+// A resumed asymmetric run ends where the uninterrupted one does, bit for bit; resuming it with the
+// critic switched off is bad input naming the field.
+BOOST_AUTO_TEST_CASE(an_asymmetric_run_resumes_bit_for_bit_and_only_as_one) {
+  ScratchDir whole("asym_whole"), split("asym_split");
+  PpoConfig c = hiddenSignConfig(true);
+  c.lrSchedule = LrSchedule::kConstant;  // so that the shorter first half changes nothing
+  c.totalSamples = 4 * 512;
+  RunResult all, resumed;
+  trainHiddenSign(c, whole.path(), StartMode::kFresh, &all);
+  PpoConfig half = c;
+  half.totalSamples = 2 * 512;
+  trainHiddenSign(half, split.path());
+  trainHiddenSign(c, split.path(), StartMode::kResume, &resumed);
+  BOOST_CHECK(all.policy == resumed.policy);
+  BOOST_CHECK(all.value == resumed.value);
+  BOOST_CHECK(all.normalizerMean == resumed.normalizerMean);
+  PpoConfig off = c;
+  off.asymmetricCritic = false;
+  try {
+    trainHiddenSign(off, split.path(), StartMode::kResume);
+    BOOST_ERROR("no error");
+  } catch (const std::runtime_error& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_CHECK(contains(e.what(), "'critic_observation_size'") && contains(e.what(), "asymmetric_critic = false"));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_asymmetric_critic_needs_a_task_with_privileged_inputs) {
+  ScratchDir dir("asym_cartpole");
+  PpoConfig c = smallConfig(1);
+  c.asymmetricCritic = true;
+  const std::string e = errorOfTrainer(c, dir.path(), StartMode::kFresh);
+  BOOST_CHECK(contains(e, "asymmetric_critic = true") && contains(e, "no privileged"));
+  c.mirrorAugmentation = true;
+  try {
+    validatePpoConfig(c, "test.toml");
+    BOOST_ERROR("no error");
+  } catch (const std::runtime_error& err) {
+    BOOST_CHECK(contains(err.what(), "'test.toml'") && contains(err.what(), "mirror_augmentation"));
+  }
 }
