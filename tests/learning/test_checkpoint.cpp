@@ -70,6 +70,36 @@ std::string errorOfDecode(std::string bytes, const std::string& name) {
   return "(no error)";
 }
 
+// The bytes of `c` as an older version wrote them, field by field: version 1 had no "adam.rate",
+// versions 1 and 2 no "critic_observation_size". Frozen here so that a change to the current
+// encoder cannot silently change what old files are.
+std::string encodeAsVersion(const TrainingCheckpoint& c, std::uint32_t version) {
+  FieldWriter w("EXGCKPT\n", version);
+  w.writeInt("precision", std::int64_t(c.precision));
+  w.writeInt("observation_size", c.observationSize);
+  w.writeInt("action_size", c.actionSize);
+  w.writeInts("policy_hidden", {4});
+  w.writeInts("value_hidden", {5, 2});
+  w.writeInt("rank_count", c.rankCount);
+  w.writeInt("iteration", c.iteration);
+  w.writeInt("samples_done", c.samplesDone);
+  w.writeDouble("wall_time_s", c.wallTime_s);
+  w.writeDoubles("policy.parameters", c.policyParameters);
+  w.writeDoubles("value.parameters", c.valueParameters);
+  w.writeDoubles("adam.m", c.adamFirstMoment);
+  w.writeDoubles("adam.v", c.adamSecondMoment);
+  w.writeInt("adam.t", c.adamStepCount);
+  if (version >= 2) w.writeDouble("adam.rate", c.adaptiveLearningRate);
+  w.writeDouble("normalizer.count", c.normalizerCount);
+  w.writeDoubles("normalizer.mean", c.normalizerMean);
+  w.writeDoubles("normalizer.m2", c.normalizerM2);
+  w.writeBytes("rng.update", c.updateRngState);
+  w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
+  w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
+  w.writeBytes("config", c.configToml);
+  return w.finish();
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(checkpoint_round_trips_bit_for_bit) {
@@ -106,29 +136,8 @@ BOOST_AUTO_TEST_CASE(checkpoint_round_trips_bit_for_bit) {
 // trained/ were checkpointed in it. Written field by field as version 1 wrote them.
 BOOST_AUTO_TEST_CASE(version_1_checkpoints_load_without_an_adaptive_rate) {
   const TrainingCheckpoint c = makeCheckpoint();
-  FieldWriter w("EXGCKPT\n", 1);
-  w.writeInt("precision", std::int64_t(c.precision));
-  w.writeInt("observation_size", c.observationSize);
-  w.writeInt("action_size", c.actionSize);
-  w.writeInts("policy_hidden", {4});
-  w.writeInts("value_hidden", {5, 2});
-  w.writeInt("rank_count", c.rankCount);
-  w.writeInt("iteration", c.iteration);
-  w.writeInt("samples_done", c.samplesDone);
-  w.writeDouble("wall_time_s", c.wallTime_s);
-  w.writeDoubles("policy.parameters", c.policyParameters);
-  w.writeDoubles("value.parameters", c.valueParameters);
-  w.writeDoubles("adam.m", c.adamFirstMoment);
-  w.writeDoubles("adam.v", c.adamSecondMoment);
-  w.writeInt("adam.t", c.adamStepCount);
-  w.writeDouble("normalizer.count", c.normalizerCount);
-  w.writeDoubles("normalizer.mean", c.normalizerMean);
-  w.writeDoubles("normalizer.m2", c.normalizerM2);
-  w.writeBytes("rng.update", c.updateRngState);
-  w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
-  w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
-  w.writeBytes("config", c.configToml);
-  const TrainingCheckpoint d = decodeCheckpoint(w.finish(), "v1.bin");
+  const std::string v1 = encodeAsVersion(c, 1);
+  const TrainingCheckpoint d = decodeCheckpoint(v1, "v1.bin");
   BOOST_CHECK(d.policyParameters == c.policyParameters);
   BOOST_CHECK_EQUAL(d.adamStepCount, 96);
   BOOST_CHECK(std::isnan(d.adaptiveLearningRate));
@@ -136,37 +145,14 @@ BOOST_AUTO_TEST_CASE(version_1_checkpoints_load_without_an_adaptive_rate) {
   BOOST_CHECK_EQUAL(d.criticObservationSize, 0);
   // The current version writes the field, and "critic_observation_size" (version 3): its encoding
   // is longer by exactly those two fields (name length, name, type, count, value).
-  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), w.finish().size() + (2 + 9 + 1 + 8 + 8) + (2 + 23 + 1 + 8 + 8));
+  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), v1.size() + (2 + 9 + 1 + 8 + 8) + (2 + 23 + 1 + 8 + 8));
 }
 
 // A version-2 file (the runs of trained/ from session 9 on) loads with no critic inputs; its
 // sizes are those of a plain critic.
 BOOST_AUTO_TEST_CASE(version_2_checkpoints_load_with_a_plain_critic) {
   const TrainingCheckpoint c = makeCheckpoint();
-  FieldWriter w("EXGCKPT\n", 2);
-  w.writeInt("precision", std::int64_t(c.precision));
-  w.writeInt("observation_size", c.observationSize);
-  w.writeInt("action_size", c.actionSize);
-  w.writeInts("policy_hidden", {4});
-  w.writeInts("value_hidden", {5, 2});
-  w.writeInt("rank_count", c.rankCount);
-  w.writeInt("iteration", c.iteration);
-  w.writeInt("samples_done", c.samplesDone);
-  w.writeDouble("wall_time_s", c.wallTime_s);
-  w.writeDoubles("policy.parameters", c.policyParameters);
-  w.writeDoubles("value.parameters", c.valueParameters);
-  w.writeDoubles("adam.m", c.adamFirstMoment);
-  w.writeDoubles("adam.v", c.adamSecondMoment);
-  w.writeInt("adam.t", c.adamStepCount);
-  w.writeDouble("adam.rate", c.adaptiveLearningRate);
-  w.writeDouble("normalizer.count", c.normalizerCount);
-  w.writeDoubles("normalizer.mean", c.normalizerMean);
-  w.writeDoubles("normalizer.m2", c.normalizerM2);
-  w.writeBytes("rng.update", c.updateRngState);
-  w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
-  w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
-  w.writeBytes("config", c.configToml);
-  const TrainingCheckpoint d = decodeCheckpoint(w.finish(), "v2.bin");
+  const TrainingCheckpoint d = decodeCheckpoint(encodeAsVersion(c, 2), "v2.bin");
   BOOST_CHECK_EQUAL(d.criticObservationSize, 0);
   BOOST_CHECK(d.valueParameters == c.valueParameters);
   BOOST_CHECK_EQUAL(d.adaptiveLearningRate, 2.5e-4);
