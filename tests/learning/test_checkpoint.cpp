@@ -22,14 +22,17 @@ using exoguard::learning::test::ScratchDir;
 
 namespace {
 
+/// n standard normal draws from `rng`.
+Eigen::VectorXd randomVector(std::mt19937_64& rng, Eigen::Index n) {
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd v(n);
+  for (auto& x : v) x = normal(rng);
+  return v;
+}
+
 TrainingCheckpoint makeCheckpoint() {
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> normal;
-  auto random = [&](Eigen::Index n) {
-    Eigen::VectorXd v(n);
-    for (auto& x : v) x = normal(rng);
-    return v;
-  };
+  auto random = [&](Eigen::Index n) { return randomVector(rng, n); };
   TrainingCheckpoint c;
   c.precision = Precision::kFloat;
   c.observationSize = 3;
@@ -166,12 +169,7 @@ BOOST_AUTO_TEST_CASE(critic_inputs_size_the_value_network_and_the_normaliser) {
   c.criticObservationSize = 2;  // value network 5 -> 5 -> 2 -> 1
   const Eigen::Index nP = c.policyParameters.size(), nV = (5 * 5 + 5) + (5 * 2 + 2) + (2 + 1);
   std::mt19937_64 rng(9);
-  std::normal_distribution<double> normal;
-  auto random = [&](Eigen::Index n) {
-    Eigen::VectorXd v(n);
-    for (auto& x : v) x = normal(rng);
-    return v;
-  };
+  auto random = [&](Eigen::Index n) { return randomVector(rng, n); };
   c.valueParameters = random(nV);
   c.adamFirstMoment = random(nP + nV);
   c.adamSecondMoment = random(nP + nV).cwiseAbs();
