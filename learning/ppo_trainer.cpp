@@ -72,16 +72,18 @@ class TrainerImpl final : public PpoTrainer::Impl {
   TrainerImpl(EnvironmentFactory factory, PpoConfig config, TrainerOptions options)
       : m_config(std::move(config)), m_options(std::move(options)), m_mpi(MpiContext::get()) {
     validatePpoConfig(m_config, "PpoTrainer config");
+    // A config that does not fit the task (or the rank count) is the user's input: InputError,
+    // which the program reports as bad input (exit 2), not as an internal failure.
     if (m_config.mirrorAugmentation && (!m_options.mirrorObservation || !m_options.mirrorAction))
-      throw std::runtime_error(
+      throw InputError(
           "PpoTrainer: [ppo] mirror_augmentation = true, but this task has no mirror maps; "
           "expected mirror_augmentation = false");
     if (m_config.mirrorLossWeight > 0 && (!m_options.mirrorObservation || !m_options.mirrorAction))
-      throw std::runtime_error(fmt::format(
+      throw InputError(fmt::format(
           "PpoTrainer: [ppo] mirror_loss_weight = {}, but this task has no mirror maps; expected 0",
           m_config.mirrorLossWeight));
     if (m_config.samplesPerIteration < m_mpi.getSize())
-      throw std::runtime_error(fmt::format(
+      throw InputError(fmt::format(
           "PpoTrainer: [training] samples_per_iteration = {} is less than the {} MPI ranks; "
           "expected at least one sample per rank",
           m_config.samplesPerIteration, m_mpi.getSize()));
@@ -98,7 +100,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     if (m_config.asymmetricCritic) {
       m_criticSize = m_env->getCriticObservationSize();
       if (m_criticSize < 1)
-        throw std::runtime_error(
+        throw InputError(
             "PpoTrainer: [ppo] asymmetric_critic = true, but this task gives the critic no privileged "
             "inputs; expected asymmetric_critic = false");
     }
@@ -117,14 +119,13 @@ class TrainerImpl final : public PpoTrainer::Impl {
 
     const auto ckptPath = PpoTrainer::getCheckpointPath(m_options.outputDir);
     onRoot([&] {
-      std::filesystem::create_directories(m_options.outputDir);
+      // Checked before anything is created, so a refused start leaves no directory behind.
       if (m_options.start == StartMode::kFresh && std::filesystem::exists(ckptPath))
-        throw std::runtime_error("PpoTrainer: '" + ckptPath.string() +
-                                 "' exists; resume it (--resume) or choose another output "
-                                 "directory");
+        throw InputError("PpoTrainer: '" + ckptPath.string() +
+                         "' exists; resume it (--resume) or choose another output directory");
       if (m_options.start == StartMode::kResume && !std::filesystem::exists(ckptPath))
-        throw std::runtime_error("PpoTrainer: cannot resume: no checkpoint '" +
-                                 ckptPath.string() + "'");
+        throw InputError("PpoTrainer: cannot resume: no checkpoint '" + ckptPath.string() + "'");
+      std::filesystem::create_directories(m_options.outputDir);
     });
     if (m_options.start == StartMode::kResume) loadCheckpoint(ckptPath);
     onRoot([&] {

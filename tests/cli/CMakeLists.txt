@@ -20,6 +20,12 @@ add_test(NAME cli_train_walk_resume_on_other_ranks_exits_2
   COMMAND sh -c "rm -rf cli_resume_out; \"$1\" train walk --config \"$2\" --out cli_resume_out > r1.txt 2>&1 || { cat r1.txt; exit 1; }; test -s cli_resume_out/checkpoint.bin || exit 1; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --resume --out cli_resume_out > r2.txt 2>&1; rc=$?; if test $rc -ne 2; then cat r2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q \"exoguard: error: checkpoint.*field 'rank_count'\" r2.txt || { cat r2.txt; exit 1; }"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_train_walk_resume_on_other_ranks_exits_2 PROPERTIES LABELS unit TIMEOUT 300)
+# Refused starts are bad input (exit 2) and leave no output directory: --resume without a
+# checkpoint, and [ppo] asymmetric_critic on the walking task, which has no privileged critic inputs.
+add_test(NAME cli_train_refused_starts_exit_2
+  COMMAND sh -c "rm -rf cli_refused_out; \"$0\" train walk --config \"$1\" --resume --out cli_refused_out 2>e1.txt; rc=$?; if test $rc -ne 2; then cat e1.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q 'cannot resume: no checkpoint' e1.txt || exit 1; if test -e cli_refused_out; then echo 'output directory left behind'; exit 1; fi; sed 's/^\\[ppo\\]$/[ppo]\\nasymmetric_critic = true/' \"$1\" > asym.toml; grep -q '^asymmetric_critic = true' asym.toml || exit 1; \"$0\" train walk --config asym.toml --out cli_refused_out 2>e2.txt; rc=$?; if test $rc -ne 2; then cat e2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q 'asymmetric_critic = true, but this task gives the critic no privileged inputs' e2.txt || exit 1; if test -e cli_refused_out; then echo 'output directory left behind'; exit 1; fi"
+  ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
+set_tests_properties(cli_train_refused_starts_exit_2 PROPERTIES LABELS unit TIMEOUT 120)
 # The recovery device (issue 8): train two iterations on the walking policy snapshot, resume for a
 # third (--total-samples 384 over the config's 256), run it with simulate --device and evaluate
 # walk --device (an always-on device: on in every trial); bad device flags exit 2.
