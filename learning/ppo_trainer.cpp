@@ -257,9 +257,10 @@ class TrainerImpl final : public PpoTrainer::Impl {
                         PpoTrainer::getExportedPolicyPath(m_options.outputDir));
   }
 
-  // Layout of one rank's message: T, then õ (n×T), [õ; c̃] ((n+m)×T, only with m privileged critic
-  // inputs), a (k×T), log π (T), Â (T), R (T), normaliser statistics of the raw [o; c] (count,
-  // mean n+m, M2 n+m), E, returns (E), lengths (E).
+  // Layout of one rank's message: T, then the value network's inputs (õ, n×T; with m privileged
+  // critic inputs [õ; c̃], (n+m)×T, whose first n rows are the policy's õ), a (k×T), log π (T),
+  // Â (T), R (T), normaliser statistics of the raw [o; c] (count, mean n+m, M2 n+m), E,
+  // returns (E), lengths (E).
   std::vector<double> collectAndPack(int steps) {
     // Episodes carry over iterations, except after a checkpoint: a resumed run starts fresh
     // episodes there, and so does the uninterrupted one.
@@ -276,14 +277,13 @@ class TrainerImpl final : public PpoTrainer::Impl {
     local.update(b.rawObservations);
     const int n = int(b.observations.rows()), k = int(b.actions.rows()), nm = n + m_criticSize;
     std::vector<double> out;
-    out.reserve(std::size_t(steps) * (n + k + 3 + (m_criticSize ? nm : 0)) + 2 * nm + 8 +
+    out.reserve(std::size_t(steps) * (nm + k + 3) + 2 * nm + 8 +
                 2 * b.episodeReturns.size());
     out.push_back(steps);
     auto append = [&out](const auto& m) {
       for (Eigen::Index i = 0; i < m.size(); ++i) out.push_back(double(m.data()[i]));
     };
-    append(b.observations);
-    if (m_criticSize > 0) append(b.criticObservations);
+    append(m_criticSize > 0 ? b.criticObservations : b.observations);
     append(b.actions);
     out.insert(out.end(), b.logProbs.begin(), b.logProbs.end());
     out.insert(out.end(), gae.advantages.begin(), gae.advantages.end());
@@ -318,16 +318,15 @@ class TrainerImpl final : public PpoTrainer::Impl {
       auto take = [&](auto& block) {
         for (Eigen::Index i = 0; i < block.size(); ++i) block.data()[i] = Scalar(m[p++]);
       };
-      Matrix obs(n, T), critic(m_criticSize > 0 ? nm : 0, T), act(k, T);
+      Matrix inputs(nm, T), act(k, T);
       Vector lp(T), adv(T), ret(T);
-      take(obs);
-      take(critic);
+      take(inputs);
       take(act);
       take(lp);
       take(adv);
       take(ret);
-      data.observations.middleCols(col, T) = obs;
-      if (m_criticSize > 0) data.criticObservations.middleCols(col, T) = critic;
+      data.observations.middleCols(col, T) = inputs.topRows(n);
+      if (m_criticSize > 0) data.criticObservations.middleCols(col, T) = inputs;
       data.actions.middleCols(col, T) = act;
       data.logProbOld.segment(col, T) = lp;
       data.advantages.segment(col, T) = adv;
