@@ -13,6 +13,7 @@
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
 #include "controllers/trajectory_files.h"
+#include "validation/gait_trial.h"
 #include "learning/exported_policy.h"
 #include "learning/recovery_controller.h"
 #include "learning/recovery_device.h"
@@ -58,7 +59,8 @@ Runner addSimulateCommand(CLI::App& app) {
                     "A trained recovery device directory (policy.exgp, device.toml): the exo runs it; "
                     "--exo defaults to its actuation");
     auto* exoOption = cmd->get_option("--exo");
-    cmd->add_option("--out", f->out, "Write DIR/motion.mot (OpenSim) and DIR/trajectory.csv");
+    cmd->add_option("--out", f->out,
+                    "Write DIR/motion.mot (OpenSim), DIR/trajectory.csv and DIR/gait_trial.csv (exoguard validate --motion)");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
     cmd->get_option("--policy")->excludes(controllerOption);
     return [f, exoOption, controllerOption, phaseOption]() {
@@ -127,6 +129,10 @@ Runner addSimulateCommand(CLI::App& app) {
             std::filesystem::create_directories(f->out);
             controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
             controllers::writeTrajectoryCsv(f->out + "/trajectory.csv", *sys, r.steps);
+            // The same motion as validate's own trials record it, so that any simulated walk (a device, other
+            // pushes, another model) can be checked against the literature with validate --motion.
+            validation::writeGaitTrialCsv(makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate"),
+                                          f->out + "/gait_trial.csv");
         }
         nlohmann::json j;
         j["fell"] = r.fell;

@@ -5,7 +5,10 @@ add_test(NAME cli_bad_input_exits_2
 add_test(NAME cli_model_json COMMAND sh -c "\"$0\" model --exo sagittal --json | grep -q '\"constraint_equations\": 2'" ${EXO})
 add_test(NAME cli_simulate_writes_motion
   COMMAND sh -c "rm -rf cli_sim_out; \"$0\" simulate --duration 0.5 --out cli_sim_out --json > sim.json && grep -q endheader cli_sim_out/motion.mot && head -1 cli_sim_out/trajectory.csv | grep -q hip_flexion_l_rad && grep -q '\"fell\"' sim.json" ${EXO})
-set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion PROPERTIES LABELS unit)
+# simulate --out's gait_trial.csv is a motion validate --motion reads: its push is found and the step after it judged.
+add_test(NAME cli_simulate_motion_validates
+  COMMAND sh -c "rm -rf cli_simv_out cli_simv_report; \"$0\" simulate --duration 4 --push magnitude=100,direction=0,start=2,duration=0.05 --out cli_simv_out > /dev/null || exit 1; grep -q '^# body_mass = ' cli_simv_out/gait_trial.csv || exit 1; \"$0\" validate --motion cli_simv_out/gait_trial.csv --suite foot_placement --no-figures --out cli_simv_report > v.txt 2>&1; rc=$?; if test $rc -gt 1; then cat v.txt; exit 1; fi; grep -q 'foot_placement.wang_max_error' v.txt || { cat v.txt; exit 1; }; grep -A1 '\"foot_placement.pushes\"' cli_simv_report/metrics.json | grep -q '\"value\": 1.0' || { grep -A1 '\"foot_placement.pushes\"' cli_simv_report/metrics.json; exit 1; }" ${EXO})
+set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates PROPERTIES LABELS unit)
 add_test(NAME cli_evaluate_missing_policy_exits_2
   COMMAND sh -c "\"$0\" evaluate walk --policy /nonexistent/policy --pushes 3 2>err2.txt; rc=$?; grep -q '/nonexistent/policy' err2.txt && test $rc -eq 2" ${EXO})
 set_tests_properties(cli_evaluate_missing_policy_exits_2 PROPERTIES LABELS unit)
