@@ -328,4 +328,42 @@ std::vector<FootPlacementPrediction> predictFootPlacement(const FootPlacementMod
   return out;
 }
 
+std::vector<StrategyGain> compareFootPlacementStrategy(const FootPlacementModel& reference, const std::vector<Step>& steps,
+                                                       int min_steps_per_leg, FootPlacementModel* own_fit) {
+  int per_leg[2] = {0, 0};
+  for (const Step& st : steps) ++per_leg[toIndex(st.stance)];
+  for (Side sd : kSides)
+    if (per_leg[toIndex(sd)] < min_steps_per_leg)
+      throw InputError(fmt::format("foot placement strategy: {} steps with the {} foot in stance, expected at least {}",
+                                   per_leg[toIndex(sd)], getSideName(sd), min_steps_per_leg));
+  FootPlacementOptions o;
+  o.body_point = reference.body_point;
+  o.mid_stance_fraction = reference.mid_stance_fraction;
+  // The Wang-type gains do not depend on the pendulum length (only Hof's offset does); any positive one serves.
+  const FootPlacementModel own = fitFootPlacement(steps, reference.leg_length > 0 ? reference.leg_length : 1.0, o);
+  struct Spec {
+    const char* name;
+    bool fore_aft;
+    int input;  // index into (p_x, p_z, v_x, v_z)
+    const char* unit;
+    const char* what;
+  };
+  static const Spec kSpecs[] = {{"fore_aft_gain_vx", true, 2, "s", "fore-aft landing on the fore-aft COM velocity"},
+                                {"fore_aft_gain_px", true, 0, "1", "fore-aft landing on the fore-aft COM position"},
+                                {"lateral_gain_pz", false, 1, "1", "lateral landing on the lateral COM position"},
+                                {"lateral_gain_vz", false, 3, "s", "lateral landing on the lateral COM velocity"}};
+  std::vector<StrategyGain> out;
+  for (Side sd : kSides) {
+    const StanceFit& mine = own.getStance(sd);
+    const StanceFit& theirs = reference.getStance(sd);
+    for (const Spec& sp : kSpecs) {
+      const LinearFit& a = sp.fore_aft ? mine.fore_aft : mine.lateral;
+      const LinearFit& b = sp.fore_aft ? theirs.fore_aft : theirs.lateral;
+      out.push_back({sd, sp.name, sp.unit, sp.what, a.gains(sp.input), b.gains(sp.input), a.n});
+    }
+  }
+  if (own_fit) *own_fit = own;
+  return out;
+}
+
 }  // namespace exoguard::validation

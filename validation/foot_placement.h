@@ -156,4 +156,23 @@ std::vector<FootPlacementPrediction> predictFootPlacement(const FootPlacementMod
                                                           const std::vector<Step>& nominal_steps,
                                                           const std::vector<Step>& targets);
 
+/// One gain of a motion's own foot-placement strategy beside the reference model's.
+struct StrategyGain {
+  Side stance = Side::Left;
+  std::string name;         ///< fore_aft_gain_vx, fore_aft_gain_px, lateral_gain_pz, lateral_gain_vz
+  std::string unit;         ///< "s" on a velocity, "1" on a position
+  std::string description;  ///< what the gain relates, in words
+  double own = 0;           ///< fitted on the motion's steps
+  double reference = 0;     ///< the reference model's
+  int n = 0;                ///< steps of this stance leg in the motion's fit
+};
+
+/// The motion's own strategy: the Wang-type model fitted on @p steps (any steps, pushed ones included),
+/// its four main gains per stance leg (fore-aft on v_x and p_x, lateral on p_z and v_z) beside
+/// @p reference's. @param own_fit if not null, receives the whole fit (its R^2 and the other gains).
+/// @throws InputError if a stance leg has fewer than @p min_steps_per_leg steps, or the fit fails
+/// (rank-deficient inputs: e.g. a perfectly periodic gait, whose steps are all the same).
+std::vector<StrategyGain> compareFootPlacementStrategy(const FootPlacementModel& reference, const std::vector<Step>& steps,
+                                                       int min_steps_per_leg, FootPlacementModel* own_fit = nullptr);
+
 }  // namespace exoguard::validation

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <ostream>
@@ -529,6 +530,7 @@ class FootPlacementSuite : public Suite {
         s.figures.push_back(f);
       }
     }
+    addOwnStrategy(model, steps, s);
     for (Side sd : kSides) {
       const StanceFit& sf = model.getStance(sd);
       s.metrics.push_back({fmt::format("foot_placement.model.{}_stance.lateral_r_squared", getSideName(sd)),
@@ -541,6 +543,40 @@ class FootPlacementSuite : public Suite {
   }
 
  private:
+  // The motion's own foot-placement strategy beside the human fit's. Where the after-push checks fail
+  // this says why: a walker whose step length follows its COM speed far more steeply than a person's
+  // cannot land where the human gains put it, however its nominal step is chosen.
+  static void addOwnStrategy(const FootPlacementModel& human, const std::vector<Step>& steps, Section& s) {
+    constexpr int kMinStepsPerLeg = 12;  // 3 per fitted gain
+    FootPlacementModel own;
+    std::vector<StrategyGain> gains;
+    try {
+      gains = compareFootPlacementStrategy(human, steps, kMinStepsPerLeg, &own);
+    } catch (const InputError& e) {
+      s.paragraphs.push_back(std::string("The motion's own foot-placement gains are not fitted: ") + e.what() + ".");
+      return;
+    }
+    s.paragraphs.push_back(
+        "The motion's own strategy (foot_placement.own.*): the Wang-type model fitted on all of this motion's steps, "
+        "pushed ones included, beside the human fit's gains. A fore-aft gain on v_x several times the human's means "
+        "that the step length follows the COM speed at mid-stance, as in a gait that keeps its step timing.");
+    for (const StrategyGain& g : gains)
+      s.metrics.push_back({fmt::format("foot_placement.own.{}_stance.{}", getSideName(g.stance), g.name), g.own, g.unit,
+                           fmt::format("{}, fitted on this motion's {} steps (human fit: {:.3g})", g.description, g.n,
+                                       g.reference)});
+    for (Side sd : kSides) {
+      const std::string pre = fmt::format("foot_placement.own.{}_stance.", getSideName(sd));
+      const StanceFit& mine = own.getStance(sd);
+      const StanceFit& theirs = human.getStance(sd);
+      s.metrics.push_back({pre + "fore_aft_r_squared", mine.fore_aft.r_squared, "1",
+                           fmt::format("R^2 of the fore-aft fit on this motion (human fit: {:.3f})",
+                                       theirs.fore_aft.r_squared)});
+      s.metrics.push_back({pre + "lateral_r_squared", mine.lateral.r_squared, "1",
+                           fmt::format("R^2 of the lateral fit on this motion (human fit: {:.3f})",
+                                       theirs.lateral.r_squared)});
+    }
+  }
+
   std::shared_ptr<const GaitContext> m_ctx;
 };
 

@@ -185,6 +185,45 @@ BOOST_AUTO_TEST_CASE(steps_from_a_synthetic_trial_have_the_built_geometry) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(own_strategy_recovers_the_gains_its_steps_were_made_with) {
+  std::mt19937_64 rng(11);
+  const Eigen::Vector4d kx(0.3, -0.2, 0.7, 0.05), kz(0.02, 0.9, -0.1, 0.45);  // a speed-coupled step length
+  const auto walker = makeSteps(15, 0.0, rng, kx, kz, Eigen::Vector2d(-0.05, 0.1));
+  const Eigen::Vector4d hx(0.75, -1.1, 0.18, -0.11), hz(0.0, 1.8, -0.17, 0.21);
+  const ev::FootPlacementModel human = ev::fitFootPlacement(makeSteps(40, 0.0, rng, hx, hz, Eigen::Vector2d(0, 0)), 1.06);
+  ev::FootPlacementModel own;
+  const auto gains = ev::compareFootPlacementStrategy(human, walker, 12, &own);
+  BOOST_TEST_REQUIRE(gains.size() == 8u);
+  std::map<std::string, std::pair<double, double>> want = {{"fore_aft_gain_vx", {kx(2), hx(2)}},
+                                                          {"fore_aft_gain_px", {kx(0), hx(0)}},
+                                                          {"lateral_gain_pz", {kz(1), hz(1)}},
+                                                          {"lateral_gain_vz", {kz(3), hz(3)}}};
+  int per_side[2] = {0, 0};
+  for (const ev::StrategyGain& g : gains) {
+    BOOST_TEST_CONTEXT(g.name << " " << ev::getSideName(g.stance)) {
+      BOOST_TEST_REQUIRE(want.count(g.name) == 1u);
+      BOOST_TEST(g.own == want[g.name].first, tt::tolerance(1e-9));
+      BOOST_TEST(g.reference == want[g.name].second, tt::tolerance(1e-9));
+      BOOST_TEST(g.n == 15);
+      BOOST_TEST(g.unit == (g.name.find("_gain_v") != std::string::npos ? "s" : "1"));  // per m/s, or per m
+    }
+    ++per_side[ev::toIndex(g.stance)];
+  }
+  BOOST_TEST(per_side[0] == 4);
+  BOOST_TEST(per_side[1] == 4);
+  BOOST_TEST(own.getStance(ev::Side::Right).fore_aft.r_squared == 1.0, tt::tolerance(1e-9));
+  // Too few steps of one leg, and a gait whose steps are all the same, are input errors.
+  std::vector<ev::Step> short_walk(walker.begin(), walker.begin() + 20);  // 15 left, 5 right
+  BOOST_CHECK_EXCEPTION(ev::compareFootPlacementStrategy(human, short_walk, 12), ev::InputError,
+                        [](const ev::InputError& e) {
+                          return std::string(e.what()).find("5 steps with the right foot in stance, expected at least 12") !=
+                                 std::string::npos;
+                        });
+  std::vector<ev::Step> periodic;
+  for (int i = 0; i < 15; ++i) periodic.push_back(walker[0]), periodic.push_back(walker[15]);
+  BOOST_CHECK_THROW(ev::compareFootPlacementStrategy(human, periodic, 12), ev::InputError);
+}
+
 BOOST_AUTO_TEST_CASE(model_json_round_trips) {
   std::mt19937_64 rng(5);
   const auto steps = makeSteps(20, 0.01, rng, Eigen::Vector4d(0.1, 0.2, 0.3, 0.4), Eigen::Vector4d(0.4, 0.3, 0.2, 0.1),
@@ -234,6 +273,8 @@ BOOST_AUTO_TEST_CASE(foot_placement_suite_after_a_push_uses_the_shipped_model) {
     std::map<std::string, nlohmann::json> checks;
     for (const auto& c : j.at("checks")) checks[c.at("name").get<std::string>()] = c;
     BOOST_TEST_REQUIRE(checks.size() == 2u);
+    for (const auto& m : j.at("metrics"))  // 5 steps per leg: too few for the motion's own gains
+      BOOST_TEST(m.at("name").get<std::string>().find("foot_placement.own.") == std::string::npos);
     const double hof = checks.at("foot_placement.hof_max_error").at("value").get<double>();
     const double wang = checks.at("foot_placement.wang_max_error").at("value").get<double>();
     if (landing == dz) {
