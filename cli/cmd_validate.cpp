@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -71,23 +73,74 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
     return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 
+// The selected suites that judge the gait (not the experiments); empty with `all` set = every gait suite.
+struct GaitSelection {
+    std::vector<std::string> names;
+    bool any = true;  // false: only experiment suites were selected
+};
+GaitSelection selectGaitSuites(const std::vector<std::string>& suites,
+                               const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
+    GaitSelection g;
+    for (const std::string& name : suites) {
+        const bool isExperiment = std::any_of(experiments.begin(), experiments.end(),
+                                              [&](const auto& e) { return e->getName() == name; });
+        if (!isExperiment) g.names.push_back(name);
+    }
+    g.any = suites.empty() || !g.names.empty();
+    return g;
+}
+
+validation::GaitTrial makeDefaultClipTrial(const std::string& humanFile) {
+    model::ModelConfig cfg;
+    cfg.contact.enabled = false;
+    model::HumanExoSystem sys(model::loadHumanDescription(humanFile), cfg);
+    const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    return makeClipGaitTrial(sys, clip);
+}
+
+// A walking policy imitates the clip: the same gait checks on the clip (its own report in
+// OUT/reference_clip) go beside the policy's, so a reader sees which failures the reference itself
+// has. None for a scaled model (the clip's table is retargeted to the default one) or when only
+// experiments are selected. @return nullopt, or the baseline; exit code 2 in `rc` on bad input.
+std::optional<validation::Baseline> validateClipBaseline(const std::string& humanFile, const ValidateFlags& f,
+                                                         const validation::ValidateOptions& opt,
+                                                         const GaitSelection& gait, int& rc) {
+    rc = 0;
+    if (!f.model_file.empty() || !gait.any) return std::nullopt;
+    validation::ValidateOptions o = opt;
+    o.out_dir = std::filesystem::path(opt.out_dir) / "reference_clip";
+    o.suites = gait.names;
+    o.baseline.reset();
+    o.title = "ExoGuard validation: the clip the walking policy imitates";
+    o.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() +
+               "), joint moments by inverse dynamics";
+    std::ostringstream table;  // the policy's table is the one printed
+    rc = validation::validateGaitTrial(makeDefaultClipTrial(humanFile), o, table, std::cerr, {});
+    if (rc == 2) return std::nullopt;
+    rc = 0;
+    const auto outcomes = validation::readCheckOutcomes(o.out_dir / "metrics.json");
+    const int passed = static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const auto& c) { return c.pass; }));
+    std::cout << fmt::format("the clip the policy imitates, on the same gait checks: {} of {} passed; report {}\n",
+                             passed, outcomes.size(), (o.out_dir / "index.html").string());
+    return validation::makeBaseline("the clip", "reference_clip/index.html", outcomes);
+}
+
 // --trials N: the policy's trial from N start phases k/N of the clip's cycle. The first is the main
 // report in --out (with the experiment suites, if selected: they do not depend on the trial); the
 // others run the selected gait suites into --out/trials/phase_PP. Then the spread of every check.
 int validateTrials(const ValidateFlags& f, const std::string& humanFile, const WalkingPolicy& loaded,
                    validation::ValidateOptions opt, const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
-    std::vector<std::string> gaitSuites;
-    for (const std::string& name : f.suites) {
-        const bool isExperiment = std::any_of(experiments.begin(), experiments.end(),
-                                              [&](const auto& e) { return e->getName() == name; });
-        if (!isExperiment) gaitSuites.push_back(name);
-    }
-    if (!f.suites.empty() && gaitSuites.empty()) {
+    const GaitSelection gait = selectGaitSuites(f.suites, experiments);
+    const std::vector<std::string>& gaitSuites = gait.names;
+    if (!gait.any) {
         std::cerr << fmt::format("exoguard validate: error: --trials {}: the selected suites ({}) are experiments, "
                                  "which do not depend on the start phase; select a gait suite or use --trials 1\n",
                                  f.trials, fmt::join(f.suites, ", "));
         return 2;
     }
+    int clipRc = 0;
+    const std::optional<validation::Baseline> clip = validateClipBaseline(humanFile, f, opt, gait, clipRc);
+    if (clipRc == 2) return 2;
     std::vector<std::string> labels, links;
     std::vector<std::vector<validation::CheckOutcome>> outcomes;
     int worst = 0;
@@ -101,11 +154,13 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const W
         std::cout << fmt::format("\n== trial {} of {}: start at {:.0f} % of the clip's cycle ==\n", k + 1, f.trials,
                                  100 * phase);
         int rc;
+        o.baseline = clip;
         if (k == 0) {
             rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, experiments);
         } else {
             o.out_dir = std::filesystem::path(opt.out_dir) / "trials" / label;
             o.suites = gaitSuites;
+            if (o.baseline) o.baseline->link = "../../reference_clip/index.html";
             rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, {});
         }
         if (rc == 2) return 2;
@@ -114,7 +169,8 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const W
         links.push_back(k == 0 ? "index.html" : "trials/" + label + "/index.html");
         outcomes.push_back(validation::readCheckOutcomes(o.out_dir / "metrics.json"));
     }
-    const validation::TrialSummary summary = validation::summarizeTrials(labels, outcomes);
+    validation::TrialSummary summary = validation::summarizeTrials(labels, outcomes);
+    summary.baseline = clip;
     validation::writeTrialSummary(summary, opt.out_dir, std::cout, links);
     return summary.passed && worst == 0 ? 0 : 1;
 }
@@ -216,6 +272,9 @@ Runner addValidateCommand(CLI::App& app) {
         if (!f->policy.empty()) {
             const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
             if (f->trials == 1) {
+                int clipRc = 0;
+                opt.baseline = validateClipBaseline(humanFile, *f, opt, selectGaitSuites(f->suites, experiments), clipRc);
+                if (clipRc == 2) return 2;
                 std::string motion;
                 const validation::GaitTrial trial = runPolicyTrial(humanFile, f->policy, loaded, 0.0, motion);
                 opt.motion = motion;
@@ -224,12 +283,8 @@ Runner addValidateCommand(CLI::App& app) {
             return validateTrials(*f, humanFile, loaded, opt, experiments);
         }
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
-        model::ModelConfig cfg;
-        cfg.contact.enabled = false;
-        model::HumanExoSystem sys(model::loadHumanDescription(humanFile), cfg);
-        const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
-        return validation::validateGaitTrial(makeClipGaitTrial(sys, clip), opt, std::cout, std::cerr, experiments);
+        return validation::validateGaitTrial(makeDefaultClipTrial(humanFile), opt, std::cout, std::cerr, experiments);
     };
 }
 

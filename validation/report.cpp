@@ -59,6 +59,17 @@ std::string fmtValue(double v) {
   return fmt::format("{:.4g}", v);
 }
 
+const BaselineCheck* findBaseline(const ValidateOptions& o, const std::string& name) {
+  if (!o.baseline) return nullptr;
+  const auto it = o.baseline->checks.find(name);
+  return it == o.baseline->checks.end() ? nullptr : &it->second;
+}
+
+std::string baselineHeading(const Baseline& b) {
+  return b.link.empty() ? escapeHtml(b.label)
+                        : fmt::format("<a href=\"{}\">{}</a>", escapeHtml(b.link), escapeHtml(b.label));
+}
+
 nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 std::string writeDataBlock(const DataBlock& b) {
@@ -172,6 +183,8 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
           j["suite"] = suite->getName();
           j["threshold_name"] = c.threshold;
           j["description"] = c.description;
+          if (const BaselineCheck* b = findBaseline(o, c.name))
+            j["baseline"] = {{"value", numberOrNull(b->value)}, {"pass", b->pass}};
           jchecks.push_back(j);
         }
         for (const auto& m : sec.metrics)
@@ -207,13 +220,22 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
         }
         if (!sec.checks.empty()) {
           body << "<table>\n<tr><th>check</th><th>value</th><th>threshold</th><th>unit</th><th>result</th>"
-                  "<th>what and why</th></tr>\n";
-          for (const auto& c : sec.checks)
+               << (o.baseline ? "<th>" + baselineHeading(*o.baseline) + "</th>" : std::string())
+               << "<th>what and why</th></tr>\n";
+          for (const auto& c : sec.checks) {
+            std::string base;
+            if (o.baseline) {
+              const BaselineCheck* b = findBaseline(o, c.name);
+              base = b ? fmt::format("<td class=\"{}\">{} {}</td>", b->pass ? "pass" : "fail", fmtValue(b->value),
+                                     b->pass ? "PASS" : "FAIL")
+                       : std::string("<td>-</td>");
+            }
             body << fmt::format("<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td>"
-                                "<td>{}<br><small>{}</small></td></tr>\n",
+                                "{}<td>{}<br><small>{}</small></td></tr>\n",
                                 escapeHtml(c.name), fmtValue(c.value), escapeHtml(c.formatThreshold()),
-                                escapeHtml(c.unit), c.pass ? "pass" : "fail", c.pass ? "PASS" : "FAIL",
+                                escapeHtml(c.unit), c.pass ? "pass" : "fail", c.pass ? "PASS" : "FAIL", base,
                                 escapeHtml(c.description), escapeHtml(c.reason));
+          }
           body << "</table>\n";
         }
         if (!sec.metrics.empty()) {
@@ -239,6 +261,7 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
       j["checks"] = jchecks;
       j["metrics"] = jmetrics;
       j["skipped"] = jskipped;
+      if (o.baseline) j["baseline_label"] = o.baseline->label;
       std::ofstream f(o.out_dir / "metrics.json");
       if (!f) throw InputError(fmt::format("{}: cannot write metrics.json", o.out_dir.string()));
       f << j.dump(2) << '\n';
@@ -264,12 +287,20 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
     // Summary table.
     std::size_t w = 5;
     for (const auto& j : jchecks) w = std::max(w, j["name"].get<std::string>().size());
-    out << fmt::format("{:<{}}  {:>11}  {:>16}  {:<4}  {}\n", "check", w, "value", "threshold", "unit", "result");
+    out << fmt::format("{:<{}}  {:>11}  {:>16}  {:<4}  {}", "check", w, "value", "threshold", "unit", "result");
+    if (o.baseline) out << fmt::format("  {}", o.baseline->label);
+    out << '\n';
     for (const auto& [suite, r] : results)
       for (const auto& sec : r.sections) {
-        for (const auto& c : sec.checks)
-          out << fmt::format("{:<{}}  {:>11}  {:>16}  {:<4}  {}\n", c.name, w, fmtValue(c.value), c.formatThreshold(),
+        for (const auto& c : sec.checks) {
+          out << fmt::format("{:<{}}  {:>11}  {:>16}  {:<4}  {}", c.name, w, fmtValue(c.value), c.formatThreshold(),
                              c.unit, c.pass ? "PASS" : "FAIL");
+          if (o.baseline) {
+            const BaselineCheck* b = findBaseline(o, c.name);
+            out << (b ? fmt::format("    {:>11} {}", fmtValue(b->value), b->pass ? "PASS" : "FAIL") : std::string("    -"));
+          }
+          out << '\n';
+        }
         for (const auto& s : sec.skipped) out << fmt::format("{:<{}}  SKIPPED: {}\n", sec.id, w, s);
       }
     out << fmt::format("{}: {} of {} checks passed; report {}\n", passed ? "PASS" : "FAIL", n_checks - n_failed,

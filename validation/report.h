@@ -4,6 +4,7 @@
 ///   DIR/index.html          one section per comparison: figure, numbers, pass/fail, citation
 ///   DIR/figures/*.png|.svg  gnuplot (pngcairo and svg terminals); the .gp scripts stay beside them
 ///   DIR/metrics.json        {"checks": [{name, value, threshold, comparison, unit, pass, ...}], ...}
+///                           (with a Baseline: each check's "baseline": {value, pass} and "baseline_label")
 ///   DIR/<files of suites>   e.g. curves/gait_cycle.csv
 /// and prints a summary table. Exit code: 0 every check passes, 1 any fails, 2 bad input.
 ///
@@ -14,7 +15,9 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +85,19 @@ class Suite {
   virtual SuiteResult run(const Thresholds& thresholds) const = 0;
 };
 
+/// Another report's outcome of the same checks, shown beside this one's: for a walking policy, the
+/// clip it imitates, so that a reader sees which failures the reference itself has. Informational:
+/// it changes no check and no exit code.
+struct BaselineCheck {
+  double value = 0;  ///< NaN when the baseline could not compute it
+  bool pass = false;
+};
+struct Baseline {
+  std::string label;  ///< column heading, e.g. "the clip"
+  std::string link;   ///< its report's index.html, relative to this report's directory ("" = none)
+  std::map<std::string, BaselineCheck> checks;  ///< by check name; a check it lacks shows "-"
+};
+
 struct ValidateOptions {
   std::filesystem::path out_dir = "validation_report";  ///< created if missing
   std::vector<std::string> suites;                      ///< names to run; empty = all
@@ -90,6 +106,7 @@ struct ValidateOptions {
   std::string motion;                                   ///< what was validated (file, policy, clip)
   bool make_figures = true;                             ///< run gnuplot
   std::string gnuplot = "";                             ///< executable; empty = the one CMake found, else "gnuplot"
+  std::optional<Baseline> baseline;                     ///< a column beside the checks (Baseline)
 };
 
 /// Runs the selected suites and writes the report. Prints the summary table to @p out and errors to

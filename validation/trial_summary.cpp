@@ -69,13 +69,28 @@ std::string formatHtml(const TrialSummary& s, const std::vector<std::string>& li
   for (int k = 0; k < n; ++k)
     h += links.empty() ? " " + escapeHtml(s.trial_labels[k])
                        : fmt::format(" <a href=\"{}\">{}</a>", escapeHtml(links[k]), escapeHtml(s.trial_labels[k]));
-  h += "</p>\n<table>\n<tr><th>check</th><th>passed</th><th>min</th><th>median</th><th>max</th><th>threshold</th></tr>\n";
+  h += "</p>\n";
+  if (s.baseline)
+    h += fmt::format("<p>Beside the spread: the same checks on {}{}.</p>\n", escapeHtml(s.baseline->label),
+                     s.baseline->link.empty() ? std::string()
+                                              : fmt::format(" (<a href=\"{}\">its report</a>)", escapeHtml(s.baseline->link)));
+  h += "<table>\n<tr><th>check</th><th>passed</th><th>min</th><th>median</th><th>max</th><th>threshold</th>";
+  if (s.baseline) h += "<th>" + escapeHtml(s.baseline->label) + "</th>";
+  h += "</tr>\n";
   for (const CheckSpread& c : s.checks) {
     const bool all = c.trials_evaluated == n && c.trials_passed == n;
     h += fmt::format("<tr><td>{}</td><td class=\"n {}\">{}/{}</td><td class=\"n\">{:.4g}</td><td class=\"n\">{:.4g}</td>"
-                     "<td class=\"n\">{:.4g}</td><td>{} {} {}</td></tr>\n",
+                     "<td class=\"n\">{:.4g}</td><td>{} {} {}</td>",
                      escapeHtml(c.name), all ? "pass" : "fail", c.trials_passed, n, c.min, c.median, c.max,
                      escapeHtml(c.comparison), escapeHtml(c.threshold), escapeHtml(c.unit == "1" ? "" : c.unit));
+    if (s.baseline) {
+      const auto it = s.baseline->checks.find(c.name);
+      h += it == s.baseline->checks.end()
+               ? std::string("<td>-</td>")
+               : fmt::format("<td class=\"n {}\">{:.4g} {}</td>", it->second.pass ? "pass" : "fail", it->second.value,
+                             it->second.pass ? "PASS" : "FAIL");
+    }
+    h += "</tr>\n";
   }
   return h + "</table>\n</body></html>\n";
 }
@@ -113,6 +128,16 @@ std::vector<CheckOutcome> readCheckOutcomes(const std::filesystem::path& file) {
     out.push_back(std::move(o));
   }
   return out;
+}
+
+Baseline makeBaseline(const std::string& label, const std::string& link, const std::vector<CheckOutcome>& outcomes) {
+  Baseline b;
+  b.label = label;
+  b.link = link;
+  for (const CheckOutcome& o : outcomes)
+    if (!b.checks.emplace(o.name, BaselineCheck{o.value, o.pass}).second)
+      throw InputError(fmt::format("baseline '{}': check '{}' appears twice", label, o.name));
+  return b;
 }
 
 TrialSummary summarizeTrials(const std::vector<std::string>& labels,
@@ -176,34 +201,58 @@ void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, 
   j["trials_all_passed"] = s.trials_all_passed;
   j["passed"] = s.passed;
   j["checks"] = nlohmann::ordered_json::array();
-  std::string csv = "name,unit,comparison,threshold,trials_evaluated,trials_passed,min,median,max\n";
+  if (s.baseline) j["baseline_label"] = s.baseline->label;
+  std::string csv = "name,unit,comparison,threshold,trials_evaluated,trials_passed,min,median,max";
+  csv += s.baseline ? ",baseline_value,baseline_pass\n" : "\n";
   for (const CheckSpread& c : s.checks) {
-    j["checks"].push_back({{"name", c.name},
-                           {"unit", c.unit},
-                           {"comparison", c.comparison},
-                           {"threshold", c.threshold},
-                           {"trials_evaluated", c.trials_evaluated},
-                           {"trials_passed", c.trials_passed},
-                           {"min", numberOrNull(c.min)},
-                           {"median", numberOrNull(c.median)},
-                           {"max", numberOrNull(c.max)}});
+    nlohmann::ordered_json jc = {{"name", c.name},
+                                 {"unit", c.unit},
+                                 {"comparison", c.comparison},
+                                 {"threshold", c.threshold},
+                                 {"trials_evaluated", c.trials_evaluated},
+                                 {"trials_passed", c.trials_passed},
+                                 {"min", numberOrNull(c.min)},
+                                 {"median", numberOrNull(c.median)},
+                                 {"max", numberOrNull(c.max)}};
     // Thresholds like "[-25, 25]" hold a comma: quote them.
-    csv += fmt::format("{},{},{},\"{}\",{},{},{},{},{}\n", c.name, c.unit, c.comparison, c.threshold,
+    csv += fmt::format("{},{},{},\"{}\",{},{},{},{},{}", c.name, c.unit, c.comparison, c.threshold,
                        c.trials_evaluated, c.trials_passed, numberText(c.min), numberText(c.median),
                        numberText(c.max));
+    if (s.baseline) {
+      const auto it = s.baseline->checks.find(c.name);
+      if (it == s.baseline->checks.end()) {
+        jc["baseline"] = nullptr;
+        csv += ",,";
+      } else {
+        jc["baseline"] = {{"value", numberOrNull(it->second.value)}, {"pass", it->second.pass}};
+        csv += fmt::format(",{},{}", numberText(it->second.value), it->second.pass ? "true" : "false");
+      }
+    }
+    csv += "\n";
+    j["checks"].push_back(jc);
   }
   writeAtomically(dir / "trials_summary.json", j.dump(2) + "\n");
   writeAtomically(dir / "trials_summary.csv", csv);
   writeAtomically(dir / "trials_summary.html", formatHtml(s, report_links));
 
   out << fmt::format("\nOver {} trials ({}):\n", n, fmt::join(s.trial_labels, ", "));
-  out << fmt::format("{:<46} {:>7} {:>10} {:>10} {:>10}  {}\n", "check", "passed", "min", "median", "max", "threshold");
+  out << fmt::format("{:<46} {:>7} {:>10} {:>10} {:>10}  {:<22}", "check", "passed", "min", "median", "max",
+                     "threshold");
+  if (s.baseline) out << "  " << s.baseline->label;
+  out << '\n';
   for (const CheckSpread& c : s.checks) {
     const std::string passed = c.trials_evaluated == n ? fmt::format("{}/{}", c.trials_passed, n)
                                                        : fmt::format("{}/{}*", c.trials_passed, c.trials_evaluated);
     const std::string unit = c.unit == "1" ? "" : " " + c.unit;  // "1": dimensionless
-    out << fmt::format("{:<46} {:>7} {:>10.4g} {:>10.4g} {:>10.4g}  {} {}{}\n", c.name, passed, c.min, c.median,
-                       c.max, c.comparison, c.threshold, unit);
+    out << fmt::format("{:<46} {:>7} {:>10.4g} {:>10.4g} {:>10.4g}  {:<22}", c.name, passed, c.min, c.median, c.max,
+                       c.comparison + " " + c.threshold + unit);
+    if (s.baseline) {
+      const auto it = s.baseline->checks.find(c.name);
+      out << (it == s.baseline->checks.end()
+                  ? std::string("  -")
+                  : fmt::format("  {:>10.4g} {}", it->second.value, it->second.pass ? "PASS" : "FAIL"));
+    }
+    out << '\n';
   }
   if (std::any_of(s.checks.begin(), s.checks.end(), [n](const CheckSpread& c) { return c.trials_evaluated != n; }))
     out << "* evaluated in fewer trials than were run (a trial's report lacks the check)\n";

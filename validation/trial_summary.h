@@ -9,14 +9,17 @@
 /// can be made of any set of reports, and writes
 ///   DIR/trials_summary.json  {"trials": [...], "checks": [{name, trials_evaluated, trials_passed,
 ///                            min, median, max, ...}], "trials_all_passed": k, "passed": bool}
-///   DIR/trials_summary.csv   one row per check
+///   DIR/trials_summary.csv   one row per check (with a baseline: its value and pass as the last columns)
 ///   DIR/trials_summary.html  the same table, linked to each trial's report
 /// and prints a table.
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "validation/report.h"
 
 namespace exoguard::validation {
 
@@ -50,7 +53,12 @@ struct TrialSummary {
   /// Every check passed in every trial, and every trial has every check (a check missing from a
   /// trial, e.g. because it fell before enough strides, counts against it).
   bool passed = false;
+  /// Shown beside the spread (e.g. the clip the policy imitates); changes no count and no result.
+  std::optional<Baseline> baseline;
 };
+
+/// The baseline of @p outcomes (one report's checks, e.g. readCheckOutcomes of the clip's report).
+Baseline makeBaseline(const std::string& label, const std::string& link, const std::vector<CheckOutcome>& outcomes);
 
 /// @p trials[k] is the outcome of the trial labelled @p labels[k] (equal sizes, at least one).
 /// @throws InputError on unequal sizes, no trials, or a check name twice in one trial.

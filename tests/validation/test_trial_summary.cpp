@@ -190,3 +190,65 @@ BOOST_AUTO_TEST_CASE(bad_metrics_files_are_input_errors_naming_the_file_and_fiel
   const auto badValue = writeTemp("bad_value.json", "{\"checks\": [{\"name\": \"c2\", \"value\": \"x\", \"pass\": true}]}");
   expectInputError([&] { ev::readCheckOutcomes(badValue); }, {badValue.string(), "c2", "\"value\""});
 }
+
+BOOST_AUTO_TEST_CASE(a_baseline_goes_beside_the_checks_and_changes_no_result) {
+  // The clip a policy imitates fails a check the policy passes, and lacks another.
+  ev::Check lo;
+  lo.name = "fixed.lower";
+  lo.threshold = "some_threshold";
+  lo.value = 0.97;
+  lo.min = 0.95;
+  lo.unit = "1";
+  lo.pass = true;
+  ev::Check other = lo;
+  other.name = "fixed.other";
+  const ev::Baseline clip = ev::makeBaseline("the clip", "reference_clip/index.html",
+                                             {outcome("fixed.lower", 0.5, false), outcome("fixed.unused", 1, true)});
+  BOOST_CHECK_EQUAL(clip.checks.size(), 2u);
+  expectInputError([] { ev::makeBaseline("c", "", {outcome("a", 1, true), outcome("a", 2, true)}); },
+                   {"'c'", "'a'", "twice"});
+
+  // The report: exit code and checks as without it; the clip's value beside each check it has.
+  ev::ValidateOptions o;
+  o.out_dir = ev::test::scratchPath("baseline_report");
+  o.make_figures = false;
+  o.baseline = clip;
+  std::ostringstream out, err;
+  const int rc = ev::runValidation(o, {std::make_shared<FixedSuite>(std::vector<ev::Check>{lo, other})}, out, err);
+  BOOST_CHECK_EQUAL(rc, 0);
+  std::ifstream in(o.out_dir / "metrics.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  BOOST_CHECK_EQUAL(j["passed"].get<bool>(), true);
+  BOOST_CHECK_EQUAL(j["baseline_label"].get<std::string>(), "the clip");
+  BOOST_CHECK_EQUAL(j["checks"][0]["baseline"]["value"].get<double>(), 0.5);
+  BOOST_CHECK_EQUAL(j["checks"][0]["baseline"]["pass"].get<bool>(), false);
+  BOOST_CHECK(!j["checks"][1].contains("baseline"));
+  std::ifstream html(o.out_dir / "index.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  BOOST_CHECK(page.find("<th><a href=\"reference_clip/index.html\">the clip</a></th>") != std::string::npos);
+  BOOST_CHECK(page.find("<td class=\"fail\">0.5 FAIL</td>") != std::string::npos);
+  BOOST_CHECK(out.str().find("the clip") != std::string::npos);
+  // Its checks read back as without a baseline.
+  BOOST_CHECK_EQUAL(ev::readCheckOutcomes(o.out_dir / "metrics.json").size(), 2u);
+
+  // The summary over trials: the same counts; the baseline's value and pass as the last CSV columns.
+  ev::TrialSummary s = ev::summarizeTrials({"phase_00", "phase_50"}, {{outcome("fixed.lower", 1.0, true)},
+                                                                      {outcome("fixed.lower", 2.0, true)}});
+  const bool passed = s.passed;
+  s.baseline = clip;
+  const auto dir = ev::test::scratchPath("baseline_summary");
+  std::ostringstream table;
+  ev::writeTrialSummary(s, dir, table);
+  BOOST_CHECK(passed);
+  std::ifstream js(dir / "trials_summary.json");
+  const nlohmann::json sj = nlohmann::json::parse(js);
+  BOOST_CHECK_EQUAL(sj["passed"].get<bool>(), true);
+  BOOST_CHECK_EQUAL(sj["checks"][0]["baseline"]["value"].get<double>(), 0.5);
+  std::ifstream csv(dir / "trials_summary.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  BOOST_CHECK(header.size() > 30 && header.substr(header.size() - 29) == ",baseline_value,baseline_pass");
+  BOOST_CHECK(row.size() > 10 && row.substr(row.size() - 10) == ",0.5,false");
+  BOOST_CHECK(table.str().find("0.5 FAIL") != std::string::npos);
+}
