@@ -36,6 +36,18 @@ ev::CheckOutcome outcome(const std::string& name, double value, bool pass) {
   return o;
 }
 
+// 0.97 against ">= 0.95": passes.
+ev::Check passingLowerBoundCheck(const std::string& name) {
+  ev::Check c;
+  c.name = name;
+  c.threshold = "some_threshold";
+  c.value = 0.97;
+  c.min = 0.95;
+  c.unit = "1";
+  c.pass = true;
+  return c;
+}
+
 // A suite that returns the checks it is given, to have runValidation write a real metrics.json.
 class FixedSuite : public ev::Suite {
  public:
@@ -119,13 +131,7 @@ BOOST_AUTO_TEST_CASE(bad_trial_lists_are_input_errors) {
 }
 
 BOOST_AUTO_TEST_CASE(reads_back_the_checks_that_run_validation_wrote) {
-  ev::Check lo;
-  lo.name = "fixed.lower";
-  lo.threshold = "some_threshold";
-  lo.value = 0.97;
-  lo.min = 0.95;
-  lo.unit = "1";
-  lo.pass = true;
+  const ev::Check lo = passingLowerBoundCheck("fixed.lower");
   ev::Check band = lo;
   band.name = "fixed.band";
   band.value = kNaN;  // could not be computed: written as null, read back as NaN
@@ -193,15 +199,7 @@ BOOST_AUTO_TEST_CASE(bad_metrics_files_are_input_errors_naming_the_file_and_fiel
 
 BOOST_AUTO_TEST_CASE(a_baseline_goes_beside_the_checks_and_changes_no_result) {
   // The clip a policy imitates fails a check the policy passes, and lacks another.
-  ev::Check lo;
-  lo.name = "fixed.lower";
-  lo.threshold = "some_threshold";
-  lo.value = 0.97;
-  lo.min = 0.95;
-  lo.unit = "1";
-  lo.pass = true;
-  ev::Check other = lo;
-  other.name = "fixed.other";
+  const ev::Check lo = passingLowerBoundCheck("fixed.lower"), other = passingLowerBoundCheck("fixed.other");
   const ev::Baseline clip = ev::makeBaseline("the clip", "reference_clip/index.html",
                                              {outcome("fixed.lower", 0.5, false), outcome("fixed.unused", 1, true)});
   BOOST_CHECK_EQUAL(clip.checks.size(), 2u);
