@@ -39,9 +39,10 @@ validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, con
         t.time(i) = s.t;
         for (int k = 0; k < model::HumanExoSystem::kNumActuated; ++k) {
             t.q[coords[k].name](i) = s.q[k];
-            // The servo torque is the net joint moment the controller applied (the passive joint
-            // damping and limit forces come on top of it in the model).
-            t.tau[coords[k].name](i) = s.tau[k];
+            // The net joint moment, as inverse dynamics of the motion would find it and as Winter's
+            // moments are: the servo's torque plus the joint's own damping, limit stop and spring
+            // (the ankle's 50 N m/rad), which act across the joint like a person's passive tissue.
+            t.tau[coords[k].name](i) = s.tau[k] + s.tau_passive[k];
         }
         for (int side = 0; side < 2; ++side) {
             put(t.feet[side].p_GHeel, i, s.p_heel[side]);

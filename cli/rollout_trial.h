@@ -1,4 +1,4 @@
-// A recorded rollout as a GaitTrial (simulated ground forces, servo torques as joint moments),
+// A recorded rollout as a GaitTrial (simulated ground forces; servo plus passive joint torques as joint moments),
 // and the gait statistics `simulate` reports.
 #pragma once
 

@@ -15,6 +15,7 @@ RecordedStep record(const model::HumanExoSystem& sys, const SimTK::State& s) {
     sys.getCoordinateValues(s, r.q.data());
     sys.getCoordinateSpeeds(s, r.u.data());
     sys.calcJointTorques(s, r.tau.data());
+    sys.calcPassiveJointTorques(s, r.tau_passive.data());
     r.exo_tau = sys.getExoTorques(s);
     r.p_GP = sys.getPelvis().getBodyOriginLocation(s);
     r.R_GP = sys.getPelvis().getBodyRotation(s);

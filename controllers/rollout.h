@@ -31,6 +31,7 @@ struct RolloutOptions {
 struct RecordedStep {
     double t = 0;
     std::array<double, 23> q{}, u{}, tau{};  ///< coordinates, speeds, servo torques
+    std::array<double, 23> tau_passive{};    ///< the joints' damping, limit and spring torques
     std::vector<double> exo_tau;             ///< applied exo torques
     SimTK::Vec3 p_GP{0}, p_GCom{0}, v_GCom{0};
     SimTK::Rotation R_GP;                    ///< pelvis orientation

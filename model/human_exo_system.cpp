@@ -102,23 +102,36 @@ public:
     double torque(const State& s, int i) const {  // the servo's alone
         return servo(getCommands(s), i, s.getQ()[m_qIndex[i]], s.getU()[m_uIndex[i]]);
     }
+    // The damper and the limit stop (velocity-dependent), and the spring (position only).
+    static double dampingAndStop(const Passive& p, double qi, double ui, double qdoti) {
+        double f = 0;
+        if (p.damping > 0) f += -p.damping * ui;
+        if (p.stop_k > 0) {
+            const double qd = p.stop_d != 0 ? qdoti : 0.0;
+            if (qi > p.high) f += std::min(0.0, -(p.stop_k * (qi - p.high) * (1 + p.stop_d * qd)));
+            else if (qi < p.low) f += std::max(0.0, -(p.stop_k * (qi - p.low) * (1 - p.stop_d * qd)));
+        }
+        return f;
+    }
+    static double spring(const Passive& p, double qi) {
+        return p.stiffness > 0 ? -p.stiffness * (qi - 0.0) : 0.0;  // as MobilityLinearSpring, q0 = 0
+    }
+    double passiveTorque(const State& s, int i) const {  // everything but the servo
+        const Passive& p = m_passive[i];
+        const double qi = s.getQ()[m_qIndex[i]];
+        return dampingAndStop(p, qi, s.getU()[m_uIndex[i]], s.getQDot()[m_qIndex[i]]) + spring(p, qi);
+    }
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
         const Vector& c = getCommands(s);
         const Vector &q = s.getQ(), &u = s.getU(), &qdot = s.getQDot();
         for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
             const Passive& p = m_passive[i];
             const double qi = q[m_qIndex[i]], ui = u[m_uIndex[i]];
-            double f = 0;
-            if (p.damping > 0) f += -p.damping * ui;
-            if (p.stop_k > 0) {
-                const double qd = p.stop_d != 0 ? qdot[m_qIndex[i]] : 0.0;
-                if (qi > p.high) f += std::min(0.0, -(p.stop_k * (qi - p.high) * (1 + p.stop_d * qd)));
-                else if (qi < p.low) f += std::max(0.0, -(p.stop_k * (qi - p.low) * (1 - p.stop_d * qd)));
-            }
+            double f = dampingAndStop(p, qi, ui, qdot[m_qIndex[i]]);
             f += servo(c, i, qi, ui);
             // Last: Simbody computed the (position-only) springs into a cache it added after the
-            // velocity-dependent forces.
-            if (p.stiffness > 0) f += -p.stiffness * (qi - 0.0);  // as MobilityLinearSpring, q0 = 0
+            // velocity-dependent forces (this order keeps every trajectory bit for bit).
+            if (p.stiffness > 0) f += spring(p, qi);
             mobilityForces[m_uIndex[i]] += f;
         }
     }
@@ -464,6 +477,10 @@ std::vector<JointCommand> HumanExoSystem::getJointCommands(const State& s) const
 
 void HumanExoSystem::calcJointTorques(const State& s, double* tau) const {
     for (int i = 0; i < kNumActuated; ++i) tau[i] = m_servo->torque(s, i);
+}
+
+void HumanExoSystem::calcPassiveJointTorques(const State& s, double* tau) const {
+    for (int i = 0; i < kNumActuated; ++i) tau[i] = m_servo->passiveTorque(s, i);
 }
 
 std::vector<double> HumanExoSystem::setExoTorques(State& s, const std::vector<double>& tau) const {

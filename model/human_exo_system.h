@@ -89,6 +89,9 @@ public:
     std::vector<JointCommand> getJointCommands(const SimTK::State& s) const;
     /// Servo torques the commands produce in state s (Stage::Velocity) [N m], 23 values.
     void calcJointTorques(const SimTK::State& s, double* tau23) const;
+    /// The joints' own passive torques in state s (Stage::Velocity) [N m], 23 values: damping, limit
+    /// stops and springs. Servo + passive is the net joint moment inverse dynamics would find.
+    void calcPassiveJointTorques(const SimTK::State& s, double* tau23) const;
     /// Exo actuator torques [N m], clamped here to +-torque_limit whatever is asked; returns the
     /// applied values. Order: flexion_l, flexion_r[, adduction_l, adduction_r].
     std::vector<double> setExoTorques(SimTK::State& s, const std::vector<double>& tau) const;

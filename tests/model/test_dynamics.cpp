@@ -275,6 +275,21 @@ BOOST_AUTO_TEST_CASE(the_joint_forces_follow_the_damper_spring_stop_and_servo_la
         BOOST_TEST_INFO("passive " << passiveOn << ": worst |f - law| " << worst << " N m");
         BOOST_CHECK_LT(worst, 1e-9);
         BOOST_CHECK_EQUAL(engaged, passiveOn ? 23 : 0);
+        // The servo and the passive torques the model reports add up to what it applies (the net
+        // joint moment the validation compares with inverse-dynamics data).
+        std::array<double, 23> servo{}, passive{};
+        sys->calcJointTorques(s, servo.data());
+        sys->calcPassiveJointTorques(s, passive.data());
+        double worstSum = 0, largestPassive = 0;
+        for (int i = 0; i < 23; ++i) {
+            const auto& h = sys->getCoordinates()[i];
+            const auto& mb = sys->getMatter().getMobilizedBody(h.mobod);
+            worstSum = std::max(worstSum, std::abs(mb.getOneFromUPartition(s, h.which, f) - (servo[i] + passive[i])));
+            largestPassive = std::max(largestPassive, std::abs(passive[i]));
+        }
+        BOOST_TEST_INFO("worst |f - (servo + passive)| " << worstSum << " N m");
+        BOOST_CHECK_LT(worstSum, 1e-9);
+        BOOST_CHECK_GT(largestPassive, passiveOn ? 1.0 : 0.1);  // the limit stops are engaged; the ankle spring always is
         // The potential energy holds the springs' and engaged stops' 1/2 k x^2.
         if (passiveOn) {
             double pe = 0;
