@@ -162,6 +162,7 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
                            jskipped = nlohmann::ordered_json::array();
     std::ostringstream body;
     std::ostringstream toc;
+    std::set<std::string> warned;  // figure warnings already printed
     for (auto& [suite, r] : results) {
       for (const auto& t : r.tables) writeCsv(o.out_dir / t.relative_path, t.columns, t.values);
       for (auto& sec : r.sections) {
@@ -210,7 +211,7 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
                                 escapeHtml(f.title));
           else {
             body << "<p class=\"fail\">Figure not drawn: " << escapeHtml(ferr) << "</p>\n";
-            err << "warning: " << ferr << '\n';
+            if (warned.insert(ferr).second) err << "warning: " << ferr << '\n';  // once per kind, not per figure
           }
           body << "<figcaption>" << escapeHtml(f.title) << ". " << escapeHtml(f.caption)
                << fmt::format(" [<a href=\"figures/{0}.png\">PNG</a>, <a href=\"figures/{0}.svg\">SVG</a>, "

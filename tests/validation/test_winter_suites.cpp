@@ -219,6 +219,21 @@ BOOST_AUTO_TEST_CASE(motion_file_round_trip_validates_the_same) {
   std::filesystem::remove(path);
 }
 
+BOOST_AUTO_TEST_CASE(no_figures_is_said_once_per_run_not_once_per_figure) {
+  auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
+  ev::ValidateOptions o;
+  o.out_dir = exoguard::validation::test::scratchPath("report_nofigures");
+  o.make_figures = false;
+  o.suites = {"joint_angles", "hip_loop"};  // four figures
+  std::ostringstream out, err;
+  const auto trial = std::make_shared<const ev::GaitTrial>(ev::test::makeSyntheticWinterTrial(winter()));
+  BOOST_TEST(ev::runValidation(o, ev::makeGaitSuites(trial, refs), out, err) == 0);
+  const std::string e = err.str();
+  const auto first = e.find("figures disabled");
+  BOOST_TEST_REQUIRE(first != std::string::npos, e);
+  BOOST_TEST(e.find("figures disabled", first + 1) == std::string::npos, e);
+}
+
 BOOST_AUTO_TEST_CASE(a_missing_gnuplot_is_reported_not_fatal) {
   auto refs = std::make_shared<const ev::ReferenceSet>(ev::loadReferenceSet());
   ev::ValidateOptions o;
