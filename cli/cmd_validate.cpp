@@ -73,7 +73,8 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
     return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 
-// The selected suites that judge the gait (not the experiments); empty with `all` set = every gait suite.
+// The selected suites that judge the gait (not the experiments). No names and `any` true: every gait
+// suite (nothing was selected).
 struct GaitSelection {
     std::vector<std::string> names;
     bool any = true;  // false: only experiment suites were selected

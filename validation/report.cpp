@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -220,12 +221,15 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
                << "</figcaption>\n</figure>\n";
         }
         if (!sec.checks.empty()) {
+          // The baseline's column only where it has any of the section's checks (not in the experiments').
+          const bool withBaseline = std::any_of(sec.checks.begin(), sec.checks.end(),
+                                                [&](const Check& c) { return findBaseline(o, c.name) != nullptr; });
           body << "<table>\n<tr><th>check</th><th>value</th><th>threshold</th><th>unit</th><th>result</th>"
-               << (o.baseline ? "<th>" + baselineHeading(*o.baseline) + "</th>" : std::string())
+               << (withBaseline ? "<th>" + baselineHeading(*o.baseline) + "</th>" : std::string())
                << "<th>what and why</th></tr>\n";
           for (const auto& c : sec.checks) {
             std::string base;
-            if (o.baseline) {
+            if (withBaseline) {
               const BaselineCheck* b = findBaseline(o, c.name);
               base = b ? fmt::format("<td class=\"{}\">{} {}</td>", b->pass ? "pass" : "fail", fmtValue(b->value),
                                      b->pass ? "PASS" : "FAIL")
