@@ -13,13 +13,13 @@
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
 #include "controllers/trajectory_files.h"
-#include "validation/gait_trial.h"
 #include "learning/exported_policy.h"
 #include "learning/recovery_controller.h"
 #include "learning/recovery_device.h"
 #include "learning/walk_task.h"
 #include "model/input_error.h"
 #include "model/reference_motion.h"
+#include "validation/gait_trial.h"
 
 namespace exoguard::cli {
 
@@ -125,14 +125,14 @@ Runner addSimulateCommand(CLI::App& app) {
                                                                  sim.getControlInterval());
         const double t0 = sim.getTime();
         const controllers::RolloutResult r = controllers::runRollout(sim, *human, exo.get(), opt);
+        const validation::GaitTrial gait = makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate");
         if (!f->out.empty()) {
             std::filesystem::create_directories(f->out);
             controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
             controllers::writeTrajectoryCsv(f->out + "/trajectory.csv", *sys, r.steps);
             // The same motion as validate's own trials record it, so that any simulated walk (a device, other
             // pushes, another model) can be checked against the literature with validate --motion.
-            validation::writeGaitTrialCsv(makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate"),
-                                          f->out + "/gait_trial.csv");
+            validation::writeGaitTrialCsv(gait, f->out + "/gait_trial.csv");
         }
         nlohmann::json j;
         j["fell"] = r.fell;
@@ -157,7 +157,7 @@ Runner addSimulateCommand(CLI::App& app) {
             j["device_active_intervals"] = intervals;
             j["device_switch_ons"] = exo->getGate().getSwitchOnCount();
         }
-        j["gait"] = calcGaitStatistics(makeRolloutGaitTrial(*sys, r, opt.pushes, "simulate"));
+        j["gait"] = calcGaitStatistics(gait);
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;
             const auto& b = r.steps.back().p_GP;

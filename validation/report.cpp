@@ -61,9 +61,7 @@ std::string fmtValue(double v) {
 }
 
 const BaselineCheck* findBaseline(const ValidateOptions& o, const std::string& name) {
-  if (!o.baseline) return nullptr;
-  const auto it = o.baseline->checks.find(name);
-  return it == o.baseline->checks.end() ? nullptr : &it->second;
+  return o.baseline ? o.baseline->find(name) : nullptr;
 }
 
 std::string baselineHeading(const Baseline& b) {

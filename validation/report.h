@@ -96,6 +96,11 @@ struct Baseline {
   std::string label;  ///< column heading, e.g. "the clip"
   std::string link;   ///< its report's index.html, relative to this report's directory ("" = none)
   std::map<std::string, BaselineCheck> checks;  ///< by check name; a check it lacks shows "-"
+  /// The baseline's outcome of the check @p name, or nullptr if it lacks it.
+  const BaselineCheck* find(const std::string& name) const {
+    const auto it = checks.find(name);
+    return it == checks.end() ? nullptr : &it->second;
+  }
 };
 
 struct ValidateOptions {

@@ -84,11 +84,10 @@ std::string formatHtml(const TrialSummary& s, const std::vector<std::string>& li
                      escapeHtml(c.name), all ? "pass" : "fail", c.trials_passed, n, c.min, c.median, c.max,
                      escapeHtml(c.comparison), escapeHtml(c.threshold), escapeHtml(c.unit == "1" ? "" : c.unit));
     if (s.baseline) {
-      const auto it = s.baseline->checks.find(c.name);
-      h += it == s.baseline->checks.end()
-               ? std::string("<td>-</td>")
-               : fmt::format("<td class=\"n {}\">{:.4g} {}</td>", it->second.pass ? "pass" : "fail", it->second.value,
-                             it->second.pass ? "PASS" : "FAIL");
+      const BaselineCheck* b = s.baseline->find(c.name);
+      h += !b ? std::string("<td>-</td>")
+              : fmt::format("<td class=\"n {}\">{:.4g} {}</td>", b->pass ? "pass" : "fail", b->value,
+                            b->pass ? "PASS" : "FAIL");
     }
     h += "</tr>\n";
   }
@@ -219,13 +218,12 @@ void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, 
                        c.trials_evaluated, c.trials_passed, numberText(c.min), numberText(c.median),
                        numberText(c.max));
     if (s.baseline) {
-      const auto it = s.baseline->checks.find(c.name);
-      if (it == s.baseline->checks.end()) {
+      if (const BaselineCheck* b = s.baseline->find(c.name)) {
+        jc["baseline"] = {{"value", numberOrNull(b->value)}, {"pass", b->pass}};
+        csv += fmt::format(",{},{}", numberText(b->value), b->pass ? "true" : "false");
+      } else {
         jc["baseline"] = nullptr;
         csv += ",,";
-      } else {
-        jc["baseline"] = {{"value", numberOrNull(it->second.value)}, {"pass", it->second.pass}};
-        csv += fmt::format(",{},{}", numberText(it->second.value), it->second.pass ? "true" : "false");
       }
     }
     csv += "\n";
@@ -247,10 +245,8 @@ void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, 
     out << fmt::format("{:<46} {:>7} {:>10.4g} {:>10.4g} {:>10.4g}  {:<22}", c.name, passed, c.min, c.median, c.max,
                        c.comparison + " " + c.threshold + unit);
     if (s.baseline) {
-      const auto it = s.baseline->checks.find(c.name);
-      out << (it == s.baseline->checks.end()
-                  ? std::string("  -")
-                  : fmt::format("  {:>10.4g} {}", it->second.value, it->second.pass ? "PASS" : "FAIL"));
+      const BaselineCheck* b = s.baseline->find(c.name);
+      out << (!b ? std::string("  -") : fmt::format("  {:>10.4g} {}", b->value, b->pass ? "PASS" : "FAIL"));
     }
     out << '\n';
   }
