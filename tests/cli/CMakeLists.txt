@@ -139,9 +139,10 @@ add_test(NAME cli_paired_probe_table_tool
   ${PROJECT_SOURCE_DIR}/tools/paired_probe_table.py)
 set_tests_properties(cli_paired_probe_table_tool PROPERTIES LABELS unit)
 # tools/snapshot_scores_table.py on a copy of two committed snapshots of the quarter-gain fine-tune,
-# one of them with its scores removed: a row each (that one "not scored") and one for the reference;
+# one of them with its scores removed: a row each (that one "not scored") and one for the reference
+# (a copy of the first, so that shipping another walker does not change the test);
 # a missing directory exits 2.
 add_test(NAME cli_snapshot_scores_table_tool
-  COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5700\" \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5800\" snaps/; rm snaps/5800/metadata.json; python3 \"$0\" snaps --reference \"$1/trained/walk\" > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'trained/walk | 60 s | 92.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
+  COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5700\" \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5800\" snaps/; rm snaps/5800/metadata.json; rm -rf ref; mkdir ref; cp -r snaps/5700 ref/walk; python3 \"$0\" snaps --reference ref/walk > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'ref/walk | 60 s | 92.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
   ${PROJECT_SOURCE_DIR}/tools/snapshot_scores_table.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_snapshot_scores_table_tool PROPERTIES LABELS unit)
