@@ -36,6 +36,12 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
+    const std::string sync = t.getString("phase_sync", c.phase_sync == WalkTaskConfig::PhaseSync::kClock ? "clock" : "touchdown");
+    if (sync == "clock") c.phase_sync = WalkTaskConfig::PhaseSync::kClock;
+    else if (sync == "touchdown") c.phase_sync = WalkTaskConfig::PhaseSync::kTouchdown;
+    else throw InputError(fmt::format("{}: '{}', expected \"clock\" or \"touchdown\"", t.where("phase_sync"), sync));
+    c.phase_sync_max_jump = t.getDoubleIn("phase_sync_max_jump", c.phase_sync_max_jump, 1e-3, 0.5, "cycles");
+    c.phase_sync_min_clear = t.getDoubleIn("phase_sync_min_clear", c.phase_sync_min_clear, 0, 10, "s");
     if (auto pd = t.getTable("pd_gain_scale")) {
         c.pd_gain_scale.clear();
         for (const std::string& name : pd->keys())
@@ -119,6 +125,12 @@ WalkTask::WalkTask(const model::HumanExoSystem& system, const model::ReferenceMo
         m_gains.kd[i] *= factor;
     }
     m_scratch = system.makeDefaultState();
+    if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown)
+        for (int foot = 0; foot < 2; ++foot)
+            if (reference.getTouchdownPhases()[foot] < 0)
+                throw InputError(fmt::format("[env] phase_sync = \"touchdown\": the reference's {} foot never leaves the "
+                                             "ground, so it has no landing to reset the phase to",
+                                             foot == 0 ? "left" : "right"));
 }
 
 WalkTask::Targets WalkTask::targetsOf(const SimTK::State& s) const {
@@ -135,9 +147,37 @@ WalkTask::Targets WalkTask::targetsOf(const SimTK::State& s) const {
 void WalkTask::reset(const SimTK::State& s, double offset) {
     m_offset = offset;
     m_delay.reset(model::calcHumanObservation(m_system, s));
+    m_phaseResets = m_phaseResetsSkipped = 0;
+    if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown)
+        for (int foot = 0; foot < 2; ++foot) m_clearSince[foot] = m_system.calcFootSphereDepth(s, foot) > 0 ? -1 : s.getTime();
 }
 
-void WalkTask::record(const SimTK::State& s) { m_delay.push(model::calcHumanObservation(m_system, s)); }
+void WalkTask::record(const SimTK::State& s) {
+    m_delay.push(model::calcHumanObservation(m_system, s));
+    if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown) syncPhaseToTouchdowns(s);
+}
+
+void WalkTask::syncPhaseToTouchdowns(const SimTK::State& s) {
+    const double t = s.getTime();
+    for (int foot = 0; foot < 2; ++foot) {
+        if (m_system.calcFootSphereDepth(s, foot) <= 0) {
+            if (m_clearSince[foot] < 0) m_clearSince[foot] = t;
+            continue;
+        }
+        const bool landing = m_clearSince[foot] >= 0 && t - m_clearSince[foot] >= m_config.phase_sync_min_clear - 1e-9;
+        m_clearSince[foot] = -1;
+        if (!landing) continue;
+        // The shortest move of the phase onto the clip's landing phase of this foot.
+        double jump = m_reference.getTouchdownPhases()[foot] - m_reference.phaseAt(clipTime(s));
+        jump -= std::floor(jump + 0.5);
+        if (std::abs(jump) > m_config.phase_sync_max_jump) {
+            ++m_phaseResetsSkipped;
+            continue;
+        }
+        m_offset += jump * m_reference.getPeriod();
+        ++m_phaseResets;
+    }
+}
 
 Eigen::VectorXd WalkTask::observe(const SimTK::State& s) const {
     Eigen::VectorXd o(kWalkObservationSize);

@@ -57,6 +57,15 @@ struct WalkTaskConfig {
     /// alike so that each joint's damping ratio stays: TOML `pd_gain_scale = { hip_flexion_l = 0.5 }`,
     /// each in [0.01, 10]. A name that is not an actuated coordinate is an error when the task is built.
     std::vector<std::pair<std::string, double>> pd_gain_scale;
+    /// What moves the reference's phase. kClock: time alone (DeepMimic's). kTouchdown: time, and
+    /// at each landing of a foot the phase is reset to that foot's landing phase in the clip, so a
+    /// step taken early or late starts the reference's next step with it (phase resetting at
+    /// heel strike). The reset is skipped when it would move the phase by more than
+    /// phase_sync_max_jump of a cycle.
+    enum class PhaseSync { kClock, kTouchdown };
+    PhaseSync phase_sync = PhaseSync::kClock;
+    double phase_sync_max_jump = 0.15;  ///< [cycles], (0, 0.5]
+    double phase_sync_min_clear = 0.2;  ///< [s] a foot is clear of the ground before a contact counts as a landing
 };
 
 /// Reads [env] strictly (unknown keys are errors naming them).
@@ -107,6 +116,9 @@ public:
     double comDeviation(const SimTK::State& state) const;
     double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
     const WalkTaskConfig& getConfig() const { return m_config; }
+    /// Phase resets made and skipped (too large) since the last reset (PhaseSync::kTouchdown).
+    int getPhaseResets() const { return m_phaseResets; }
+    int getPhaseResetsSkipped() const { return m_phaseResetsSkipped; }
 
 private:
     const model::HumanExoSystem& m_system;
@@ -115,6 +127,10 @@ private:
     controllers::PdGains m_gains;
     model::DelayLine<std::array<double, 52>> m_delay;
     double m_offset = 0;
+    // PhaseSync::kTouchdown: since when each foot has been clear of the ground [s]; -1 in contact.
+    std::array<double, 2> m_clearSince{-1, -1};
+    int m_phaseResets = 0, m_phaseResetsSkipped = 0;
+    void syncPhaseToTouchdowns(const SimTK::State& state);
     mutable SimTK::State m_scratch;  // FK of the reference pose
     struct Targets {
         SimTK::Vec3 com;

@@ -604,6 +604,16 @@ std::array<Vec3, 2> HumanExoSystem::calcHeelAndToe(const State& s, int foot) con
     return {nh ? heel / nh : heel, nt ? toe / nt : toe};
 }
 
+double HumanExoSystem::calcFootSphereDepth(const State& s, int foot) const {
+    m_system.realize(s, Stage::Position);
+    const double r = m_config.contact.sphere_radius;
+    double lowest = Infinity;
+    for (const auto& sp : m_spheres)
+        if (sp.foot == foot)
+            lowest = std::min(lowest, m_matter.getMobilizedBody(sp.body).findStationLocationInGround(s, sp.p_BS)[1]);
+    return r - lowest;
+}
+
 double HumanExoSystem::calcLowestNonFootHeight(const State& s) const {
     double lowest = Infinity;
     for (const auto& [mbx, p] : m_fallSentinels)

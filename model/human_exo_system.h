@@ -123,6 +123,9 @@ public:
     /// Heel and toe points of a foot in G (Stage::Position): the mean of its rear, and of its
     /// front, contact-sphere centres.
     std::array<SimTK::Vec3, 2> calcHeelAndToe(const SimTK::State& s, int foot) const;
+    /// How deep the foot's deepest contact sphere is in the ground [m] (Stage::Position): the
+    /// sphere radius less its centre's height; > 0 in contact, < 0 clear of the ground.
+    double calcFootSphereDepth(const SimTK::State& s, int foot) const;
     /// Lowest point of any non-foot body above the ground [m] (for fall detection).
     double calcLowestNonFootHeight(const SimTK::State& s) const;
     const SimTK::MobilizedBody& getFoot(int side) const { return side == 0 ? m_footL : m_footR; }

@@ -172,6 +172,7 @@ void ReferenceMotion::finish(const HumanExoSystem& system, std::vector<Reference
     }
     // Penetration and stance slide of the contact spheres, at the 2 ms control rate.
     const double h = 0.002;
+    findTouchdownPhases(system, h);
     std::vector<Vec3> contactStart(spheres.size());
     std::vector<bool> inContact(spheres.size(), false);
     m_report.max_penetration = 0;
@@ -190,6 +191,31 @@ void ReferenceMotion::finish(const HumanExoSystem& system, std::vector<Reference
                 m_report.max_stance_slide = std::max(m_report.max_stance_slide, std::hypot(d[0], d[2]));
             } else {
                 inContact[k] = false;
+            }
+        }
+    }
+}
+
+void ReferenceMotion::findTouchdownPhases(const HumanExoSystem& system, double h) {
+    // Contact per foot at each instant of one cycle; a landing is a clear instant followed by a
+    // contact one, looping around the cycle. The one after the longest clear run is the landing.
+    const int n = static_cast<int>(std::floor(m_period / h));
+    std::array<std::vector<bool>, 2> contact{std::vector<bool>(n), std::vector<bool>(n)};
+    State s = system.makeDefaultState();
+    for (int i = 0; i < n; ++i) {
+        applyReferencePose(system, sample(i * h), s);
+        for (int foot = 0; foot < 2; ++foot) contact[foot][i] = system.calcFootSphereDepth(s, foot) > 0;
+    }
+    for (int foot = 0; foot < 2; ++foot) {
+        m_touchdownPhase[foot] = -1;
+        int longest = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!contact[foot][i] || contact[foot][(i + n - 1) % n]) continue;
+            int clear = 0;
+            while (clear < n && !contact[foot][(i + n - 1 - clear) % n]) ++clear;
+            if (clear > longest) {
+                longest = clear;
+                m_touchdownPhase[foot] = phaseAt(i * h);
             }
         }
     }

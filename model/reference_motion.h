@@ -64,15 +64,21 @@ public:
     const std::vector<ReferencePose>& getFrames() const { return m_frames; }
     /// Pelvis advance per cycle, in G.
     SimTK::Vec3 getCycleAdvance() const { return m_cycleAdvance; }
+    /// Phase in [0, 1) at which each foot (0 left, 1 right) lands: its first 2 ms of contact (a
+    /// sphere in the ground) after its longest time clear of it. -1 for a foot that never leaves
+    /// the ground.
+    const std::array<double, 2>& getTouchdownPhases() const { return m_touchdownPhase; }
 
 private:
     /// Velocities, penetration and slide from the frames (one cycle plus the closing frame).
     void finish(const HumanExoSystem& system, std::vector<ReferencePose> frames, double dt);
+    void findTouchdownPhases(const HumanExoSystem& system, double h);
     std::vector<ReferencePose> m_frames;  // one cycle, without the closing frame
     std::vector<std::array<double, 4>> m_clipHinges;  // knee_r, elbow_r, knee_l, elbow_l
     std::vector<std::string> m_coordinateNames;
     double m_dt = 0, m_period = 0;
     SimTK::Vec3 m_cycleAdvance{0};
+    std::array<double, 2> m_touchdownPhase{-1, -1};
     RetargetReport m_report;
 };
 

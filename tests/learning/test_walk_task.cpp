@@ -233,3 +233,101 @@ BOOST_AUTO_TEST_CASE(pd_gain_scale_scales_kp_and_kd_of_the_named_coordinates_onl
                           [](const InputError& e) { return std::string(e.what()).find("hip_flexion_l") != std::string::npos; });
     std::filesystem::remove_all(dir);
 }
+
+// [env] phase_sync = "touchdown": a foot that lands after at least phase_sync_min_clear in the air
+// moves the phase onto the clip's landing phase of that foot, by the shortest way round the
+// cycle, unless the move exceeds phase_sync_max_jump; "clock" (the default) never moves it. The
+// states are reference poses set by hand, so the test sees the law alone, not a simulation.
+BOOST_AUTO_TEST_CASE(phase_sync_resets_the_phase_at_landings_within_the_largest_jump) {
+    model::ModelConfig mc;
+    model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    const double T = ref.getPeriod();
+    // Per foot: a pose with it in mid-swing and one with it just down. The clip's other foot is
+    // clear of the ground in both (its stance foot touches the ground only near its landing), so
+    // it makes no landing of its own here.
+    SimTK::State airborne[2] = {sys.makeDefaultState(), sys.makeDefaultState()};
+    SimTK::State landed[2] = {sys.makeDefaultState(), sys.makeDefaultState()};
+    for (int foot = 0; foot < 2; ++foot) {
+        const double landing = ref.getTouchdownPhases()[foot];
+        model::applyReferencePose(sys, ref.sample((landing - 0.2) * T), airborne[foot]);
+        model::applyReferencePose(sys, ref.sample((landing + 0.01) * T), landed[foot]);
+        BOOST_REQUIRE_LT(sys.calcFootSphereDepth(airborne[foot], foot), 0.0);
+        BOOST_REQUIRE_GT(sys.calcFootSphereDepth(landed[foot], foot), 0.0);
+        BOOST_REQUIRE_LT(sys.calcFootSphereDepth(airborne[foot], 1 - foot), 0.0);
+        BOOST_REQUIRE_LT(sys.calcFootSphereDepth(landed[foot], 1 - foot), 0.0);
+    }
+    WalkTaskConfig sync;
+    sync.phase_sync = WalkTaskConfig::PhaseSync::kTouchdown;
+    // The foot in the air from t = 0, down at t_down, with the clip's phase at t_down equal to
+    // `phase_at_landing` without a reset: the task's phase after the landing, and its counts.
+    struct Outcome {
+        double phase;
+        int resets, skipped;
+    };
+    const auto run = [&](const WalkTaskConfig& c, double t_down, double phase_at_landing, int foot = 0) {
+        WalkTask task(sys, ref, c);
+        airborne[foot].setTime(0);
+        task.reset(airborne[foot], phase_at_landing * T - t_down);
+        for (double t = 0.002; t < t_down - 1e-9; t += 0.002) {
+            airborne[foot].setTime(t);
+            task.record(airborne[foot]);
+        }
+        landed[foot].setTime(t_down);
+        task.record(landed[foot]);
+        return Outcome{task.observe(landed[foot])[52], task.getPhaseResets(), task.getPhaseResetsSkipped()};
+    };
+    const double landing = ref.getTouchdownPhases()[0];
+    const auto tol = boost::test_tools::tolerance(1e-9);
+    // Early by a tenth of a cycle: the phase jumps forward onto the landing phase; late by a tenth, back.
+    for (double early : {0.1, -0.1}) {
+        const Outcome o = run(sync, 0.3, landing - early);
+        BOOST_TEST(o.phase == landing, tol);
+        BOOST_TEST(o.resets == 1);
+    }
+    // 0.2 early is more than the largest jump (0.15): skipped, and counted.
+    Outcome o = run(sync, 0.3, landing - 0.2);
+    BOOST_TEST(o.phase == landing - 0.2, tol);
+    BOOST_TEST((o.resets == 0 && o.skipped == 1));
+    WalkTaskConfig wide = sync;
+    wide.phase_sync_max_jump = 0.25;
+    BOOST_TEST(run(wide, 0.3, landing - 0.2).phase == landing, tol);
+    // The shortest way round the cycle's end: the right foot lands near phase 1, and landing at
+    // 0.05 past it (a phase near 0.05) is 0.05 late, not 0.95 early.
+    const double right = ref.getTouchdownPhases()[1];
+    BOOST_REQUIRE_GT(right, 0.9);
+    o = run(sync, 0.3, right + 0.05 - 1.0, 1);
+    BOOST_TEST(o.phase == right, tol);
+    BOOST_TEST(o.resets == 1);
+    // In the air for less than phase_sync_min_clear (0.2 s): a scuff, not a landing.
+    o = run(sync, 0.15, landing - 0.1);
+    BOOST_TEST(o.phase == landing - 0.1, tol);
+    BOOST_TEST(o.resets + o.skipped == 0);
+    // The clock never moves the phase.
+    o = run(WalkTaskConfig{}, 0.3, landing - 0.1);
+    BOOST_TEST(o.phase == landing - 0.1, tol);
+    BOOST_TEST(o.resets == 0);
+}
+
+BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("exoguard_walk_sync_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir / name) << text;
+        return (dir / name).string();
+    };
+    BOOST_TEST((loadWalkTaskConfig(write("none.toml", "[env]\n")).phase_sync == WalkTaskConfig::PhaseSync::kClock));
+    const WalkTaskConfig c = loadWalkTaskConfig(write(
+        "ok.toml", "[env]\nphase_sync = \"touchdown\"\nphase_sync_max_jump = 0.1\nphase_sync_min_clear = 0.25\n"));
+    BOOST_TEST((c.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown));
+    BOOST_TEST(c.phase_sync_max_jump == 0.1);
+    BOOST_TEST(c.phase_sync_min_clear == 0.25);
+    const auto names = [](const std::string& what) {
+        return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
+    };
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("bad.toml", "[env]\nphase_sync = \"heel_strike\"\n")), InputError,
+                          names("phase_sync"));
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("jump.toml", "[env]\nphase_sync_max_jump = 0.6\n")), InputError,
+                          names("phase_sync_max_jump"));
+    std::filesystem::remove_all(dir);
+}

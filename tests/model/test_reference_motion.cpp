@@ -75,3 +75,29 @@ BOOST_AUTO_TEST_CASE(the_table_loads_onto_every_exo_variant) {
         }
     }
 }
+
+// The landing phases that `[env] phase_sync = "touchdown"` resets the walking task's phase to: each
+// foot is clear of the ground just before its phase and in contact just after, and the two feet land
+// about half a cycle apart (the clip is its own mirror half a cycle later).
+BOOST_AUTO_TEST_CASE(each_foot_lands_once_a_cycle_at_its_touchdown_phase) {
+    auto sys = test::makeSystem();
+    const ReferenceMotion m = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);
+    const auto td = m.getTouchdownPhases();
+    BOOST_TEST_MESSAGE("touchdown phases: left " << td[0] << ", right " << td[1]);
+    SimTK::State s = sys->makeDefaultState();
+    for (int foot = 0; foot < 2; ++foot) {
+        BOOST_TEST_REQUIRE(td[foot] >= 0.0);
+        BOOST_TEST_REQUIRE(td[foot] < 1.0);
+        const double t = td[foot] * m.getPeriod();
+        applyReferencePose(*sys, m.sample(t - 0.004), s);
+        BOOST_TEST(sys->calcFootSphereDepth(s, foot) <= 0.0, "foot " << foot << " clear before its landing");
+        applyReferencePose(*sys, m.sample(t + 0.001), s);
+        BOOST_TEST(sys->calcFootSphereDepth(s, foot) > 0.0, "foot " << foot << " in contact after its landing");
+        // Mid-swing (a quarter cycle before landing) the foot is clear.
+        applyReferencePose(*sys, m.sample(t - 0.25 * m.getPeriod()), s);
+        BOOST_TEST(sys->calcFootSphereDepth(s, foot) < 0.0, "foot " << foot << " clear in mid-swing");
+    }
+    double apart = std::abs(td[0] - td[1]);
+    apart = std::min(apart, 1.0 - apart);
+    BOOST_TEST(apart == 0.5, boost::test_tools::tolerance(0.06));
+}
