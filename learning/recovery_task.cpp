@@ -280,6 +280,7 @@ RecoveryEnv::Advance RecoveryEnv::advance(const std::vector<double>& torques) {
         m_applied = m_system->setExoTorques(cs, torques);
         ++counter;
         if (m_sim->step() != model::StepStatus::Ok) return Advance::kDiverged;
+        m_reward->followWalker(m_walker->getTask());
         m_sensors->update(m_sim->getState());
         if (model::checkFall(*m_system, m_sim->getState()).fell) return Advance::kFell;
     }
@@ -365,7 +366,8 @@ void RecoveryEnv::restoreStart(const Start& start) {
     m_sensors = std::make_unique<model::DeviceSensors>(*start.sensors);
     m_gate = start.gate;
     m_clipStart = start.clip_start;
-    m_reward->reset(m_sim->getState(), m_clipStart);  // the reward needs only the start phase
+    m_reward->reset(m_sim->getState(), m_clipStart);
+    m_reward->followWalker(m_walker->getTask());  // the phase as the walker had moved it (phase_sync)
     m_applied.assign(getActionSize(), 0.0);
 }
 

@@ -167,6 +167,9 @@ public:
                    const WalkTaskConfig& walk, const RecoveryTaskConfig& config);
     /// Sets the clip time offset (the walker's start phase).
     void reset(const SimTK::State& state, double clip_time_offset);
+    /// Takes the walker's clip time offset: with `[env] phase_sync = "touchdown"` the walker's task
+    /// moves its phase at each landing, and the reward must compare with the same reference pose.
+    void followWalker(const WalkTask& walker) { m_walk.setClipTimeOffset(walker.getClipTimeOffset()); }
     /// r_e for `state` (Stage::Velocity) and the applied device torques [N m].
     double calcReward(const SimTK::State& state, const std::vector<double>& torques) const;
     /// The walking reward without its torque term.
@@ -238,6 +241,8 @@ public:
     const model::HumanExoSystem& getSystem() const { return *m_system; }
     const model::Simulation& getSimulation() const { return *m_sim; }
     const RecoveryGate& getGate() const { return m_gate; }
+    /// The walking policy driving the person in the current episode.
+    const WalkPolicyController& getWalker() const { return *m_walker; }
     const model::Push& getPush() const { return m_push; }
     /// Torques applied in the last step (after both clamps) [N m].
     const std::vector<double>& getAppliedTorques() const { return m_applied; }

@@ -115,6 +115,9 @@ public:
     /// Horizontal distance of the COM from the reference COM [m].
     double comDeviation(const SimTK::State& state) const;
     double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
+    /// Clip time minus simulation time [s]: the start phase, moved by each phase reset.
+    double getClipTimeOffset() const { return m_offset; }
+    void setClipTimeOffset(double offset) { m_offset = offset; }
     const WalkTaskConfig& getConfig() const { return m_config; }
     /// Phase resets made and skipped (too large) since the last reset (PhaseSync::kTouchdown).
     int getPhaseResets() const { return m_phaseResets; }
@@ -184,6 +187,7 @@ public:
     void reset(const model::HumanExoSystem& system, const SimTK::State& state) override;
     void compute(const model::HumanExoSystem& system, const SimTK::State& state,
                  std::vector<model::JointCommand>& commands) override;
+    const WalkTask& getTask() const { return m_task; }
 
 private:
     WalkTask m_task;

@@ -588,3 +588,35 @@ BOOST_AUTO_TEST_CASE(the_critic_sees_the_current_state_the_device_senses_late) {
     BOOST_CHECK_GE(pushedSteps, 3);  // 0.05 s of push seen at decisions every 0.016 s
     BOOST_CHECK_GE(differentFromDelayed, 10);
 }
+
+// With a walker whose phase is reset at its landings ([env] phase_sync = "touchdown"), the reward
+// and the critic compare with the reference at the walker's phase, not at the clock's.
+BOOST_AUTO_TEST_CASE(the_reward_follows_the_phase_resets_of_a_phase_sync_walker) {
+    RecoveryTaskConfig c = alwaysOn();
+    c.push_min = c.push_max = 0.0;
+    WalkTaskConfig walk;
+    walk.phase_sync = WalkTaskConfig::PhaseSync::kTouchdown;
+    walk.phase_sync_max_jump = 0.5;  // every landing: the zero walker (PD tracking) lands far off the clip's timing
+    RecoveryEnv env(c, zeroWalker(), walk, nullptr);
+    env.reset(3);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+    const double period = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), env.getSystem()).getPeriod();
+    for (int k = 0; k < 60; ++k) {
+        const WalkTask& task = env.getWalker().getTask();
+        const double walker = std::fmod(task.clipTime(env.getSimulation().getState()) / period, 1.0);
+        const Eigen::VectorXd crit = env.getCriticObservation();
+        double critic = std::atan2(crit[61], crit[62]) / (2 * SimTK::Pi);
+        if (critic < 0) critic += 1.0;
+        double apart = std::abs(critic - (walker < 0 ? walker + 1.0 : walker));
+        BOOST_TEST_REQUIRE(std::min(apart, 1.0 - apart) < 1e-9, "decision " << k << ": critic phase " << critic
+                                                                          << ", walker's " << walker);
+        if (env.step(zero).end != StepEnd::kContinue) {
+            BOOST_TEST_MESSAGE("episode ended at decision " << k);
+            break;
+        }
+    }
+    BOOST_TEST_MESSAGE("resets " << env.getWalker().getTask().getPhaseResets() << ", skipped "
+                                 << env.getWalker().getTask().getPhaseResetsSkipped() << ", t = "
+                                 << env.getSimulation().getState().getTime());
+    BOOST_TEST(env.getWalker().getTask().getPhaseResets() >= 1);  // else the test saw no reset
+}
