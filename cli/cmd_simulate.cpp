@@ -157,6 +157,12 @@ Runner addSimulateCommand(CLI::App& app) {
             j["device_active_intervals"] = intervals;
             j["device_switch_ons"] = exo->getGate().getSwitchOnCount();
         }
+        if (const auto* w = dynamic_cast<const learning::WalkPolicyController*>(human.get());
+            w && w->getTask().getConfig().phase_sync == learning::WalkTaskConfig::PhaseSync::kTouchdown) {
+            // The policy's [env] phase_sync = "touchdown": how often its landings moved the phase.
+            j["phase_resets"] = w->getTask().getPhaseResets();
+            j["phase_resets_skipped"] = w->getTask().getPhaseResetsSkipped();
+        }
         j["gait"] = calcGaitStatistics(gait);
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;

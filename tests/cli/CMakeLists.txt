@@ -118,6 +118,13 @@ add_test(NAME cli_shipped_walker_is_the_default
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_shipped_walker_is_the_default PROPERTIES LABELS unit)
 
+# [env] phase_sync = "touchdown" in a policy's train_config.toml: simulate resets the phase at the
+# walker's landings and says how often; with the clock (the shipped walker) it reports no resets.
+add_test(NAME cli_simulate_reports_phase_resets
+  COMMAND sh -c "set -e; rm -rf ps; mkdir ps; cp \"$1/policy.exgp\" ps/; sed 's/^exo = /phase_sync = \"touchdown\"\\nexo = /' \"$1/train_config.toml\" > ps/train_config.toml; grep -q '^phase_sync = \"touchdown\"' ps/train_config.toml; \"$0\" simulate --policy ps --duration 3 --json > ps.json; python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j[\"phase_resets\"] >= 3 and j[\"phase_resets_skipped\"] >= 0, j' ps.json; \"$0\" simulate --policy \"$1\" --duration 0.5 --json > clock.json; ! grep -q phase_resets clock.json"
+  ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk)
+set_tests_properties(cli_simulate_reports_phase_resets PROPERTIES LABELS unit)
+
 # Every CLI test runs in a directory of its own: they write scratch files with common names
 # (e.txt, out.json) and ctest -j2 runs them side by side, so a shared directory is a race
 # (CI saw cli_simulate_start_phase read another test's e.txt).
