@@ -206,20 +206,18 @@ WalkTaskConfig withoutTorqueTerm(WalkTaskConfig c) {
 
 RecoveryReward::RecoveryReward(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
                                const WalkTaskConfig& walk, const RecoveryTaskConfig& config)
-    : m_system(system), m_reference(reference), m_walk(system, reference, withoutTorqueTerm(walk)), m_config(config),
-      m_scratch(system.makeDefaultState()) {}
+    : m_system(system), m_reference(reference), m_walk(system, reference, withoutTorqueTerm(walk)), m_config(config) {}
 
 void RecoveryReward::reset(const SimTK::State& state, double offset) { m_walk.reset(state, offset); }
 
 SimTK::Vec3 RecoveryReward::calcReferenceComVelocity(const SimTK::State& s) const {
-    model::applyReferencePose(m_system, m_reference.sample(m_walk.clipTime(s)), m_scratch);
-    return m_system.calcHumanComVelocity(m_scratch);
+    return m_system.calcHumanComVelocity(m_walk.referenceStateAt(m_walk.clipTime(s)));
 }
 
 void RecoveryReward::calcReferenceCom(const SimTK::State& s, SimTK::Vec3& p_GComRef, SimTK::Vec3& v_GComRef) const {
-    model::applyReferencePose(m_system, m_reference.sample(m_walk.clipTime(s)), m_scratch);
-    p_GComRef = m_system.calcHumanComPosition(m_scratch);
-    v_GComRef = m_system.calcHumanComVelocity(m_scratch);
+    const SimTK::State& ref = m_walk.referenceStateAt(m_walk.clipTime(s));
+    p_GComRef = m_system.calcHumanComPosition(ref);
+    v_GComRef = m_system.calcHumanComVelocity(ref);
 }
 
 double RecoveryReward::calcPhase(const SimTK::State& s) const { return m_reference.phaseAt(m_walk.clipTime(s)); }

@@ -187,7 +187,6 @@ private:
     const model::ReferenceMotion& m_reference;
     WalkTask m_walk;  // with w_tau = 0
     RecoveryTaskConfig m_config;
-    mutable SimTK::State m_scratch;
 };
 
 /// What the episodes of one env did (for the training report; chatter is seen in simulate).

@@ -209,8 +209,7 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
         eq += t.pose_error[i] * t.pose_error[i];
         etau += (tau[i] / m_config.torque_scale) * (tau[i] / m_config.torque_scale);
     }
-    model::applyReferencePose(m_system, ref, m_scratch);
-    const Targets want = targetsOf(m_scratch), have = targetsOf(s);
+    const Targets want = targetsOf(referenceStateAt(clipTime(s))), have = targetsOf(s);
     SimTK::Vec3 d = have.com - want.com;
     const double ec = d.normSqr();
     d[1] = 0;
@@ -226,9 +225,18 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     return t;
 }
 
+const SimTK::State& WalkTask::referenceStateAt(double clip_time) const {
+    // The pose is a function of the clip time alone, and applyReferencePose sets every coordinate
+    // and speed (the exo's from the human's), so a kept State is the one a new one would be.
+    if (!(clip_time == m_scratchClipTime)) {
+        model::applyReferencePose(m_system, m_reference.sample(clip_time), m_scratch);
+        m_scratchClipTime = clip_time;
+    }
+    return m_scratch;
+}
+
 double WalkTask::comDeviation(const SimTK::State& s) const {
-    model::applyReferencePose(m_system, m_reference.sample(clipTime(s)), m_scratch);
-    SimTK::Vec3 d = m_system.calcHumanComPosition(s) - m_system.calcHumanComPosition(m_scratch);
+    SimTK::Vec3 d = m_system.calcHumanComPosition(s) - m_system.calcHumanComPosition(referenceStateAt(clipTime(s)));
     d[1] = 0;
     return d.norm();
 }

@@ -114,6 +114,10 @@ public:
     WalkRewardTerms calcRewardTerms(const SimTK::State& state) const;
     /// Horizontal distance of the COM from the reference COM [m].
     double comDeviation(const SimTK::State& state) const;
+    /// The reference pose at a clip time as a State (exo assembled, Stage::Velocity), for its
+    /// kinematics. Kept until a different clip time is asked for: the reward, the COM deviation
+    /// and the recovery task's reward and critic all ask for the same one in a control step.
+    const SimTK::State& referenceStateAt(double clip_time) const;
     double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
     /// Clip time minus simulation time [s]: the start phase, moved by each phase reset.
     double getClipTimeOffset() const { return m_offset; }
@@ -135,6 +139,7 @@ private:
     int m_phaseResets = 0, m_phaseResetsSkipped = 0;
     void syncPhaseToTouchdowns(const SimTK::State& state);
     mutable SimTK::State m_scratch;  // FK of the reference pose
+    mutable double m_scratchClipTime = SimTK::NaN;  // the clip time m_scratch holds
     struct Targets {
         SimTK::Vec3 com;
         std::array<SimTK::Vec3, 4> ee;  // feet and hands, from the COM
