@@ -169,7 +169,7 @@ public:
     void reset(const SimTK::State& state, double clip_time_offset);
     /// Takes the walker's clip time offset: with `[env] phase_sync = "touchdown"` the walker's task
     /// moves its phase at each landing, and the reward must compare with the same reference pose.
-    void followWalker(const WalkTask& walker) { m_walk.setClipTimeOffset(walker.getClipTimeOffset()); }
+    void followWalker(const WalkTask& walker) { m_walk.followPhaseOf(walker); }
     /// r_e for `state` (Stage::Velocity) and the applied device torques [N m].
     double calcReward(const SimTK::State& state, const std::vector<double>& torques) const;
     /// The walking reward without its torque term.

@@ -42,6 +42,7 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     else throw InputError(fmt::format("{}: '{}', expected \"clock\" or \"touchdown\"", t.where("phase_sync"), sync));
     c.phase_sync_max_jump = t.getDoubleIn("phase_sync_max_jump", c.phase_sync_max_jump, 1e-3, 0.5, "cycles");
     c.phase_sync_min_clear = t.getDoubleIn("phase_sync_min_clear", c.phase_sync_min_clear, 0, 10, "s");
+    c.phase_sync_blend = t.getDoubleIn("phase_sync_blend", c.phase_sync_blend, 0, 1, "s");
     if (auto pd = t.getTable("pd_gain_scale")) {
         c.pd_gain_scale.clear();
         for (const std::string& name : pd->keys())
@@ -146,6 +147,7 @@ WalkTask::Targets WalkTask::targetsOf(const SimTK::State& s) const {
 
 void WalkTask::reset(const SimTK::State& s, double offset) {
     m_offset = offset;
+    m_shift = 0;
     m_delay.reset(model::calcHumanObservation(m_system, s));
     m_phaseResets = m_phaseResetsSkipped = 0;
     if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown)
@@ -159,6 +161,10 @@ void WalkTask::record(const SimTK::State& s) {
 
 void WalkTask::syncPhaseToTouchdowns(const SimTK::State& s) {
     const double t = s.getTime();
+    if (m_shift != 0 && t >= m_shiftStart + m_shiftDuration) {  // a blended reset is complete
+        m_offset += m_shift;
+        m_shift = 0;
+    }
     for (int foot = 0; foot < 2; ++foot) {
         if (m_system.calcFootSphereDepth(s, foot) <= 0) {
             if (m_clearSince[foot] < 0) m_clearSince[foot] = t;
@@ -167,6 +173,12 @@ void WalkTask::syncPhaseToTouchdowns(const SimTK::State& s) {
         const bool landing = m_clearSince[foot] >= 0 && t - m_clearSince[foot] >= m_config.phase_sync_min_clear - 1e-9;
         m_clearSince[foot] = -1;
         if (!landing) continue;
+        // A reset still blending in (a landing within phase_sync_blend of the last) stops where it
+        // is, and the new one starts from there: the clip time stays continuous.
+        if (m_shift != 0) {
+            m_offset = clipTime(s) - t;
+            m_shift = 0;
+        }
         // The shortest move of the phase onto the clip's landing phase of this foot.
         double jump = m_reference.getTouchdownPhases()[foot] - m_reference.phaseAt(clipTime(s));
         jump -= std::floor(jump + 0.5);
@@ -174,7 +186,13 @@ void WalkTask::syncPhaseToTouchdowns(const SimTK::State& s) {
             ++m_phaseResetsSkipped;
             continue;
         }
-        m_offset += jump * m_reference.getPeriod();
+        if (m_config.phase_sync_blend > 0) {
+            m_shift = jump * m_reference.getPeriod();
+            m_shiftStart = t;
+            m_shiftDuration = m_config.phase_sync_blend;
+        } else {
+            m_offset += jump * m_reference.getPeriod();
+        }
         ++m_phaseResets;
     }
 }

@@ -3,6 +3,7 @@
 // controller that runs a trained policy, so both see exactly the same observation and action.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <random>
@@ -66,6 +67,9 @@ struct WalkTaskConfig {
     PhaseSync phase_sync = PhaseSync::kClock;
     double phase_sync_max_jump = 0.15;  ///< [cycles], (0, 0.5]
     double phase_sync_min_clear = 0.2;  ///< [s] a foot is clear of the ground before a contact counts as a landing
+    /// [s], [0, 1]: 0 jumps the phase at a landing; > 0 moves it there at a steady rate over this
+    /// time, so that the reference pose, the PD targets and the reward's targets stay continuous.
+    double phase_sync_blend = 0.0;
 };
 
 /// Reads [env] strictly (unknown keys are errors naming them).
@@ -118,10 +122,18 @@ public:
     /// kinematics. Kept until a different clip time is asked for: the reward, the COM deviation
     /// and the recovery task's reward and critic all ask for the same one in a control step.
     const SimTK::State& referenceStateAt(double clip_time) const;
-    double clipTime(const SimTK::State& state) const { return state.getTime() + m_offset; }
-    /// Clip time minus simulation time [s]: the start phase, moved by each phase reset.
-    double getClipTimeOffset() const { return m_offset; }
-    void setClipTimeOffset(double offset) { m_offset = offset; }
+    double clipTime(const SimTK::State& state) const {
+        const double t = state.getTime();
+        return m_shift == 0 ? t + m_offset : t + m_offset + m_shift * std::min(1.0, (t - m_shiftStart) / m_shiftDuration);
+    }
+    /// Takes the phase of `other` (a task on the same reference): its clip time offset and any
+    /// phase reset still being blended in.
+    void followPhaseOf(const WalkTask& other) {
+        m_offset = other.m_offset;
+        m_shift = other.m_shift;
+        m_shiftStart = other.m_shiftStart;
+        m_shiftDuration = other.m_shiftDuration;
+    }
     const WalkTaskConfig& getConfig() const { return m_config; }
     /// Phase resets made and skipped (too large) since the last reset (PhaseSync::kTouchdown).
     int getPhaseResets() const { return m_phaseResets; }
@@ -134,6 +146,9 @@ private:
     controllers::PdGains m_gains;
     model::DelayLine<std::array<double, 52>> m_delay;
     double m_offset = 0;
+    // A phase reset being blended in (phase_sync_blend > 0): m_shift [s of clip time] is added in
+    // full at m_shiftStart + phase_sync_blend [s], and is folded into m_offset at the next record().
+    double m_shift = 0, m_shiftStart = 0, m_shiftDuration = 1;
     // PhaseSync::kTouchdown: since when each foot has been clear of the ground [s]; -1 in contact.
     std::array<double, 2> m_clearSince{-1, -1};
     int m_phaseResets = 0, m_phaseResetsSkipped = 0;

@@ -307,6 +307,36 @@ BOOST_AUTO_TEST_CASE(phase_sync_resets_the_phase_at_landings_within_the_largest_
     o = run(WalkTaskConfig{}, 0.3, landing - 0.1);
     BOOST_TEST(o.phase == landing - 0.1, tol);
     BOOST_TEST(o.resets == 0);
+
+    // phase_sync_blend = 0.1 s: the same reset (a tenth of a cycle early) is moved in at a steady
+    // rate over 0.1 s, so the phase is continuous at the landing and reaches the jump's value after.
+    WalkTaskConfig blend = sync;
+    blend.phase_sync_blend = 0.1;
+    WalkTask task(sys, ref, blend);
+    const double t_down = 0.3, before = landing - 0.1;
+    airborne[0].setTime(0);
+    task.reset(airborne[0], before * T - t_down);
+    for (double t = 0.002; t < t_down - 1e-9; t += 0.002) {
+        airborne[0].setTime(t);
+        task.record(airborne[0]);
+    }
+    const auto phaseAt = [&](double t) {
+        landed[0].setTime(t);
+        task.record(landed[0]);  // the foot stays down: no second landing
+        return task.observe(landed[0])[52];
+    };
+    BOOST_TEST(phaseAt(t_down) == before, tol);                                  // no jump at the landing
+    BOOST_TEST(phaseAt(t_down + 0.05) == before + 0.05 / T + 0.05, tol);        // half the reset in
+    // A task that follows this one mid-blend has its clip time (the recovery reward follows its
+    // walker this way), whatever its own config.
+    WalkTask follower(sys, ref, WalkTaskConfig{});
+    follower.followPhaseOf(task);
+    BOOST_TEST(follower.clipTime(landed[0]) == task.clipTime(landed[0]));
+    landed[0].setTime(t_down + 0.07);
+    BOOST_TEST(follower.clipTime(landed[0]) == task.clipTime(landed[0]));
+    BOOST_TEST(phaseAt(t_down + 0.1) == landing + 0.1 / T, tol);                 // all of it
+    BOOST_TEST(phaseAt(t_down + 0.3) == landing + 0.3 / T, tol);                 // then the clock
+    BOOST_TEST(task.getPhaseResets() == 1);
 }
 
 BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
@@ -318,10 +348,11 @@ BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
     };
     BOOST_TEST((loadWalkTaskConfig(write("none.toml", "[env]\n")).phase_sync == WalkTaskConfig::PhaseSync::kClock));
     const WalkTaskConfig c = loadWalkTaskConfig(write(
-        "ok.toml", "[env]\nphase_sync = \"touchdown\"\nphase_sync_max_jump = 0.1\nphase_sync_min_clear = 0.25\n"));
+        "ok.toml", "[env]\nphase_sync = \"touchdown\"\nphase_sync_max_jump = 0.1\nphase_sync_min_clear = 0.25\nphase_sync_blend = 0.08\n"));
     BOOST_TEST((c.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown));
     BOOST_TEST(c.phase_sync_max_jump == 0.1);
     BOOST_TEST(c.phase_sync_min_clear == 0.25);
+    BOOST_TEST(c.phase_sync_blend == 0.08);
     const auto names = [](const std::string& what) {
         return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
     };
