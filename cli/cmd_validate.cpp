@@ -67,9 +67,14 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
     if (r.fell)
         std::cerr << fmt::format("note: the policy started at {} fell at {:.2f} s ({}); validating what it walked\n",
                                  from, r.fall_time, r.fall_reason);
+    // A policy whose reference phase is reset at its landings says so: its gait depends on it.
+    const std::string sync = task.phase_sync == learning::WalkTaskConfig::PhaseSync::kTouchdown
+                                 ? fmt::format("; its phase reset at each landing, {} of {} landings", ctrl.getTask().getPhaseResets(),
+                                               ctrl.getTask().getPhaseResets() + ctrl.getTask().getPhaseResetsSkipped())
+                                 : std::string();
     motion = fmt::format("walking policy {} (20 s from {}; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N "
-                         "forward at 12 s, 300 N backward at 16 s, 50 ms each)",
-                         dir, from);
+                         "forward at 12 s, 300 N backward at 16 s, 50 ms each{})",
+                         dir, from, sync);
     return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 
