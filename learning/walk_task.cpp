@@ -246,9 +246,9 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
 const SimTK::State& WalkTask::referenceStateAt(double clip_time) const {
     // The pose is a function of the clip time alone, and applyReferencePose sets every coordinate
     // and speed (the exo's from the human's), so a kept State is the one a new one would be.
-    if (!(clip_time == m_scratchClipTime)) {
+    if (!(clip_time == m_scratchClipTime.t)) {
         model::applyReferencePose(m_system, m_reference.sample(clip_time), m_scratch);
-        m_scratchClipTime = clip_time;
+        m_scratchClipTime.t = clip_time;
     }
     return m_scratch;
 }

@@ -154,7 +154,18 @@ private:
     int m_phaseResets = 0, m_phaseResetsSkipped = 0;
     void syncPhaseToTouchdowns(const SimTK::State& state);
     mutable SimTK::State m_scratch;  // FK of the reference pose
-    mutable double m_scratchClipTime = SimTK::NaN;  // the clip time m_scratch holds
+    // The clip time m_scratch holds. A copied task poses afresh: whether a copied State keeps its
+    // realized kinematics is not something to lean on.
+    struct UnsetOnCopy {
+        double t = SimTK::NaN;
+        UnsetOnCopy() = default;
+        UnsetOnCopy(const UnsetOnCopy&) {}
+        UnsetOnCopy& operator=(const UnsetOnCopy&) {
+            t = SimTK::NaN;
+            return *this;
+        }
+    };
+    mutable UnsetOnCopy m_scratchClipTime;
     struct Targets {
         SimTK::Vec3 com;
         std::array<SimTK::Vec3, 4> ee;  // feet and hands, from the COM
