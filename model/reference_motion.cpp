@@ -170,19 +170,23 @@ void ReferenceMotion::finish(const HumanExoSystem& system, std::vector<Reference
         const Vec3 w = aa[0] / (2 * dt) * Vec3(aa[1], aa[2], aa[3]);
         p.V_GP = SpatialVec(w, (b.X_GP.p() - a.X_GP.p()) / (2 * dt));
     }
-    // Penetration and stance slide of the contact spheres, at the 2 ms control rate.
+    // Penetration and stance slide of the contact spheres, at the 2 ms control rate; and, over the
+    // first cycle, which foot is in contact at each instant (for the landing phases).
     const double h = 0.002;
-    findTouchdownPhases(system, h);
+    const int perCycle = static_cast<int>(std::floor(m_period / h));
+    std::array<std::vector<bool>, 2> footContact{std::vector<bool>(perCycle, false), std::vector<bool>(perCycle, false)};
     std::vector<Vec3> contactStart(spheres.size());
     std::vector<bool> inContact(spheres.size(), false);
     m_report.max_penetration = 0;
     m_report.max_stance_slide = 0;
-    for (double t = 0; t < 2 * m_period; t += h) {
+    int instant = 0;
+    for (double t = 0; t < 2 * m_period; t += h, ++instant) {
         applyReferencePose(system, sample(t), s);
         for (std::size_t k = 0; k < spheres.size(); ++k) {
             const auto& sp = spheres[k];
             const Vec3 c = system.getBody(sp.body).findStationLocationInGround(s, Vec3(sp.p_BS[0], sp.p_BS[1], sp.p_BS[2]));
             const double depth = r - c[1];
+            if (depth > 0 && instant < perCycle) footContact[sp.body == "foot_r" ? 1 : 0][instant] = true;
             if (depth > 0) {
                 m_report.max_penetration = std::max(m_report.max_penetration, depth);
                 if (!inContact[k]) contactStart[k] = c;
@@ -194,18 +198,13 @@ void ReferenceMotion::finish(const HumanExoSystem& system, std::vector<Reference
             }
         }
     }
+    findTouchdownPhases(footContact, h);
 }
 
-void ReferenceMotion::findTouchdownPhases(const HumanExoSystem& system, double h) {
-    // Contact per foot at each instant of one cycle; a landing is a clear instant followed by a
-    // contact one, looping around the cycle. The one after the longest clear run is the landing.
-    const int n = static_cast<int>(std::floor(m_period / h));
-    std::array<std::vector<bool>, 2> contact{std::vector<bool>(n), std::vector<bool>(n)};
-    State s = system.makeDefaultState();
-    for (int i = 0; i < n; ++i) {
-        applyReferencePose(system, sample(i * h), s);
-        for (int foot = 0; foot < 2; ++foot) contact[foot][i] = system.calcFootSphereDepth(s, foot) > 0;
-    }
+void ReferenceMotion::findTouchdownPhases(const std::array<std::vector<bool>, 2>& contact, double h) {
+    // A landing is a clear instant followed by a contact one, looping around the cycle; the one
+    // after the longest clear run is the foot's landing.
+    const int n = static_cast<int>(contact[0].size());
     for (int foot = 0; foot < 2; ++foot) {
         m_touchdownPhase[foot] = -1;
         int longest = 0;

@@ -72,7 +72,8 @@ public:
 private:
     /// Velocities, penetration and slide from the frames (one cycle plus the closing frame).
     void finish(const HumanExoSystem& system, std::vector<ReferencePose> frames, double dt);
-    void findTouchdownPhases(const HumanExoSystem& system, double h);
+    /// m_touchdownPhase from each foot's contact at instants h apart over one cycle.
+    void findTouchdownPhases(const std::array<std::vector<bool>, 2>& contact, double h);
     std::vector<ReferencePose> m_frames;  // one cycle, without the closing frame
     std::vector<std::array<double, 4>> m_clipHinges;  // knee_r, elbow_r, knee_l, elbow_l
     std::vector<std::string> m_coordinateNames;

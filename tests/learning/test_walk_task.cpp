@@ -7,11 +7,8 @@
 #include "model/input_error.h"
 #include "model/sensors.h"
 #include "model/simulation.h"
+#include "tests/learning/scratch_dir.h"
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <random>
 
 using namespace exoguard;
@@ -200,12 +197,8 @@ BOOST_AUTO_TEST_CASE(mirror_maps_are_involutions_and_take_the_reference_half_a_c
 }
 
 BOOST_AUTO_TEST_CASE(pd_gain_scale_scales_kp_and_kd_of_the_named_coordinates_only) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("exoguard_walk_pd_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const auto write = [&](const std::string& name, const std::string& text) {
-        std::ofstream(dir / name) << text;
-        return (dir / name).string();
-    };
+    const test::ScratchDir dir("walk_pd");
+    const auto write = [&](const std::string& name, const std::string& text) { return dir.write(name, text).string(); };
     const WalkTaskConfig c = loadWalkTaskConfig(
         write("ok.toml", "[env]\npd_gain_scale = { hip_flexion_l = 0.5, knee_flexion_r = 2.0 }\n"));
     BOOST_REQUIRE_EQUAL(c.pd_gain_scale.size(), 2u);
@@ -231,7 +224,6 @@ BOOST_AUTO_TEST_CASE(pd_gain_scale_scales_kp_and_kd_of_the_named_coordinates_onl
                           [](const InputError& e) { return std::string(e.what()).find("'hip_flex_l'") != std::string::npos; });
     BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("range.toml", "[env]\npd_gain_scale = { hip_flexion_l = 0 }\n")), InputError,
                           [](const InputError& e) { return std::string(e.what()).find("hip_flexion_l") != std::string::npos; });
-    std::filesystem::remove_all(dir);
 }
 
 // [env] phase_sync = "touchdown": a foot that lands after at least phase_sync_min_clear in the air
@@ -340,12 +332,8 @@ BOOST_AUTO_TEST_CASE(phase_sync_resets_the_phase_at_landings_within_the_largest_
 }
 
 BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("exoguard_walk_sync_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const auto write = [&](const std::string& name, const std::string& text) {
-        std::ofstream(dir / name) << text;
-        return (dir / name).string();
-    };
+    const test::ScratchDir dir("walk_sync");
+    const auto write = [&](const std::string& name, const std::string& text) { return dir.write(name, text).string(); };
     BOOST_TEST((loadWalkTaskConfig(write("none.toml", "[env]\n")).phase_sync == WalkTaskConfig::PhaseSync::kClock));
     const WalkTaskConfig c = loadWalkTaskConfig(write(
         "ok.toml", "[env]\nphase_sync = \"touchdown\"\nphase_sync_max_jump = 0.1\nphase_sync_min_clear = 0.25\nphase_sync_blend = 0.08\n"));
@@ -360,5 +348,4 @@ BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
                           names("phase_sync"));
     BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("jump.toml", "[env]\nphase_sync_max_jump = 0.6\n")), InputError,
                           names("phase_sync_max_jump"));
-    std::filesystem::remove_all(dir);
 }

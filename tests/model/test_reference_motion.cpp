@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 
 #include "model/reference_motion.h"
 #include "tests/model/test_helpers.h"
@@ -83,7 +84,7 @@ BOOST_AUTO_TEST_CASE(each_foot_lands_once_a_cycle_at_its_touchdown_phase) {
     auto sys = test::makeSystem();
     const ReferenceMotion m = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);
     const auto td = m.getTouchdownPhases();
-    BOOST_TEST_MESSAGE("touchdown phases: left " << td[0] << ", right " << td[1]);
+    BOOST_TEST_MESSAGE(std::setprecision(17) << "touchdown phases: left " << td[0] << ", right " << td[1]);
     SimTK::State s = sys->makeDefaultState();
     for (int foot = 0; foot < 2; ++foot) {
         BOOST_TEST_REQUIRE(td[foot] >= 0.0);
