@@ -29,8 +29,8 @@ struct Trajectory {
     std::string message;
 };
 
-Trajectory runPushTrial(const BenchSetup& setup, const model::ModelConfig& cfg, double duration) {
-    model::HumanExoSystem sys(setup.human, cfg);
+Trajectory runPushTrial(const model::HumanDescription& human, const model::ModelConfig& cfg, double duration) {
+    model::HumanExoSystem sys(human, cfg);
     const SimTK::State s0 = sys.makeDefaultState();
     std::array<double, controllers::kNumActuated> pose;
     sys.getCoordinateValues(s0, pose.data());
@@ -74,6 +74,47 @@ struct Variant {
     model::IntegratorConfig integrator;
 };
 
+double maxPelvisError(const Trajectory& a, const Trajectory& b) {
+    double e = 0;
+    for (std::size_t k = 0; k < std::min(a.p_GP.size(), b.p_GP.size()); ++k) e = std::max(e, (a.p_GP[k] - b.p_GP[k]).norm());
+    return a.ok && b.ok ? e : INFINITY;
+}
+
+// Which forces keep semi-explicit Euler from a 1 ms sub-step: the push trial at 1 ms against its
+// own tight reference, with the velocity-stiff terms softened one at a time (friction's
+// transition velocity 0.1 -> 1 m/s, the ankle inversion's joint damping 5 -> 0 N m s/rad). These
+// change the model; they are a diagnosis, not candidates.
+nlohmann::json subStepLimits(const BenchSetup& setup, double trialSeconds, bool json) {
+    struct Change { const char* name; double vt; bool ankleDamping; };
+    const Change changes[] = {{"model_as_is", 0.1, true}, {"friction_transition_1_m_per_s", 1.0, true},
+                              {"no_ankle_inversion_damping", 0.1, false}, {"both", 1.0, false}};
+    nlohmann::json out;
+    for (const Change& c : changes) {
+        model::HumanDescription human = setup.human;
+        if (!c.ankleDamping)
+            for (auto& b : human.bodies)
+                for (auto& q : b.coordinates)
+                    if (q.name.rfind("ankle_inversion", 0) == 0) q.damping = 0;
+        model::ModelConfig cfg;
+        cfg.exo = setup.exo;
+        cfg.exo.variant = model::ExoVariant::Sagittal;
+        cfg.contact.transition_velocity = c.vt;
+        model::ModelConfig rc = cfg;
+        rc.integrator.kind = model::IntegratorKind::RungeKuttaMerson;
+        rc.integrator.accuracy = 1e-8;
+        rc.integrator.constraint_tolerance = 1e-10;
+        const Trajectory ref = runPushTrial(human, rc, trialSeconds);
+        nlohmann::json& j = out[c.name];
+        for (double h : {0.0005, 0.001}) {
+            cfg.integrator.substep = h;
+            const double e = maxPelvisError(runPushTrial(human, cfg, trialSeconds), ref);
+            j[fmt::format("semi_explicit_euler_{}ms_max_pelvis_error_m", h * 1e3)] = e;
+            if (!json) fmt::print("sub-step limit: {:<30} semi-explicit Euler {} ms: max pelvis error {:9.2e} m\n", c.name, h * 1e3, e);
+        }
+    }
+    return out;
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? NAN : v[v.size() / 2];
@@ -96,10 +137,20 @@ int runIntegratorStudy(bool json, int rounds) {
         c.accuracy = acc;
         return c;
     };
+    auto implicitDamping = [](double h) {
+        model::IntegratorConfig c;
+        c.kind = model::IntegratorKind::ImplicitDampingEuler;
+        c.substep = h;
+        return c;
+    };
     const std::vector<Variant> variants = {
         {"semi_explicit_euler_0.25ms", fixed(0.00025)},
         {"semi_explicit_euler_0.5ms", fixed(0.0005)},
         {"semi_explicit_euler_1ms", fixed(0.001)},
+        {"semi_explicit_euler_2ms", fixed(0.002)},
+        {"implicit_damping_euler_0.5ms", implicitDamping(0.0005)},
+        {"implicit_damping_euler_1ms", implicitDamping(0.001)},
+        {"implicit_damping_euler_2ms", implicitDamping(0.002)},
         {"runge_kutta_merson_1e-3", adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-3)},
         {"runge_kutta_merson_1e-4", adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-4)},
         {"cpodes_1e-3", adaptive(model::IntegratorKind::CPodes, 1e-3)},
@@ -121,7 +172,7 @@ int runIntegratorStudy(bool json, int rounds) {
         cfg.exo.anchor = anchor;
         cfg.integrator = adaptive(model::IntegratorKind::RungeKuttaMerson, 1e-8);
         cfg.integrator.constraint_tolerance = 1e-10;
-        refs.push_back(runPushTrial(setup, cfg, trialSeconds));
+        refs.push_back(runPushTrial(setup.human, cfg, trialSeconds));
         const Trajectory& ref = refs.back();
         out[aname]["reference_wall_s"] = ref.wall;
         out[aname]["reference_ok"] = ref.ok;
@@ -156,7 +207,7 @@ int runIntegratorStudy(bool json, int rounds) {
             so.integrator = v.integrator;
             auto squat = makeSimbodyEngine(setup, so);
             for (int r = 0; r < rounds; ++r) {
-                const Trajectory tr = runPushTrial(setup, cfg, trialSeconds);
+                const Trajectory tr = runPushTrial(setup.human, cfg, trialSeconds);
                 pushRates.push_back(tr.steps / tr.wall);
                 pushOk = pushOk && tr.ok;
                 if (!tr.ok) msg = tr.message;
@@ -190,12 +241,13 @@ int runIntegratorStudy(bool json, int rounds) {
             j["squat_10s_pelvis_height_m"] = squatPelvis;
             j["squat_steps_per_s"] = median(squatRates);
             if (!json)
-                fmt::print("{:<16} {:<27} push {:<4} pelvis err {:9.2e} m (end {:9.2e})  joint err {:9.2e} rad  {:7.0f} steps/s | "
+                fmt::print("{:<16} {:<29} push {:<4} pelvis err {:9.2e} m (end {:9.2e})  joint err {:9.2e} rad  {:7.0f} steps/s | "
                            "squat {:<4} pelvis {:.3f} m {:7.0f} steps/s\n",
                            aname, v.name, pushOk ? "ok" : "FAIL", errP, errPEnd, errQ, median(pushRates), squatOk ? "ok" : "FAIL",
                            squatPelvis, median(squatRates));
         }
     }
+    out["sub_step_limits"] = subStepLimits(setup, trialSeconds, json);
     if (json) std::cout << out.dump(2) << "\n";
     return 0;
 }

@@ -47,7 +47,8 @@ Stats stats(std::vector<double> v) {
     return {v[v.size() / 2], v.front(), v.back()};
 }
 
-int runPeers(const MotionSpec& motion, int rounds, model::PelvisAnchor anchor, bool json, double minPelvis) {
+int runPeers(const MotionSpec& motion, int rounds, model::PelvisAnchor anchor, const model::IntegratorConfig& integrator,
+             bool json, double minPelvis) {
     const BenchSetup setup = makeBenchSetup(motion);
     const char* variants[2] = {"human", "human_exo"};
     const char* engineNames[3] = {"exoguard", "dart", "mujoco"};
@@ -56,6 +57,7 @@ int runPeers(const MotionSpec& motion, int rounds, model::PelvisAnchor anchor, b
         SimbodyOptions so;
         so.variant = v ? model::ExoVariant::Sagittal : model::ExoVariant::None;
         so.anchor = anchor;
+        so.integrator = integrator;
         engines[v][0] = makeSimbodyEngine(setup, so);
         engines[v][1] = makeDartEngine(setup, v == 1);
         engines[v][2] = makeMujocoEngine(setup, v == 1);
@@ -140,6 +142,13 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 1e4))->capture_default_str();
     app.add_option("--anchor", anchor, "ExoGuard exo anchor: rigid_mount or weld_constraint (default: the model's)")
         ->check(CLI::IsMember({"weld_constraint", "rigid_mount"}))->capture_default_str();
+    std::string integrator = "semi_explicit_euler";
+    double substep = exoguard::model::IntegratorConfig{}.substep;
+    app.add_option("--integrator", integrator,
+                   "ExoGuard's fixed-step integrator: semi_explicit_euler (the model's default) or implicit_damping_euler")
+        ->check(CLI::IsMember({"semi_explicit_euler", "implicit_damping_euler"}))->capture_default_str();
+    app.add_option("--substep", substep, "ExoGuard's sub-step [s]; must divide the 2 ms control interval")
+        ->check(CLI::Range(1e-5, 0.002))->capture_default_str();
     app.add_option("--dart-collision", g_dartCollisionDetector, "DART collision detector: dart or fcl")
         ->check(CLI::IsMember({"dart", "fcl"}))->capture_default_str();
     app.add_option("--write-mjcf", mjcfOut, "Write the generated MJCF (human with exo) to this file and exit");
@@ -155,7 +164,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (integrators) return runIntegratorStudy(json, rounds);
-        return runPeers(motion, rounds, exoguard::model::parsePelvisAnchor(anchor, "--anchor"), json, minPelvis);
+        exoguard::model::ModelConfig mc;
+        mc.integrator.kind = integrator == "implicit_damping_euler" ? exoguard::model::IntegratorKind::ImplicitDampingEuler
+                                                                    : exoguard::model::IntegratorKind::SemiExplicitEuler;
+        mc.integrator.substep = substep;
+        exoguard::model::validate(mc);  // the sub-step must divide the control interval
+        return runPeers(motion, rounds, exoguard::model::parsePelvisAnchor(anchor, "--anchor"), mc.integrator, json,
+                        minPelvis);
     } catch (const std::exception& e) {
         fmt::print(stderr, "exoguard_peer_bench: {}\n", e.what());
         return 2;

@@ -195,7 +195,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
         model::ModelConfig mc;
         if (!f->policy.empty()) {
             walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
-            mc.exo.variant = model::parseExoVariant(walker->task.exo, "[env] exo");
+            mc = learning::makeWalkerModelConfig(walker->task);
         }
         model::HumanExoSystem sys(
             model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);

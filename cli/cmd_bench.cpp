@@ -31,9 +31,11 @@ Stats stats(std::vector<double> v) {
 
 // Steps per second of standing under PD hold with ankle balance (no recording, no fall checks
 // beyond the rollout's own), for one model variant.
-std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int runs) {
+std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int runs,
+                                 const model::IntegratorConfig& integrator = {}) {
     model::ModelConfig cfg;
     cfg.exo.variant = variant;
+    cfg.integrator = integrator;
     model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), cfg);
     const SimTK::State s0 = sys.makeDefaultState();
     std::array<double, controllers::kNumActuated> pose;
@@ -54,9 +56,11 @@ std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int 
 
 // Control steps per second of the walking environment with observation, reward and policy-sized
 // work included (zero actions: the cost does not depend on them).
-std::vector<double> benchWalkEnv(double seconds, int runs) {
+std::vector<double> benchWalkEnv(double seconds, int runs, const model::IntegratorConfig& integrator = {}) {
     learning::WalkTaskConfig cfg;
     cfg.episode_seconds = seconds;
+    cfg.integrator = integrator.kind;
+    cfg.substep = integrator.substep;
     learning::WalkEnv env(cfg);
     std::vector<double> rates;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(learning::kWalkActionSize);
@@ -116,6 +120,29 @@ Runner addBenchCommand(CLI::App& app) {
             j["walk_env_control_steps_per_s_min"] = st.min;
             j["walk_env_control_steps_per_s_max"] = st.max;
             if (!*json) fmt::print("{:<24} {:>8.0f} control steps/s (min {:.0f}, max {:.0f})\n", "walk_env", st.median, st.min, st.max);
+        }
+        {   // The fast path (bench/README.md, "Implicit damping"): a different simulation, which no
+            // shipped policy was trained on; its rates against the default's, in the same run.
+            model::IntegratorConfig fast;
+            fast.kind = model::IntegratorKind::ImplicitDampingEuler;
+            fast.substep = 0.002;
+            const Stats stand = stats(benchVariant(model::ExoVariant::Sagittal, *seconds, *runs, fast));
+            const Stats walk = stats(benchWalkEnv(*seconds, *runs, fast));
+            j["fast_path"] = "ImplicitDampingEuler, one 2 ms step per control step";
+            j["human_sagittal_fast_path_steps_per_s"] = stand.median;
+            j["human_sagittal_fast_path_steps_per_s_min"] = stand.min;
+            j["human_sagittal_fast_path_steps_per_s_max"] = stand.max;
+            j["walk_env_fast_path_control_steps_per_s"] = walk.median;
+            j["walk_env_fast_path_control_steps_per_s_min"] = walk.min;
+            j["walk_env_fast_path_control_steps_per_s_max"] = walk.max;
+            j["fast_path_speedup_human_sagittal"] = stand.median / j["human_sagittal_steps_per_s"].get<double>();
+            j["fast_path_speedup_walk_env"] = walk.median / j["walk_env_control_steps_per_s"].get<double>();
+            if (!*json) {
+                fmt::print("{:<24} {:>8.0f} steps/s (min {:.0f}, max {:.0f}), {:.2f}x the default\n", "human_sagittal_fast_path",
+                           stand.median, stand.min, stand.max, j["fast_path_speedup_human_sagittal"].get<double>());
+                fmt::print("{:<24} {:>8.0f} control steps/s (min {:.0f}, max {:.0f}), {:.2f}x the default\n", "walk_env_fast_path",
+                           walk.median, walk.min, walk.max, j["fast_path_speedup_walk_env"].get<double>());
+            }
         }
         for (const learning::BenchResult& b : {learning::benchMlpInference(), learning::benchPpoUpdate()}) {
             j[b.name] = b.value;

@@ -96,7 +96,7 @@ Runner addEvaluateCommand(CLI::App& app) {
         std::unique_ptr<learning::RecoveryDevice> device;
         if (!f->device.empty())
             device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
-        model::ModelConfig mc;
+        model::ModelConfig mc = learning::makeWalkerModelConfig(task);
         // With a device the person wears its exo in both arms of a pair (unpowered without it).
         mc.exo.variant = device ? device->config.getExoVariant() : model::parseExoVariant(task.exo, "[env] exo");
         model::HumanExoSystem sys(

@@ -89,7 +89,7 @@ Runner addSimulateCommand(CLI::App& app) {
             // given with --device has already set its actuation).
             if (exoOption->count() == 0 && !device) f->model.exo = walker->task.exo;
         }
-        auto sys = f->model.build();
+        auto sys = f->model.build(walker ? learning::makeWalkerModelConfig(walker->task) : model::ModelConfig{});
         model::Simulation sim(*sys);
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
@@ -146,6 +146,8 @@ Runner addSimulateCommand(CLI::App& app) {
         j["sim_seconds"] = r.sim_seconds;
         j["wall_seconds"] = r.wall_seconds;
         j["exo"] = f->model.exo;
+        j["integrator"] = model::toString(sys->getConfig().integrator.kind);
+        j["substep_s"] = sys->getConfig().integrator.substep;
         j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;
         if (exo) {
             // [on, off] in simulated time [s]; off is null for an interval still open at the end.

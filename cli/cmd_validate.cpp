@@ -40,8 +40,7 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
                                      double start_phase, std::string& motion) {
     const learning::ExportedPolicy& policy = loaded.policy;
     const learning::WalkTaskConfig& task = loaded.task;
-    model::ModelConfig mc;
-    mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+    const model::ModelConfig mc = learning::makeWalkerModelConfig(task);
     model::HumanExoSystem sys(model::loadHumanDescription(humanFile), mc);
     const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
     const double start = start_phase * ref.getPeriod();

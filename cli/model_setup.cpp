@@ -1,5 +1,9 @@
 #include "cli/model_setup.h"
 
+#include <fmt/format.h>
+
+#include "model/input_error.h"
+
 namespace exoguard::cli {
 
 std::string humanDescriptionFile(const std::string& model_file) {
@@ -9,11 +13,24 @@ std::string humanDescriptionFile(const std::string& model_file) {
 void ModelFlags::add(CLI::App& cmd) {
     cmd.add_option("--model", model_file, "Human model description (TOML); default: the kima port");
     cmd.add_option("--exo", exo, "Exoskeleton: none, sagittal or sagittal+frontal")->capture_default_str();
+    cmd.add_option("--integrator", integrator,
+                   "semi_explicit_euler (the model's default), implicit_damping_euler (friction and damping taken "
+                   "implicitly: 2 ms sub-steps, bench/README.md), runge_kutta_merson or cpodes; default: the model's, "
+                   "or the walking policy's [env] integrator");
+    cmd.add_option("--substep", substep, "Fixed sub-step [s], a divisor of the 2 ms control interval; default: the "
+                                         "model's 0.5 ms, or the walking policy's [env] substep");
 }
 
-std::unique_ptr<model::HumanExoSystem> ModelFlags::build() const {
-    model::ModelConfig cfg;
+std::unique_ptr<model::HumanExoSystem> ModelFlags::build(model::ModelConfig cfg) const {
     cfg.exo.variant = model::parseExoVariant(exo, "--exo");
+    if (!integrator.empty()) cfg.integrator.kind = model::parseIntegratorKind(integrator, "--integrator");
+    if (substep != 0) {
+        if (!(substep >= 1e-5 && substep <= cfg.integrator.control_interval))
+            throw InputError(fmt::format("--substep = {} s: expected a value in [1e-05, {}] s", substep,
+                                         cfg.integrator.control_interval));
+        cfg.integrator.substep = substep;
+    }
+    model::validate(cfg);  // names --substep's value when it does not divide the control interval
     return std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(humanDescriptionFile(model_file)), cfg);
 }
 

@@ -104,9 +104,7 @@ public:
 
 private:
     static model::ModelConfig modelConfig(const WalkTaskConfig& task) {
-        model::ModelConfig mc;
-        mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
-        return mc;
+        return makeWalkerModelConfig(task);
     }
     model::HumanExoSystem m_sys;
     model::ReferenceMotion m_ref;

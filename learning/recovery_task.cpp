@@ -240,7 +240,7 @@ RecoveryEnv::RecoveryEnv(const RecoveryTaskConfig& config, const ExportedPolicy&
       m_gate(config.gate, config.gate_config) {
     if (m_config.gate == GateMode::kPredictor && !m_predictor)
         throw std::invalid_argument("RecoveryEnv: gate = predictor needs a fall predictor");
-    model::ModelConfig mc;
+    model::ModelConfig mc = makeWalkerModelConfig(walkTask);  // the walker's simulation
     mc.exo.variant = m_config.getExoVariant();
     if (m_config.torque_limit > mc.exo.torque_limit)
         throw InputError(fmt::format("[env] torque_limit = {} N m: expected at most the exo's limit {} N m",

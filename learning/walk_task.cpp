@@ -43,6 +43,21 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.phase_sync_max_jump = t.getDoubleIn("phase_sync_max_jump", c.phase_sync_max_jump, 1e-3, 0.5, "cycles");
     c.phase_sync_min_clear = t.getDoubleIn("phase_sync_min_clear", c.phase_sync_min_clear, 0, 10, "s");
     c.phase_sync_blend = t.getDoubleIn("phase_sync_blend", c.phase_sync_blend, 0, 1, "s");
+    if (t.has("integrator")) {
+        c.integrator = model::parseIntegratorKind(t.requireString("integrator"), t.where("integrator"));
+        if (c.integrator != model::IntegratorKind::SemiExplicitEuler && c.integrator != model::IntegratorKind::ImplicitDampingEuler)
+            throw InputError(fmt::format("{} = '{}': expected a fixed-step integrator, semi_explicit_euler or "
+                                         "implicit_damping_euler (a rollout's cost must not depend on its state)",
+                                         t.where("integrator"), model::toString(c.integrator)));
+    }
+    c.substep = t.getDoubleIn("substep", c.substep, 1e-5, 0.002, "s");
+    {
+        model::IntegratorConfig ic;
+        const double ratio = ic.control_interval / c.substep;
+        if (std::abs(ratio - std::round(ratio)) > 1e-6)
+            throw InputError(fmt::format("{} = {} s: expected a divisor of the {} s control interval", t.where("substep"),
+                                         c.substep, ic.control_interval));
+    }
     if (auto pd = t.getTable("pd_gain_scale")) {
         c.pd_gain_scale.clear();
         for (const std::string& name : pd->keys())
@@ -50,6 +65,14 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
         pd->finish();
     }
     t.finish();
+}
+
+model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task) {
+    model::ModelConfig mc;
+    mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
+    mc.integrator.kind = task.integrator;
+    mc.integrator.substep = task.substep;
+    return mc;
 }
 
 WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
@@ -260,8 +283,7 @@ double WalkTask::comDeviation(const SimTK::State& s) const {
 }
 
 WalkEnv::WalkEnv(const WalkTaskConfig& config) : m_config(config) {
-    model::ModelConfig mc;
-    mc.exo.variant = model::parseExoVariant(config.exo, "[env] exo");
+    const model::ModelConfig mc = makeWalkerModelConfig(config);
     m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
     m_reference = std::make_unique<model::ReferenceMotion>(
         model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));

@@ -70,7 +70,16 @@ struct WalkTaskConfig {
     /// [s], [0, 1]: 0 jumps the phase at a landing; > 0 moves it there at a steady rate over this
     /// time, so that the reference pose, the PD targets and the reward's targets stay continuous.
     double phase_sync_blend = 0.0;
+    /// The simulation the walker runs on: [env] integrator (model::toString of a fixed-step
+    /// IntegratorKind) and [env] substep [s], a divisor of the 2 ms control interval. The
+    /// default is the model's; every shipped policy was trained and scored on it.
+    model::IntegratorKind integrator = model::IntegratorConfig{}.kind;
+    double substep = model::IntegratorConfig{}.substep;
 };
+
+/// The model configuration a walker of this task runs on: its exo ([env] exo) and integrator.
+/// Callers that dress the person differently (a device's actuation) change exo afterwards.
+model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task);
 
 /// Reads [env] strictly (unknown keys are errors naming them).
 void readWalkTaskConfig(StrictTable& table, WalkTaskConfig& config);

@@ -8,6 +8,7 @@ exoguard_library(model
     human_exo_system.cpp
     push.cpp
     semi_explicit_euler_stepper.cpp
+    velocity_damping.cpp
     simulation.cpp
     reference_motion.cpp
     sensors.cpp

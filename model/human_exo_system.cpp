@@ -614,6 +614,82 @@ double HumanExoSystem::calcFootSphereDepth(const State& s, int foot) const {
     return r - lowest;
 }
 
+void HumanExoSystem::linearizeDamping(const State& s, VelocityDamping& out) const {
+    out.clear();
+    m_system.realize(s, Stage::Velocity);
+    const ContactConfig& cc = m_config.contact;
+    if (cc.enabled) {
+        // SmoothSphereHalfSpaceForce's law (Simbody 3.7, SmoothSphereHalfSpaceForce.cpp) with its
+        // default smoothing constants cf, bd, bv, which the model does not change; test
+        // `the_damping_linearization_matches_the_contact_and_joint_forces` differentiates
+        // Simbody's own force numerically against this.
+        constexpr double cf = 1e-5, bd = 300, bv = 50;
+        const double R = cc.sphere_radius, c = cc.dissipation, vtr = cc.transition_velocity;
+        const double us = cc.static_friction, ud = cc.dynamic_friction, uv = cc.viscous_friction;
+        const double k = 0.5 * std::pow(cc.stiffness, 2.0 / 3.0);
+        const Vec3 up(0, 1, 0);
+        for (const auto& sp : m_spheres) {
+            const MobilizedBody& mb = m_matter.getMobilizedBody(sp.body);
+            const Vec3 p_GS = mb.findStationLocationInGround(s, sp.p_BS);
+            const double depth = R - p_GS[1];
+            const double fh = (4.0 / 3.0) * k * std::sqrt(R * k) * std::pow(std::sqrt(depth * depth + cf), 1.5) *
+                              (0.5 + 0.5 * std::tanh(bd * depth));
+            // The force acts at the point midway through the indentation (as Simbody's).
+            const Vec3 p_GC = p_GS - (R - 0.5 * depth) * up;
+            const Vec3 p_BC = mb.findStationAtGroundPoint(s, p_GC);
+            const Vec3 v = mb.findStationVelocityInGround(s, p_BC);
+            const double vn = -v[1];  // along the half-space normal, which points down
+            const Vec3 vt(v[0], 0, v[2]);
+            double fhc, dfhc;
+            if (c > 0) {
+                const double th = std::tanh(bv * (vn + 2.0 / (3.0 * c)));
+                const double S = 0.5 + 0.5 * th;
+                fhc = fh * (1 + 1.5 * c * vn) * S;
+                dfhc = fh * 1.5 * c * S + fh * (1 + 1.5 * c * vn) * 0.5 * bv * (1 - th * th);
+            } else {
+                fhc = fh;
+                dfhc = 0;
+            }
+            if (!(fhc > 1e-3)) continue;
+            const double slip = std::sqrt(vt.normSqr() + cf), x = slip / vtr;
+            const double stribeck = ud + 2 * (us - ud) / (1 + x * x);
+            const double ff = fhc * (std::min(x, 1.0) * stribeck + uv * slip);
+            const double dstribeck = -4 * (us - ud) * x / ((1 + x * x) * (1 + x * x)) / vtr;
+            const double dff = fhc * ((x < 1 ? stribeck / vtr : 0.0) + std::min(x, 1.0) * dstribeck + uv);
+            const double g = ff / slip;
+            Eigen::Matrix3d P;  // vt vt^T / slip^2
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) P(i, j) = vt[i] * vt[j] / (slip * slip);
+            Eigen::Matrix3d tangent = Eigen::Matrix3d::Zero();
+            tangent(0, 0) = tangent(2, 2) = 1;
+            VelocityDamping::Station st;
+            st.body = sp.body;
+            st.p_BS = p_BC;
+            st.Gamma = g * (tangent - P) + std::max(0.0, dff) * P;
+            st.Gamma(1, 1) += std::max(0.0, dfhc);
+            out.stations.push_back(st);
+        }
+    }
+    const Vector& cmd = m_servo->getCommands(s);
+    const Vector &q = s.getQ(), &u = s.getU();
+    for (std::size_t i = 0; i < m_coords.size(); ++i) {
+        const JointPassive& p = m_passive[i];
+        const MobilizedBody& mb = m_matter.getMobilizedBody(m_coords[i].mobod);
+        const int qi = mb.getFirstQIndex(s) + m_coords[i].which, ui = mb.getFirstUIndex(s) + m_coords[i].which;
+        double d = std::max(0.0, p.damping);
+        const int kc = kCommandFields * static_cast<int>(i);
+        const double tau = cmd[kc + 2] * (cmd[kc] - q[qi]) + cmd[kc + 3] * (cmd[kc + 1] - u[ui]) + cmd[kc + 4];
+        if (std::abs(tau) < cmd[kc + 5]) d += std::max(0.0, cmd[kc + 3]);
+        if (p.stop_k > 0 && p.stop_d > 0) {  // -k x (1 +- d qdot) while it pushes back
+            const double x = q[qi] > p.high ? q[qi] - p.high : q[qi] < p.low ? q[qi] - p.low : 0.0;
+            const double qd = s.getQDot()[qi];
+            const double f = x > 0 ? -(p.stop_k * x * (1 + p.stop_d * qd)) : -(p.stop_k * x * (1 - p.stop_d * qd));
+            if ((x > 0 && f < 0) || (x < 0 && f > 0)) d += p.stop_k * std::abs(x) * p.stop_d;
+        }
+        if (d > 0) out.mobilities.push_back({ui, d});
+    }
+}
+
 double HumanExoSystem::calcLowestNonFootHeight(const State& s) const {
     double lowest = Infinity;
     for (const auto& [mbx, p] : m_fallSentinels)

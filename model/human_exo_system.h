@@ -10,6 +10,7 @@
 
 #include "model/model_config.h"
 #include "model/model_description.h"
+#include "model/velocity_damping.h"
 
 namespace exoguard::model {
 
@@ -40,10 +41,10 @@ struct CoordinateHandle {
 /// pushes and joint stops). A plausible cause, not confirmed: Simbody's GeneralForceSubsystem
 /// keeps its force-evaluation task objects in the subsystem, not in the State, so concurrent
 /// realizations share them. Const queries of one state from one thread are fine.
-class HumanExoSystem {
+class HumanExoSystem : public VelocityDampingSource {
 public:
     HumanExoSystem(HumanDescription human, ModelConfig config);
-    ~HumanExoSystem();
+    ~HumanExoSystem() override;
     HumanExoSystem(const HumanExoSystem&) = delete;
     HumanExoSystem& operator=(const HumanExoSystem&) = delete;
 
@@ -126,6 +127,12 @@ public:
     /// How deep the foot's deepest contact sphere is in the ground [m] (Stage::Position): the
     /// sphere radius less its centre's height; > 0 in contact, < 0 clear of the ground.
     double calcFootSphereDepth(const SimTK::State& s, int foot) const;
+    /// The contact spheres' friction and dissipation, and the joints' damping, servo rate gains
+    /// and limit-stop dissipation, linearized in u about `s` (Stage::Velocity): the stiff
+    /// velocity terms ImplicitDampingEuler takes implicitly. Left out (explicit): spheres carrying
+    /// under 1 mN, the friction's negative slopes (Stribeck) and its coupling to the normal speed,
+    /// so every block is positive semi-definite.
+    void linearizeDamping(const SimTK::State& s, VelocityDamping& out) const override;
     /// Lowest point of any non-foot body above the ground [m] (for fall detection).
     double calcLowestNonFootHeight(const SimTK::State& s) const;
     const SimTK::MobilizedBody& getFoot(int side) const { return side == 0 ? m_footL : m_footR; }

@@ -44,6 +44,7 @@ int exoActuatorCount(ExoVariant v) {
 const char* toString(IntegratorKind k) {
     switch (k) {
         case IntegratorKind::SemiExplicitEuler: return "semi_explicit_euler";
+        case IntegratorKind::ImplicitDampingEuler: return "implicit_damping_euler";
         case IntegratorKind::RungeKuttaMerson: return "runge_kutta_merson";
         case IntegratorKind::CPodes: return "cpodes";
     }
@@ -108,10 +109,20 @@ void validate(const ModelConfig& config) {
     ModelConfig copy = config;
     for (const auto& [path, p] : parameterTable()) checkRange(path, p.ref(copy), p);
     const double ratio = config.integrator.control_interval / config.integrator.substep;
-    if (config.integrator.kind == IntegratorKind::SemiExplicitEuler &&
+    const bool fixedStep = config.integrator.kind == IntegratorKind::SemiExplicitEuler ||
+                           config.integrator.kind == IntegratorKind::ImplicitDampingEuler;
+    if (fixedStep &&
         std::abs(ratio - std::round(ratio)) > 1e-6)
         throw InputError(fmt::format("integrator.substep = {} s: expected a divisor of control_interval = {} s",
                                      config.integrator.substep, config.integrator.control_interval));
+}
+
+IntegratorKind parseIntegratorKind(const std::string& text, const std::string& what) {
+    for (IntegratorKind k : {IntegratorKind::SemiExplicitEuler, IntegratorKind::ImplicitDampingEuler,
+                             IntegratorKind::RungeKuttaMerson, IntegratorKind::CPodes})
+        if (text == toString(k)) return k;
+    throw InputError(fmt::format("{} = '{}': expected semi_explicit_euler, implicit_damping_euler, runge_kutta_merson or "
+                                 "cpodes", what, text));
 }
 
 void readModelConfig(StrictTable& t, ModelConfig& c) {
@@ -138,11 +149,7 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
     });
     readSection("integrator", [&](StrictTable& s) {
         if (!s.has("kind")) return;
-        const std::string k = s.requireString("kind");
-        if (k == "semi_explicit_euler") c.integrator.kind = IntegratorKind::SemiExplicitEuler;
-        else if (k == "runge_kutta_merson") c.integrator.kind = IntegratorKind::RungeKuttaMerson;
-        else if (k == "cpodes") c.integrator.kind = IntegratorKind::CPodes;
-        else throw InputError(fmt::format("{} = '{}': expected semi_explicit_euler, runge_kutta_merson or cpodes", s.where("kind"), k));
+        c.integrator.kind = parseIntegratorKind(s.requireString("kind"), s.where("kind"));
     });
     readSection("fall", [&](StrictTable& s) { c.fall.non_foot_contact = s.getBool("non_foot_contact", c.fall.non_foot_contact); });
     validate(c);

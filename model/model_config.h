@@ -70,8 +70,14 @@ struct JointLimitConfig {
     double dissipation = 1.0;         ///< d [s/rad], [0, 100]
 };
 
-enum class IntegratorKind { SemiExplicitEuler, RungeKuttaMerson, CPodes };
+/// SemiExplicitEuler: Simbody's fixed-step scheme (ExoGuard's lean stepper), the default.
+/// ImplicitDampingEuler: the same with the contact friction and dissipation and the joint damping
+/// taken linearly implicit in the velocity update (model/velocity_damping.h): a different
+/// simulation, for longer sub-steps (bench/README.md, "Which forces limit the sub-step").
+enum class IntegratorKind { SemiExplicitEuler, ImplicitDampingEuler, RungeKuttaMerson, CPodes };
 const char* toString(IntegratorKind k);
+/// The kind named by toString's text; InputError naming `what` otherwise.
+IntegratorKind parseIntegratorKind(const std::string& text, const std::string& what);
 
 struct IntegratorConfig {
     IntegratorKind kind = IntegratorKind::SemiExplicitEuler;

@@ -33,6 +33,14 @@ SemiExplicitEulerStepper::SemiExplicitEulerStepper(const SimTK::System& system, 
                                                 constraint_tolerance));
 }
 
+SemiExplicitEulerStepper::SemiExplicitEulerStepper(const SimTK::System& system, double substep,
+                                                   double constraint_tolerance, const VelocityDampingSource& damping,
+                                                   const SimTK::SimbodyMatterSubsystem& matter)
+    : SemiExplicitEulerStepper(system, substep, constraint_tolerance) {
+    m_damping = &damping;
+    m_matter = &matter;
+}
+
 void SemiExplicitEulerStepper::initialize(const State& state) {
     // As IntegratorRep::initialize: model, instance, then a forced full-Newton projection.
     m_state = state;
@@ -84,7 +92,15 @@ bool SemiExplicitEulerStepper::takeSubstep(double t1) {
 
     // First-order variables first; q's kinematics stay valid (u changes invalidate Velocity only).
     const Vector z1 = s.getZ() + h * s.getZDot();
-    const Vector u1 = s.getU() + h * s.getUDot();
+    Vector u1;
+    if (!m_damping) {
+        u1 = s.getU() + h * s.getUDot();
+    } else {
+        Vector du = h * s.getUDot();
+        m_damping->linearizeDamping(s, m_linearized);
+        m_solver.apply(*m_matter, s, h, m_linearized, du);
+        u1 = s.getU() + du;
+    }
     s.updZ() = z1;
     s.updU() = u1;
     m_system.prescribeU(s);

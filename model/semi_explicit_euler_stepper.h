@@ -6,6 +6,8 @@
 
 #include <Simbody.h>
 
+#include "model/velocity_damping.h"
+
 namespace exoguard::model {
 
 /// Fixed-step semi-explicit Euler on a SimTK::System:
@@ -27,6 +29,11 @@ class SemiExplicitEulerStepper {
 public:
     /// `substep` [s] > 0; `constraint_tolerance` > 0, as Integrator::setConstraintTolerance.
     SemiExplicitEulerStepper(const SimTK::System& system, double substep, double constraint_tolerance);
+    /// The same step with the velocity update taken linearly implicit in the damping that
+    /// `damping` linearizes: (M + h G^T Gamma G)(u1 - u0) = h M udot0 (velocity_damping.h).
+    /// Not Simbody's operation any more; `matter` must be the system's matter subsystem.
+    SemiExplicitEulerStepper(const SimTK::System& system, double substep, double constraint_tolerance,
+                             const VelocityDampingSource& damping, const SimTK::SimbodyMatterSubsystem& matter);
 
     /// As Integrator::initialize: copies `state`, realizes it, projects it onto the constraints
     /// (forced, full Newton) and realizes Stage::Acceleration. Throws std::runtime_error if the
@@ -56,6 +63,10 @@ private:
     SimTK::Vector m_qdot;  // N(q0) u1, kept to avoid an allocation per sub-step
     std::string m_failure;
     long long m_substeps = 0;
+    const VelocityDampingSource* m_damping = nullptr;  // null: Simbody's explicit velocity update
+    const SimTK::SimbodyMatterSubsystem* m_matter = nullptr;
+    VelocityDamping m_linearized;
+    ImplicitDampingSolver m_solver;
 };
 
 }  // namespace exoguard::model

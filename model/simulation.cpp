@@ -24,6 +24,7 @@ std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const 
     std::unique_ptr<Integrator> integ;
     switch (c.kind) {
         case IntegratorKind::SemiExplicitEuler:
+        case IntegratorKind::ImplicitDampingEuler:  // stepped by SemiExplicitEulerStepper instead
             integ = std::make_unique<SemiExplicitEulerIntegrator>(system, c.substep);
             break;
         case IntegratorKind::RungeKuttaMerson:
@@ -58,6 +59,9 @@ Simulation::Simulation(const HumanExoSystem& model)
         // where a single 2 ms step blew up (DEPENDENCY_NOTES). Simbody's own integrator gives the
         // same trajectory, bit for bit, but realizes each sub-step's kinematics twice.
         m_stepper = std::make_unique<SemiExplicitEulerStepper>(model.getSystem(), c.substep, c.constraint_tolerance);
+    else if (c.kind == IntegratorKind::ImplicitDampingEuler)
+        m_stepper = std::make_unique<SemiExplicitEulerStepper>(model.getSystem(), c.substep, c.constraint_tolerance,
+                                                               model, model.getMatter());
     else
         m_integrator = makeIntegrator(model.getSystem(), c);
 }

@@ -76,7 +76,7 @@ WalkingScene::WalkingScene(std::shared_ptr<const WalkerPolicy> walker,
 }
 
 std::unique_ptr<model::HumanExoSystem> WalkingScene::makeSystem() const {
-  model::ModelConfig mc;
+  model::ModelConfig mc = learning::makeWalkerModelConfig(m_walker->task);
   mc.exo.variant = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
                             : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
   if (m_device) mc.exo.torque_limit = std::min(mc.exo.torque_limit, m_device->config.torque_limit);

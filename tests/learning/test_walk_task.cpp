@@ -349,3 +349,31 @@ BOOST_AUTO_TEST_CASE(phase_sync_is_read_strictly) {
     BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("jump.toml", "[env]\nphase_sync_max_jump = 0.6\n")), InputError,
                           names("phase_sync_max_jump"));
 }
+
+// [env] integrator and substep choose the walker's simulation (the fast path of bench/README.md);
+// the defaults are the model's, on which every shipped policy was trained.
+BOOST_AUTO_TEST_CASE(the_walkers_integrator_is_read_strictly_and_reaches_its_model) {
+    const test::ScratchDir dir("walk_integrator");
+    const auto write = [&](const std::string& name, const std::string& text) { return dir.write(name, text).string(); };
+    const WalkTaskConfig d = loadWalkTaskConfig(write("none.toml", "[env]\n"));
+    BOOST_TEST((d.integrator == model::IntegratorConfig{}.kind));
+    BOOST_TEST(d.substep == model::IntegratorConfig{}.substep);
+    const WalkTaskConfig c =
+        loadWalkTaskConfig(write("ok.toml", "[env]\nintegrator = \"implicit_damping_euler\"\nsubstep = 0.002\nexo = \"sagittal\"\n"));
+    const model::ModelConfig mc = makeWalkerModelConfig(c);
+    BOOST_TEST((mc.integrator.kind == model::IntegratorKind::ImplicitDampingEuler));
+    BOOST_TEST(mc.integrator.substep == 0.002);
+    BOOST_TEST((mc.exo.variant == model::ExoVariant::Sagittal));
+    WalkEnv env(c);
+    BOOST_TEST((env.getSystem().getConfig().integrator.kind == model::IntegratorKind::ImplicitDampingEuler));
+    const auto names = [](const std::string& what) {
+        return [what](const InputError& e) { return std::string(e.what()).find(what) != std::string::npos; };
+    };
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("kind.toml", "[env]\nintegrator = \"verlet\"\n")), InputError,
+                          names("integrator"));
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("adaptive.toml", "[env]\nintegrator = \"cpodes\"\n")), InputError,
+                          names("fixed-step"));
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("divisor.toml", "[env]\nsubstep = 0.0007\n")), InputError,
+                          names("divisor"));
+    BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("range.toml", "[env]\nsubstep = 0.004\n")), InputError, names("substep"));
+}

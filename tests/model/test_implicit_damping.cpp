@@ -1,0 +1,196 @@
+// Unit and regression: the pieces of IntegratorKind::ImplicitDampingEuler (model/velocity_damping.h).
+// The composite-rigid-body mass matrix against Simbody's calcM; the linearized damping against
+// Simbody's own forces differentiated numerically; and the step against a tight reference, where
+// semi-explicit Euler at the same step fails.
+#define BOOST_TEST_MODULE implicit_damping
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include "controllers/pd_gains.h"
+#include "controllers/pd_hold_controller.h"
+#include "model/velocity_damping.h"
+#include "tests/model/test_helpers.h"
+
+using namespace exoguard;
+using namespace exoguard::model;
+
+namespace {
+
+// A pose away from every symmetry: each coordinate inside its range, the pelvis tilted and
+// turned; speeds nonzero.
+void setScrambledState(const HumanExoSystem& sys, SimTK::State& s, double pelvisHeight, const SimTK::Vec3& v_pelvis,
+                       double speedScale) {
+    std::array<double, 23> q{}, u{};
+    for (int i = 0; i < 23; ++i) {
+        const auto& c = sys.getCoordinates()[i];
+        q[i] = c.range_low + (c.range_high - c.range_low) * (0.3 + 0.4 * (0.5 + 0.5 * std::sin(1.7 * i + 0.3)));
+        u[i] = speedScale * std::cos(0.9 * i + 0.2);
+    }
+    const SimTK::Rotation R(SimTK::BodyRotationSequence, 0.1, SimTK::XAxis, 0.4, SimTK::YAxis, -0.05, SimTK::ZAxis);
+    sys.setHumanState(s, SimTK::Transform(R, SimTK::Vec3(0.2, pelvisHeight, -0.1)),
+                      SimTK::SpatialVec(SimTK::Vec3(0.1, -0.2, 0.05) * speedScale, v_pelvis), q.data(), u.data());
+}
+
+// Every applied force as generalized forces: mobility forces plus J^T of the body forces.
+Eigen::VectorXd appliedGeneralizedForces(const HumanExoSystem& sys, const SimTK::State& s) {
+    sys.getSystem().realize(s, SimTK::Stage::Dynamics);
+    SimTK::Vector f;
+    sys.getMatter().multiplyBySystemJacobianTranspose(s, sys.getSystem().getRigidBodyForces(s, SimTK::Stage::Dynamics), f);
+    f += sys.getSystem().getMobilityForces(s, SimTK::Stage::Dynamics);
+    Eigen::VectorXd out(f.size());
+    for (int i = 0; i < f.size(); ++i) out[i] = f[i];
+    return out;
+}
+
+// -d f / d u by central differences of Simbody's forces.
+Eigen::MatrixXd numericalDamping(const HumanExoSystem& sys, const SimTK::State& s0, double eps) {
+    const int n = s0.getNU();
+    Eigen::MatrixXd K(n, n);
+    SimTK::State s = s0;
+    for (int j = 0; j < n; ++j) {
+        s.updU()[j] = s0.getU()[j] + eps;
+        const Eigen::VectorXd fp = appliedGeneralizedForces(sys, s);
+        s.updU()[j] = s0.getU()[j] - eps;
+        const Eigen::VectorXd fm = appliedGeneralizedForces(sys, s);
+        s.updU()[j] = s0.getU()[j];
+        K.col(j) = -(fp - fm) / (2 * eps);
+    }
+    return K;
+}
+
+void setPdCommands(const HumanExoSystem& sys, SimTK::State& s) {
+    const auto gains = controllers::defaultPdGains();
+    std::vector<JointCommand> commands(23);
+    for (int i = 0; i < 23; ++i) commands[i] = {0.05 * i, 0.1, gains.kp[i], gains.kd[i], 0.0, i == 5 ? 1e-3 : gains.tau_max[i]};
+    sys.setJointCommands(s, commands);  // coordinate 5's servo saturates: its kd must drop out
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_composite_body_mass_matrix_equals_simbodys) {
+    for (ExoVariant v : {ExoVariant::None, ExoVariant::Sagittal, ExoVariant::SagittalFrontal}) {
+        auto sys = test::makeSystem(test::withExo(v));
+        SimTK::State s = sys->makeDefaultState();
+        setScrambledState(*sys, s, 1.3, SimTK::Vec3(0.4, 0.1, -0.3), 1.0);
+        sys->getSystem().realize(s, SimTK::Stage::Position);
+        SimTK::Matrix Ms;
+        sys->getMatter().calcM(s, Ms);
+        Eigen::MatrixXd M;
+        calcMassMatrix(sys->getMatter(), s, M);
+        BOOST_REQUIRE_EQUAL(M.rows(), Ms.nrow());
+        double worst = 0, largest = 0;
+        for (int i = 0; i < Ms.nrow(); ++i)
+            for (int j = 0; j < Ms.ncol(); ++j) {
+                worst = std::max(worst, std::abs(M(i, j) - Ms(i, j)));
+                largest = std::max(largest, std::abs(Ms(i, j)));
+            }
+        BOOST_TEST_INFO("exo " << toString(v) << ": nu " << M.rows() << ", largest |M_ij| " << largest << ", worst diff "
+                               << worst);
+        BOOST_CHECK_LT(worst, 1e-12 * largest);
+        BOOST_CHECK_GT(largest, 50.0);  // the whole body's mass is in it
+    }
+}
+
+// Standing with the feet at rest (friction in its viscous range, no slip): every term of the
+// linearization is exact there, so K must equal -df/du of Simbody's forces.
+BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_with_the_feet_at_rest) {
+    auto sys = test::makeSystem(test::withExo(ExoVariant::Sagittal));
+    SimTK::State s = sys->makeDefaultState();  // standing, spheres pressed into the ground
+    setPdCommands(*sys, s);
+    sys->getSystem().realize(s, SimTK::Stage::Velocity);
+    VelocityDamping lin;
+    sys->linearizeDamping(s, lin);
+    BOOST_CHECK_EQUAL(lin.stations.size(), 8u);  // every sphere carries weight
+    BOOST_CHECK_EQUAL(lin.mobilities.size(), 23u);
+    Eigen::MatrixXd K;
+    calcDampingMatrix(sys->getMatter(), s, lin, K);
+    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
+    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
+    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
+    BOOST_CHECK_LT(err, 1e-5 * scale);
+    BOOST_CHECK_GT(scale, 1e3);  // the friction and the servos are in it
+}
+
+// Sliding at 0.5 m/s, past the transition velocity, without contact dissipation (so the friction
+// does not depend on the normal speed, the one coupling the linearization leaves explicit): the
+// saturated friction's block g (I - t t^T) must match too, and the joints' terms with it.
+BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_while_sliding) {
+    ModelConfig c = test::withExo(ExoVariant::None);
+    c.contact.dissipation = 0;
+    auto sys = test::makeSystem(c);
+    SimTK::State s = sys->makeDefaultState();
+    const SimTK::Transform X_GP = sys->getPelvis().getBodyTransform(s);
+    std::array<double, 23> q{}, u{};
+    sys->getCoordinateValues(s, q.data());
+    sys->setHumanState(s, X_GP, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0.4, 0, 0.3)), q.data(), u.data());
+    setPdCommands(*sys, s);
+    sys->getSystem().realize(s, SimTK::Stage::Velocity);
+    VelocityDamping lin;
+    sys->linearizeDamping(s, lin);
+    BOOST_REQUIRE_EQUAL(lin.stations.size(), 8u);
+    Eigen::MatrixXd K;
+    calcDampingMatrix(sys->getMatter(), s, lin, K);
+    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
+    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
+    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
+    BOOST_CHECK_LT(err, 1e-5 * scale);
+}
+
+// Standing under PD with a 100 N push (the bench's accuracy trial, bench/README.md), against
+// RK-Merson at 1e-8. ImplicitDampingEuler at 2 ms must stay within 5 mm and converge at first
+// order (1 ms: at most 0.7x the 2 ms error); semi-explicit Euler at 2 ms, the negative control,
+// must not (it diverges here: the friction and the ankle damping are beyond its stability limit).
+BOOST_AUTO_TEST_CASE(implicit_damping_euler_follows_a_tight_reference_at_2ms_where_semi_explicit_euler_fails) {
+    auto run = [](IntegratorConfig ic, std::vector<SimTK::Vec3>& path) {
+        ModelConfig c = test::withExo(ExoVariant::Sagittal);
+        c.integrator = ic;
+        auto sys = test::makeSystem(c);
+        const SimTK::State s0 = sys->makeDefaultState();
+        std::array<double, 23> pose{};
+        sys->getCoordinateValues(s0, pose.data());
+        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+        Simulation sim(*sys);
+        sim.initialize(s0);
+        sim.setPushes({Push{100.0, 0.0, 0.3, 0.2}});
+        ctrl.reset(*sys, sim.getState());
+        std::vector<JointCommand> commands;
+        path.clear();
+        for (int k = 0; k < 500; ++k) {  // 1 s
+            ctrl.compute(*sys, sim.getState(), commands);
+            sys->setJointCommands(sim.updCommandState(), commands);
+            if (sim.step() != StepStatus::Ok) return false;
+            path.push_back(sys->getPelvis().getBodyOriginLocation(sim.getState()));
+        }
+        return true;
+    };
+    auto maxError = [](const std::vector<SimTK::Vec3>& a, const std::vector<SimTK::Vec3>& b) {
+        double e = 0;
+        for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) e = std::max(e, (a[k] - b[k]).norm());
+        return e;
+    };
+    IntegratorConfig tight;
+    tight.kind = IntegratorKind::RungeKuttaMerson;
+    tight.accuracy = 1e-8;
+    tight.constraint_tolerance = 1e-10;
+    std::vector<SimTK::Vec3> ref, p2, p1, pe;
+    BOOST_REQUIRE(run(tight, ref));
+    BOOST_REQUIRE_GT((ref.back() - ref.front()).norm(), 0.005);  // the push moved the pelvis
+    IntegratorConfig implicit2;
+    implicit2.kind = IntegratorKind::ImplicitDampingEuler;
+    implicit2.substep = 0.002;
+    IntegratorConfig implicit1 = implicit2;
+    implicit1.substep = 0.001;
+    IntegratorConfig explicit2;
+    explicit2.substep = 0.002;
+    BOOST_REQUIRE(run(implicit2, p2));
+    BOOST_REQUIRE(run(implicit1, p1));
+    const bool explicitOk = run(explicit2, pe);
+    const double e2 = maxError(p2, ref), e1 = maxError(p1, ref);
+    const double ee = explicitOk ? maxError(pe, ref) : INFINITY;
+    BOOST_TEST_INFO("max pelvis error: implicit 2 ms " << e2 << " m, 1 ms " << e1 << " m; semi-explicit 2 ms "
+                                                       << (explicitOk ? std::to_string(ee) + " m" : "diverged"));
+    BOOST_CHECK_LT(e2, 5e-3);
+    BOOST_CHECK_LT(e1, 0.7 * e2);
+    BOOST_CHECK_GT(ee, 0.1);
+}
