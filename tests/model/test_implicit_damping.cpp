@@ -137,6 +137,35 @@ BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_while_sli
     BOOST_CHECK_LT(err, 1e-5 * scale);
 }
 
+// In the air, every coordinate past a bound and moving (alternately above and below, as the joint
+// force test of test_dynamics.cpp): the limit stops' dissipation, the joint damping and the
+// servos' rate gains must match too.
+BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_past_the_joint_limits) {
+    ModelConfig c = test::withExo(ExoVariant::None);
+    c.contact.enabled = false;
+    auto sys = test::makeSystem(c);
+    SimTK::State s = sys->makeDefaultState();
+    std::array<double, 23> q{}, u{};
+    for (int i = 0; i < 23; ++i) {
+        const auto& h = sys->getCoordinates()[i];
+        q[i] = i % 2 ? h.range_high + 0.05 + 0.01 * i : h.range_low - 0.04 - 0.01 * i;
+        u[i] = 0.3 * std::sin(1.0 + i);
+    }
+    sys->setHumanState(s, SimTK::Transform(SimTK::Vec3(0, 2, 0)), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)),
+                       q.data(), u.data());
+    setPdCommands(*sys, s);
+    sys->getSystem().realize(s, SimTK::Stage::Velocity);
+    VelocityDamping lin;
+    sys->linearizeDamping(s, lin);
+    BOOST_CHECK(lin.stations.empty());
+    Eigen::MatrixXd K;
+    calcDampingMatrix(sys->getMatter(), s, lin, K);
+    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
+    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
+    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
+    BOOST_CHECK_LT(err, 1e-6 * scale);
+}
+
 // Standing under PD with a 100 N push (the bench's accuracy trial, bench/README.md), against
 // RK-Merson at 1e-8. ImplicitDampingEuler at 2 ms must stay within 5 mm and converge at first
 // order (1 ms: at most 0.7x the 2 ms error); semi-explicit Euler at 2 ms, the negative control,
@@ -193,4 +222,44 @@ BOOST_AUTO_TEST_CASE(implicit_damping_euler_follows_a_tight_reference_at_2ms_whe
     BOOST_CHECK_LT(e2, 5e-3);
     BOOST_CHECK_LT(e1, 0.7 * e2);
     BOOST_CHECK_GT(ee, 0.1);
+}
+
+// Rollouts branch from saved states (training, fall data, stability regions): on either fixed-step
+// kind, two runs restored from one snapshot must agree bit for bit (the implicit step keeps no
+// history between steps: it linearizes the state it is given).
+BOOST_AUTO_TEST_CASE(runs_restored_from_one_snapshot_agree_bit_for_bit_on_both_fixed_step_kinds) {
+    for (IntegratorKind kind : {IntegratorKind::SemiExplicitEuler, IntegratorKind::ImplicitDampingEuler}) {
+        ModelConfig c = test::withExo(ExoVariant::Sagittal);
+        c.integrator.kind = kind;
+        c.integrator.substep = kind == IntegratorKind::ImplicitDampingEuler ? 0.002 : 0.0005;
+        auto sys = test::makeSystem(c);
+        const SimTK::State s0 = sys->makeDefaultState();
+        std::array<double, 23> pose{};
+        sys->getCoordinateValues(s0, pose.data());
+        pose[0] = 0.4;  // the legs swing and the feet slide: contact and damping at work
+        pose[6] = -0.3;
+        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+        Simulation sim(*sys);
+        sim.initialize(s0);
+        sim.setPushes({Push{400.0, 0.5, 0.1, 0.05}});
+        ctrl.reset(*sys, sim.getState());
+        std::vector<JointCommand> commands;
+        auto advance = [&](int n) {
+            for (int k = 0; k < n; ++k) {
+                ctrl.compute(*sys, sim.getState(), commands);
+                sys->setJointCommands(sim.updCommandState(), commands);
+                BOOST_REQUIRE(sim.step() == StepStatus::Ok);
+            }
+            return sim.getState().getY();
+        };
+        advance(60);
+        const Snapshot snap = sim.saveSnapshot();
+        sim.restoreSnapshot(snap);
+        const SimTK::Vector a = advance(150);
+        sim.restoreSnapshot(snap);
+        const SimTK::Vector b = advance(150);
+        BOOST_TEST_INFO(toString(kind) << ": max |a - b| " << SimTK::max(SimTK::abs(a - b)));
+        BOOST_CHECK(SimTK::max(SimTK::abs(a - b)) == 0.0);
+        BOOST_CHECK_GT(SimTK::max(SimTK::abs(a - snap.state.getY())), 0.01);  // it moved
+    }
 }
