@@ -66,6 +66,22 @@ void setPdCommands(const HumanExoSystem& sys, SimTK::State& s) {
     sys.setJointCommands(s, commands);  // coordinate 5's servo saturates: its kd must drop out
 }
 
+// Linearizes `s` (commands set) and checks K against -df/du of Simbody's forces to `tolerance` of
+// its largest entry; returns the linearization and that entry.
+std::pair<VelocityDamping, double> checkLinearization(const HumanExoSystem& sys, SimTK::State& s, double tolerance) {
+    setPdCommands(sys, s);
+    sys.getSystem().realize(s, SimTK::Stage::Velocity);
+    VelocityDamping lin;
+    sys.linearizeDamping(s, lin);
+    Eigen::MatrixXd K;
+    calcDampingMatrix(sys.getMatter(), s, lin, K);
+    const Eigen::MatrixXd Kfd = numericalDamping(sys, s, 1e-6);
+    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
+    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
+    BOOST_CHECK_LT(err, tolerance * scale);
+    return {lin, scale};
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_composite_body_mass_matrix_equals_simbodys) {
@@ -97,18 +113,9 @@ BOOST_AUTO_TEST_CASE(the_composite_body_mass_matrix_equals_simbodys) {
 BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_with_the_feet_at_rest) {
     auto sys = test::makeSystem(test::withExo(ExoVariant::Sagittal));
     SimTK::State s = sys->makeDefaultState();  // standing, spheres pressed into the ground
-    setPdCommands(*sys, s);
-    sys->getSystem().realize(s, SimTK::Stage::Velocity);
-    VelocityDamping lin;
-    sys->linearizeDamping(s, lin);
+    const auto [lin, scale] = checkLinearization(*sys, s, 1e-5);
     BOOST_CHECK_EQUAL(lin.stations.size(), 8u);  // every sphere carries weight
     BOOST_CHECK_EQUAL(lin.mobilities.size(), 23u);
-    Eigen::MatrixXd K;
-    calcDampingMatrix(sys->getMatter(), s, lin, K);
-    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
-    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
-    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
-    BOOST_CHECK_LT(err, 1e-5 * scale);
     BOOST_CHECK_GT(scale, 1e3);  // the friction and the servos are in it
 }
 
@@ -124,17 +131,9 @@ BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_while_sli
     std::array<double, 23> q{}, u{};
     sys->getCoordinateValues(s, q.data());
     sys->setHumanState(s, X_GP, SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0.4, 0, 0.3)), q.data(), u.data());
-    setPdCommands(*sys, s);
-    sys->getSystem().realize(s, SimTK::Stage::Velocity);
-    VelocityDamping lin;
-    sys->linearizeDamping(s, lin);
-    BOOST_REQUIRE_EQUAL(lin.stations.size(), 8u);
-    Eigen::MatrixXd K;
-    calcDampingMatrix(sys->getMatter(), s, lin, K);
-    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
-    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
-    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
-    BOOST_CHECK_LT(err, 1e-5 * scale);
+    const auto [lin, scale] = checkLinearization(*sys, s, 1e-5);
+    BOOST_CHECK_EQUAL(lin.stations.size(), 8u);
+    BOOST_CHECK_GT(scale, 1e3);
 }
 
 // In the air, every coordinate past a bound and moving (alternately above and below, as the joint
@@ -153,17 +152,9 @@ BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_past_the_
     }
     sys->setHumanState(s, SimTK::Transform(SimTK::Vec3(0, 2, 0)), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)),
                        q.data(), u.data());
-    setPdCommands(*sys, s);
-    sys->getSystem().realize(s, SimTK::Stage::Velocity);
-    VelocityDamping lin;
-    sys->linearizeDamping(s, lin);
+    const auto [lin, scale] = checkLinearization(*sys, s, 1e-6);
     BOOST_CHECK(lin.stations.empty());
-    Eigen::MatrixXd K;
-    calcDampingMatrix(sys->getMatter(), s, lin, K);
-    const Eigen::MatrixXd Kfd = numericalDamping(*sys, s, 1e-6);
-    const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
-    BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
-    BOOST_CHECK_LT(err, 1e-6 * scale);
+    BOOST_CHECK_GT(scale, 10.0);
 }
 
 // Standing under PD with a 100 N push (the bench's accuracy trial, bench/README.md), against
