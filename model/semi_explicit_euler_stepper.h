@@ -1,5 +1,7 @@
 // Simbody's semi-explicit Euler step (SemiExplicitEulerIntegrator, fixed step), operation for
 // operation, without the Position realization that Simbody's version repeats in every sub-step.
+// Optionally (IntegratorKind::ImplicitDampingEuler) with the velocity update taken linearly
+// implicit in the system's stiff damping terms (velocity_damping.h); then it is no longer Simbody's.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 #include "model/simulation.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -24,9 +25,10 @@ std::unique_ptr<Integrator> makeIntegrator(const MultibodySystem& system, const 
     std::unique_ptr<Integrator> integ;
     switch (c.kind) {
         case IntegratorKind::SemiExplicitEuler:
-        case IntegratorKind::ImplicitDampingEuler:  // stepped by SemiExplicitEulerStepper instead
             integ = std::make_unique<SemiExplicitEulerIntegrator>(system, c.substep);
             break;
+        case IntegratorKind::ImplicitDampingEuler:  // Simbody has no such integrator
+            throw std::logic_error("makeIntegrator: implicit_damping_euler is stepped by SemiExplicitEulerStepper");
         case IntegratorKind::RungeKuttaMerson:
             integ = std::make_unique<RungeKuttaMersonIntegrator>(system);
             integ->setAccuracy(c.accuracy);
