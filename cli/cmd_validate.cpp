@@ -71,9 +71,15 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
                                  ? fmt::format("; its phase reset at each landing, {} of {} landings", ctrl.getTask().getPhaseResets(),
                                                ctrl.getTask().getPhaseResets() + ctrl.getTask().getPhaseResetsSkipped())
                                  : std::string();
+    // The simulation it ran on, when not the model's default (the gait depends on it: bench/README.md,
+    // "Implicit damping").
+    const model::IntegratorConfig& ic = sys.getConfig().integrator;
+    const std::string integ = ic.kind == model::IntegratorConfig{}.kind && ic.substep == model::IntegratorConfig{}.substep
+                                  ? std::string()
+                                  : fmt::format("; simulated by {} at {:g} ms", model::toString(ic.kind), 1e3 * ic.substep);
     motion = fmt::format("walking policy {} (20 s from {}; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N "
-                         "forward at 12 s, 300 N backward at 16 s, 50 ms each{})",
-                         dir, from, sync);
+                         "forward at 12 s, 300 N backward at 16 s, 50 ms each{}{})",
+                         dir, from, sync, integ);
     return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 

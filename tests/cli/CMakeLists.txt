@@ -126,9 +126,10 @@ add_test(NAME cli_simulate_reports_phase_resets
 set_tests_properties(cli_simulate_reports_phase_resets PROPERTIES LABELS unit)
 
 # The integrator: --integrator/--substep choose it, a walker's [env] integrator/substep is its
-# default, simulate --json says which ran; a sub-step that does not divide 2 ms exits 2 naming it.
+# default, simulate --json says which ran and validate's motion names it; a sub-step that does not
+# divide 2 ms exits 2 naming it.
 add_test(NAME cli_simulate_integrator
-  COMMAND sh -c "set -e; \"$0\" simulate --controller stand --duration 0.2 --json > d.json; grep -q '\"integrator\": \"semi_explicit_euler\"' d.json; \"$0\" simulate --controller stand --duration 0.2 --integrator implicit_damping_euler --substep 0.002 --json > i.json; grep -q '\"integrator\": \"implicit_damping_euler\"' i.json; grep -q '\"substep_s\": 0.002' i.json; grep -q '\"fell\": false' i.json; rm -rf pi; mkdir pi; cp \"$1/policy.exgp\" pi/; sed 's/^exo = /integrator = \"implicit_damping_euler\"\\nsubstep = 0.001\\nexo = /' \"$1/train_config.toml\" > pi/train_config.toml; \"$0\" simulate --policy pi --duration 0.1 --json > p.json; grep -q '\"integrator\": \"implicit_damping_euler\"' p.json; grep -q '\"substep_s\": 0.001' p.json; rc=0; \"$0\" simulate --controller stand --duration 0.1 --substep 0.0007 2>e.txt || rc=$?; test $rc -eq 2; grep -q 'substep' e.txt"
+  COMMAND sh -c "set -e; \"$0\" simulate --controller stand --duration 0.2 --json > d.json; grep -q '\"integrator\": \"semi_explicit_euler\"' d.json; \"$0\" simulate --controller stand --duration 0.2 --integrator implicit_damping_euler --substep 0.002 --json > i.json; grep -q '\"integrator\": \"implicit_damping_euler\"' i.json; grep -q '\"substep_s\": 0.002' i.json; grep -q '\"fell\": false' i.json; rm -rf pi; mkdir pi; cp \"$1/policy.exgp\" pi/; sed 's/^exo = /integrator = \"implicit_damping_euler\"\\nsubstep = 0.001\\nexo = /' \"$1/train_config.toml\" > pi/train_config.toml; \"$0\" simulate --policy pi --duration 0.1 --json > p.json; grep -q '\"integrator\": \"implicit_damping_euler\"' p.json; grep -q '\"substep_s\": 0.001' p.json; rc=0; \"$0\" validate --policy pi --trials 1 --suite gait_cycle --no-figures --out val > v.txt 2>&1 || rc=$?; test $rc -le 1; grep -q 'simulated by implicit_damping_euler at 1 ms' val/metrics.json; rc=0; \"$0\" simulate --controller stand --duration 0.1 --substep 0.0007 2>e.txt || rc=$?; test $rc -eq 2; grep -q 'substep' e.txt"
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk)
 set_tests_properties(cli_simulate_integrator PROPERTIES LABELS unit)
 
