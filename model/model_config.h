@@ -73,7 +73,7 @@ struct JointLimitConfig {
 /// SemiExplicitEuler: Simbody's fixed-step scheme (ExoGuard's lean stepper), the default.
 /// ImplicitDampingEuler: the same with the contact friction and dissipation and the joint damping
 /// taken linearly implicit in the velocity update (model/velocity_damping.h): a different
-/// simulation, for longer sub-steps (bench/README.md, "Which forces limit the sub-step").
+/// simulation, for longer sub-steps (bench/README.md, "Implicit damping").
 enum class IntegratorKind { SemiExplicitEuler, ImplicitDampingEuler, RungeKuttaMerson, CPodes };
 const char* toString(IntegratorKind k);
 /// The kind named by toString's text; InputError naming `what` otherwise.

@@ -2,7 +2,7 @@
 // velocity update they allow (IntegratorKind::ImplicitDampingEuler).
 //
 // Why: at sub-steps of 1 ms or more, semi-explicit Euler goes wrong on two damping terms of this
-// model, not on its springs (bench/README.md, "Which forces limit the sub-step"): the friction of
+// model, not on its springs (bench/README.md, "Implicit damping"): the friction of
 // the contact spheres, viscous below the 0.1 m/s transition velocity, and the joints' damping
 // against small inertias (the foot about its long axis). MuJoCo's Euler and DART take joint damping
 // implicitly for the same reason. Here each such term is written f(u) ~ f(u0) - K (u - u0) with
