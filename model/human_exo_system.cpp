@@ -94,10 +94,33 @@ public:
     Vector& updCommands(State& s) const {
         return Value<Vector>::updDowncast(m_forces.updDiscreteVariable(s, m_index)).upd();
     }
+    static double servoUnclamped(const Vector& c, int i, double q, double u) {
+        const int k = kCommandFields * i;
+        return c[k + 2] * (c[k] - q) + c[k + 3] * (c[k + 1] - u) + c[k + 4];
+    }
     static double servo(const Vector& c, int i, double q, double u) {
         const int k = kCommandFields * i;
-        const double tau = c[k + 2] * (c[k] - q) + c[k + 3] * (c[k + 1] - u) + c[k + 4];
-        return std::clamp(tau, -c[k + 5], c[k + 5]);
+        return std::clamp(servoUnclamped(c, i, q, u), -c[k + 5], c[k + 5]);
+    }
+    // -d f/d u of each coordinate's terms (HumanExoSystem::linearizeDamping): the damper, the
+    // servo's rate gain while it is not saturated, and the stop's dissipation while it pushes back.
+    void linearize(const State& s, VelocityDamping& out) const {
+        const Vector& c = getCommands(s);
+        const Vector &q = s.getQ(), &u = s.getU(), &qdot = s.getQDot();
+        for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
+            const Passive& p = m_passive[i];
+            const double qi = q[m_qIndex[i]], ui = u[m_uIndex[i]];
+            const int k = kCommandFields * i;
+            double d = std::max(0.0, p.damping);
+            if (std::abs(servoUnclamped(c, i, qi, ui)) < c[k + 5]) d += std::max(0.0, c[k + 3]);
+            if (p.stop_k > 0 && p.stop_d > 0) {  // -k x (1 +- d qdot), never pulling
+                const double x = qi > p.high ? qi - p.high : qi < p.low ? qi - p.low : 0.0;
+                const double qd = qdot[m_qIndex[i]];
+                const double f = x > 0 ? -(p.stop_k * x * (1 + p.stop_d * qd)) : -(p.stop_k * x * (1 - p.stop_d * qd));
+                if ((x > 0 && f < 0) || (x < 0 && f > 0)) d += p.stop_k * std::abs(x) * p.stop_d;
+            }
+            if (d > 0) out.mobilities.push_back({m_uIndex[i], d});
+        }
     }
     double torque(const State& s, int i) const {  // the servo's alone
         return servo(getCommands(s), i, s.getQ()[m_qIndex[i]], s.getU()[m_uIndex[i]]);
@@ -670,24 +693,7 @@ void HumanExoSystem::linearizeDamping(const State& s, VelocityDamping& out) cons
             out.stations.push_back(st);
         }
     }
-    const Vector& cmd = m_servo->getCommands(s);
-    const Vector &q = s.getQ(), &u = s.getU();
-    for (std::size_t i = 0; i < m_coords.size(); ++i) {
-        const JointPassive& p = m_passive[i];
-        const MobilizedBody& mb = m_matter.getMobilizedBody(m_coords[i].mobod);
-        const int qi = mb.getFirstQIndex(s) + m_coords[i].which, ui = mb.getFirstUIndex(s) + m_coords[i].which;
-        double d = std::max(0.0, p.damping);
-        const int kc = kCommandFields * static_cast<int>(i);
-        const double tau = cmd[kc + 2] * (cmd[kc] - q[qi]) + cmd[kc + 3] * (cmd[kc + 1] - u[ui]) + cmd[kc + 4];
-        if (std::abs(tau) < cmd[kc + 5]) d += std::max(0.0, cmd[kc + 3]);
-        if (p.stop_k > 0 && p.stop_d > 0) {  // -k x (1 +- d qdot) while it pushes back
-            const double x = q[qi] > p.high ? q[qi] - p.high : q[qi] < p.low ? q[qi] - p.low : 0.0;
-            const double qd = s.getQDot()[qi];
-            const double f = x > 0 ? -(p.stop_k * x * (1 + p.stop_d * qd)) : -(p.stop_k * x * (1 - p.stop_d * qd));
-            if ((x > 0 && f < 0) || (x < 0 && f > 0)) d += p.stop_k * std::abs(x) * p.stop_d;
-        }
-        if (d > 0) out.mobilities.push_back({ui, d});
-    }
+    m_servo->linearize(s, out);
 }
 
 double HumanExoSystem::calcLowestNonFootHeight(const State& s) const {

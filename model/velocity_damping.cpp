@@ -38,30 +38,33 @@ Vec6 aboutOrigin(const SimTK::SpatialVec& H, const SimTK::Vec3& p) {
     return out;
 }
 
-// The mobilities' hinge columns about the ground origin (6 x nu) and each u's body.
-void hingeColumns(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, Eigen::Matrix<double, 6, Eigen::Dynamic>& S,
-                  std::vector<int>& bodyOfU) {
-    const int nu = s.getNU();
-    S.resize(6, nu);
-    bodyOfU.assign(nu, 0);
-    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+}  // namespace
+
+void calcTreeHinges(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, TreeHinges& tree) {
+    const int nu = s.getNU(), nb = matter.getNumBodies();
+    tree.S.resize(6, nu);
+    tree.bodyOfU.assign(nu, 0);
+    tree.parent.assign(nb, 0);
+    tree.firstU.assign(nb, 0);
+    tree.numU.assign(nb, 0);
+    for (SimTK::MobilizedBodyIndex b(1); b < nb; ++b) {
         const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
+        tree.parent[b] = mb.getParentMobilizedBody().getMobilizedBodyIndex();
+        if (tree.parent[b] >= b) throw std::logic_error("calcTreeHinges: a parent body numbered after its child");
         const int nub = mb.getNumU(s), u0 = mb.getFirstUIndex(s);
+        tree.firstU[b] = u0;
+        tree.numU[b] = nub;
         const SimTK::Vec3& p = mb.getBodyOriginLocation(s);
         for (int j = 0; j < nub; ++j) {
-            S.col(u0 + j) = aboutOrigin(mb.getHCol(s, SimTK::MobilizerUIndex(j)), p);
-            bodyOfU[u0 + j] = b;
+            tree.S.col(u0 + j) = aboutOrigin(mb.getHCol(s, SimTK::MobilizerUIndex(j)), p);
+            tree.bodyOfU[u0 + j] = b;
         }
     }
 }
 
-}  // namespace
-
-void calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, Eigen::MatrixXd& M) {
+void calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const TreeHinges& tree,
+                    Eigen::MatrixXd& M) {
     const int nu = s.getNU(), nb = matter.getNumBodies();
-    Eigen::Matrix<double, 6, Eigen::Dynamic> S;
-    std::vector<int> bodyOfU;
-    hingeColumns(matter, s, S, bodyOfU);
     // Composite inertias, children first: Simbody numbers a parent before its children.
     std::vector<Mat6> Ic(nb, Mat6::Zero());
     for (SimTK::MobilizedBodyIndex b(1); b < nb; ++b) {
@@ -72,41 +75,30 @@ void calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::St
         const SimTK::Mat33 Ic_G = R_GB * mp.calcCentralInertia().toMat33() * ~R_GB;
         Ic[b] = inertiaAboutOrigin(mp.getMass(), c_G, Ic_G);
     }
-    std::vector<int> parent(nb, 0);
-    for (SimTK::MobilizedBodyIndex b(1); b < nb; ++b) parent[b] = matter.getMobilizedBody(b).getParentMobilizedBody().getMobilizedBodyIndex();
-    for (int b = nb - 1; b >= 1; --b) {
-        if (parent[b] >= b) throw std::logic_error("calcMassMatrix: a parent body numbered after its child");
-        if (parent[b] > 0) Ic[parent[b]] += Ic[b];
-    }
+    for (int b = nb - 1; b >= 1; --b)
+        if (tree.parent[b] > 0) Ic[tree.parent[b]] += Ic[b];
     M.setZero(nu, nu);
     for (int j = 0; j < nu; ++j) {
-        const Vec6 F = Ic[bodyOfU[j]] * S.col(j);
+        const Vec6 F = Ic[tree.bodyOfU[j]] * tree.S.col(j);
         // j's own body's mobilities, then every ancestor's: the u of a body are contiguous.
-        for (int a = bodyOfU[j]; a > 0; a = parent[a]) {
-            const SimTK::MobilizedBody& ma = matter.getMobilizedBody(SimTK::MobilizedBodyIndex(a));
-            const int u0 = ma.getFirstUIndex(s), nua = ma.getNumU(s);
-            for (int k = u0; k < u0 + nua; ++k) {
-                const double mjk = S.col(k).dot(F);
+        for (int a = tree.bodyOfU[j]; a > 0; a = tree.parent[a])
+            for (int k = tree.firstU[a]; k < tree.firstU[a] + tree.numU[a]; ++k) {
+                const double mjk = tree.S.col(k).dot(F);
                 M(j, k) = mjk;
                 M(k, j) = mjk;
             }
-        }
     }
 }
 
-void calcDampingMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const VelocityDamping& damping,
-                       Eigen::MatrixXd& K) {
+void calcDampingMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const TreeHinges& tree,
+                       const VelocityDamping& damping, Eigen::MatrixXd& K) {
     const int nu = s.getNU();
     std::vector<SimTK::MobilizedBodyIndex> bodies;
     std::vector<Mat6, Eigen::aligned_allocator<Mat6>> gammaO;
-    std::vector<int> chain;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> Sc;
     K.setZero(nu, nu);
     // Stations: each body's blocks on its spatial velocity about the ground origin, summed
     // (v_S = v_O + w x p_GS = v_O - [p_GS]x w), then K += S_chain^T Gamma_O S_chain over the
     // body's and its ancestors' mobilities.
-    bodies.clear();
-    gammaO.clear();
     for (const auto& st : damping.stations) {
         std::size_t b = 0;
         while (b < bodies.size() && bodies[b] != st.body) ++b;
@@ -120,18 +112,13 @@ void calcDampingMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK:
         T.rightCols<3>() = Eigen::Matrix3d::Identity();
         gammaO[b].noalias() += T.transpose() * st.Gamma * T;
     }
+    std::vector<int> chain;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
         chain.clear();
-        Sc.resize(6, 0);
-        for (SimTK::MobilizedBodyIndex a = bodies[b]; a > 0;
-             a = matter.getMobilizedBody(a).getParentMobilizedBody().getMobilizedBodyIndex()) {
-            const SimTK::MobilizedBody& ma = matter.getMobilizedBody(a);
-            for (int k = 0; k < ma.getNumU(s); ++k) {
-                chain.push_back(ma.getFirstUIndex(s) + k);
-                Sc.conservativeResize(6, Sc.cols() + 1);
-                Sc.col(Sc.cols() - 1) = aboutOrigin(ma.getHCol(s, SimTK::MobilizerUIndex(k)), ma.getBodyOriginLocation(s));
-            }
-        }
+        for (int a = bodies[b]; a > 0; a = tree.parent[a])
+            for (int k = tree.firstU[a]; k < tree.firstU[a] + tree.numU[a]; ++k) chain.push_back(k);
+        Eigen::Matrix<double, 6, Eigen::Dynamic> Sc(6, chain.size());
+        for (std::size_t c = 0; c < chain.size(); ++c) Sc.col(c) = tree.S.col(chain[c]);
         const Eigen::MatrixXd Kc = Sc.transpose() * gammaO[b] * Sc;
         for (std::size_t i = 0; i < chain.size(); ++i)
             for (std::size_t j = 0; j < chain.size(); ++j) K(chain[i], chain[j]) += Kc(i, j);
@@ -143,8 +130,9 @@ void ImplicitDampingSolver::apply(const SimTK::SimbodyMatterSubsystem& matter, c
                                   const VelocityDamping& damping, SimTK::Vector& dv) {
     if (damping.empty()) return;
     const int nu = s.getNU();
-    calcMassMatrix(matter, s, m_M);
-    calcDampingMatrix(matter, s, damping, m_K);
+    calcTreeHinges(matter, s, m_tree);  // once, for both matrices
+    calcMassMatrix(matter, s, m_tree, m_M);
+    calcDampingMatrix(matter, s, m_tree, damping, m_K);
     Eigen::VectorXd y(nu);
     for (int c = 0; c < nu; ++c) y[c] = dv[c];
     m_M.noalias() += h * m_K;  // M + h K, symmetric positive definite

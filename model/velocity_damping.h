@@ -43,18 +43,30 @@ public:
     virtual void linearizeDamping(const SimTK::State& s, VelocityDamping& out) const = 0;
 };
 
+/// The mobilities' hinge columns S (6 x nu: angular, then linear at the ground origin, in G) with
+/// each u's body, each body's parent and u slots: what both matrices below are built from, so a
+/// step computes them once. Needs Stage::Position.
+struct TreeHinges {
+    Eigen::Matrix<double, 6, Eigen::Dynamic> S;
+    std::vector<int> bodyOfU;        ///< MobilizedBodyIndex of each u
+    std::vector<int> parent;         ///< per body; Simbody numbers a parent before its children
+    std::vector<int> firstU, numU;   ///< per body: its u are firstU .. firstU + numU - 1
+};
+void calcTreeHinges(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, TreeHinges& tree);
+
 /// The tree's mass matrix M(q) by the composite-rigid-body algorithm, with every spatial quantity
 /// about the ground origin in G (so composite inertias add without shifts): M_jk = S_j^T Ic_b S_k
 /// for mobility j of body b and k of b or an ancestor. O(n d) for depth d, where Simbody's calcM
-/// makes n O(n) passes. Needs Stage::Position. Rows and columns in the State's u order.
-void calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, Eigen::MatrixXd& M);
+/// makes n O(n) passes. Rows and columns in the State's u order.
+void calcMassMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const TreeHinges& tree,
+                    Eigen::MatrixXd& M);
 
 /// K = sum J_S^T Gamma_S J_S + diag(d) of `damping` (nu x nu, symmetric positive semi-definite).
 /// Each body's station blocks are summed into one 6x6 block on the body's spatial velocity about
 /// the ground origin (the same J^T Gamma J, since v_S = v_O + w x p_GS), then spread over the
-/// mobilities of the body and its ancestors. Needs Stage::Position.
-void calcDampingMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const VelocityDamping& damping,
-                       Eigen::MatrixXd& K);
+/// mobilities of the body and its ancestors.
+void calcDampingMatrix(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const TreeHinges& tree,
+                       const VelocityDamping& damping, Eigen::MatrixXd& K);
 
 /// Solves (M + h K) du = M dv for du, the linearly implicit velocity change of a step h from the
 /// explicit one dv = h udot0 (udot0 from the full model, constraints included):
@@ -68,6 +80,7 @@ public:
                const VelocityDamping& damping, SimTK::Vector& dv);
 
 private:
+    TreeHinges m_tree;
     Eigen::MatrixXd m_M, m_K;
     Eigen::LLT<Eigen::MatrixXd> m_llt;
 };

@@ -74,7 +74,9 @@ std::pair<VelocityDamping, double> checkLinearization(const HumanExoSystem& sys,
     VelocityDamping lin;
     sys.linearizeDamping(s, lin);
     Eigen::MatrixXd K;
-    calcDampingMatrix(sys.getMatter(), s, lin, K);
+    TreeHinges tree;
+    calcTreeHinges(sys.getMatter(), s, tree);
+    calcDampingMatrix(sys.getMatter(), s, tree, lin, K);
     const Eigen::MatrixXd Kfd = numericalDamping(sys, s, 1e-6);
     const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
     BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
@@ -93,7 +95,9 @@ BOOST_AUTO_TEST_CASE(the_composite_body_mass_matrix_equals_simbodys) {
         SimTK::Matrix Ms;
         sys->getMatter().calcM(s, Ms);
         Eigen::MatrixXd M;
-        calcMassMatrix(sys->getMatter(), s, M);
+        TreeHinges tree;
+        calcTreeHinges(sys->getMatter(), s, tree);
+        calcMassMatrix(sys->getMatter(), s, tree, M);
         BOOST_REQUIRE_EQUAL(M.rows(), Ms.nrow());
         double worst = 0, largest = 0;
         for (int i = 0; i < Ms.nrow(); ++i)
