@@ -21,7 +21,8 @@ Runner addModelCommand(CLI::App& app) {
         nlohmann::json j;
         j["model"] = h.name;
         j["source"] = h.source;
-        j["exo"] = flags->exo;
+        const std::string exoName = model::toString(sys->getConfig().exo.variant);  // --model-config may set it
+        j["exo"] = exoName;
         j["dof"] = sys->numHumanDofs();
         j["actuated_dof"] = model::HumanExoSystem::kNumActuated;
         j["system_mobilities"] = sys->getMatter().getNumMobilities();
@@ -29,6 +30,7 @@ Runner addModelCommand(CLI::App& app) {
         j["exo_mass_kg"] = sys->getExoMass();
         j["exo_actuators"] = sys->numExoActuators();
         j["exo_torque_limit_Nm"] = sys->getConfig().exo.torque_limit;
+        j["parameters"] = model::getModelParameters(sys->getConfig());  // by setModelParameter path, SI
         j["constraint_equations"] = sys->numConstraintEquations();
         for (const auto& b : h.bodies) {
             const auto I = model::boxInertia(b.mass, b.inertia_box);
@@ -47,7 +49,7 @@ Runner addModelCommand(CLI::App& app) {
         if (*json) {
             std::cout << j.dump(2) << "\n";
         } else {
-            fmt::print("{} ({}), exo: {}\n", h.name, h.source, flags->exo);
+            fmt::print("{} ({}), exo: {}\n", h.name, h.source, exoName);
             fmt::print("  DoF {} ({} actuated), human {:.3f} kg, exo {:.3f} kg, {} constraint equations\n",
                        sys->numHumanDofs(), model::HumanExoSystem::kNumActuated, sys->getHumanMass(),
                        sys->getExoMass(), sys->numConstraintEquations());

@@ -90,6 +90,11 @@ Runner addSimulateCommand(CLI::App& app) {
             if (exoOption->count() == 0 && !device) f->model.exo = walker->task.exo;
         }
         auto sys = f->model.build(walker ? learning::makeWalkerModelConfig(walker->task) : model::ModelConfig{});
+        const std::string exoName = model::toString(sys->getConfig().exo.variant);  // --model-config may set it
+        if (device && exoName != device->config.actuation)
+            throw InputError(fmt::format("--model-config {} sets exo variant {}, but --device {} was trained for "
+                                         "actuation {}", f->model.model_config, exoName, f->device,
+                                         device->config.actuation));
         model::Simulation sim(*sys);
         SimTK::State s = sys->makeDefaultState();
         std::unique_ptr<controllers::HumanController> human;
@@ -145,7 +150,7 @@ Runner addSimulateCommand(CLI::App& app) {
         j["max_exo_torque_Nm"] = r.max_exo_torque;
         j["sim_seconds"] = r.sim_seconds;
         j["wall_seconds"] = r.wall_seconds;
-        j["exo"] = f->model.exo;
+        j["exo"] = exoName;
         j["integrator"] = model::toString(sys->getConfig().integrator.kind);
         j["substep_s"] = sys->getConfig().integrator.substep;
         j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;

@@ -68,7 +68,7 @@ Runner addTuneCommand(CLI::App& app) {
             config, base, [&](const validation::TuneModel& m) { return buildTuneTrial(config, m); }, winter, std::cout);
         const int rc = validation::writeTuneOutputs(config, base, result, winter, f->out, !f->no_figures, std::cout,
                                                     std::cerr);
-        std::cout << fmt::format("wrote {}/tuned_parameters.toml, tune_result.json, index.html\n", f->out);
+        std::cout << fmt::format("wrote {}/tuned_parameters.toml, model_tuned.toml (for --model-config), tune_result.json, index.html\n", f->out);
         return rc == 2 ? 2 : 0;
     };
 }

@@ -1,4 +1,5 @@
-// Building the model from the common flags (--model FILE, --exo VARIANT).
+// Building the model from the common flags (--model FILE, --model-config FILE, --exo VARIANT,
+// --integrator, --substep).
 #pragma once
 
 #include <memory>
@@ -14,13 +15,19 @@ namespace exoguard::cli {
 std::string humanDescriptionFile(const std::string& model_file);
 
 struct ModelFlags {
-    std::string model_file;       ///< empty: the shipped kima port
+    std::string model_file;       ///< empty: --model-config's human_file, else the shipped kima port
+    std::string model_config;     ///< a TOML file's [model] table (model::readModelConfigFile); empty: none
     std::string exo = "none";
     std::string integrator;       ///< empty: base's (the model's, or a walker's [env] integrator)
     double substep = 0;           ///< [s]; 0: base's
     void add(CLI::App& cmd);
-    /// `base` with the flags applied: --exo always, --integrator and --substep when given.
+    /// `base`, then --model-config's [model] table over it, then the flags given: --exo unless
+    /// it was left to its default and the file sets the variant, --integrator and --substep when
+    /// given, --model over the file's human_file.
     std::unique_ptr<model::HumanExoSystem> build(model::ModelConfig base = {}) const;
+
+private:
+    CLI::Option* m_exoOption = nullptr;
 };
 
 }  // namespace exoguard::cli

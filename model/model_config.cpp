@@ -1,6 +1,7 @@
 #include "model/model_config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -105,6 +106,13 @@ void setModelParameter(ModelConfig& config, const std::string& path, double valu
     it->second.ref(config) = value;
 }
 
+std::map<std::string, double> getModelParameters(const ModelConfig& config) {
+    ModelConfig copy = config;
+    std::map<std::string, double> out;
+    for (const auto& [path, p] : parameterTable()) out[path] = p.ref(copy);
+    return out;
+}
+
 void validate(const ModelConfig& config) {
     ModelConfig copy = config;
     for (const auto& [path, p] : parameterTable()) checkRange(path, p.ref(copy), p);
@@ -133,7 +141,7 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
         for (const auto& [path, p] : parameterTable()) {
             if (path.rfind(section + ".", 0) != 0) continue;
             const std::string key = path.substr(section.size() + 1);
-            if (sub->has(key)) setModelParameter(c, path, sub->requireDouble(key));
+            if (sub->has(key)) p.ref(c) = sub->requireDoubleIn(key, p.low, p.high, p.unit);
         }
         extra(*sub);
         sub->finish();
@@ -153,6 +161,21 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
     });
     readSection("fall", [&](StrictTable& s) { c.fall.non_foot_contact = s.getBool("non_foot_contact", c.fall.non_foot_contact); });
     validate(c);
+}
+
+void readModelConfigFile(const std::string& path, ModelConfig& c) {
+    const toml::table root = parseTomlFile(path);
+    StrictTable top(root, path, "");
+    auto model = top.getTable("model");
+    if (!model)
+        throw InputError(fmt::format("{}: no [model] table: expected one with any of human_file, [model.exo], "
+                                     "[model.contact], [model.limits], [model.integrator], [model.fall]", path));
+    const std::string before = c.human_file;
+    readModelConfig(*model, c);
+    model->finish();
+    top.finish();
+    if (c.human_file != before && !c.human_file.empty() && std::filesystem::path(c.human_file).is_relative())
+        c.human_file = (std::filesystem::path(path).parent_path() / c.human_file).lexically_normal().string();
 }
 
 }  // namespace exoguard::model

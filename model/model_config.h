@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 
 namespace exoguard {
@@ -106,12 +107,22 @@ struct ModelConfig {
 };
 
 /// Reads the [model] section of a config (keys: human_file, [exo], [contact], [limits],
-/// [integrator], [fall]); unknown keys and out-of-range values are InputErrors.
+/// [integrator], [fall]) over `config`; unknown keys and out-of-range values are InputErrors
+/// naming the file, line and key. human_file is taken as written.
 void readModelConfig(StrictTable& table, ModelConfig& config);
+
+/// Reads the [model] table of the TOML file `path` over `config` (readModelConfig), as
+/// `--model-config` and `exoguard tune`'s model_tuned.toml use it. A relative human_file is
+/// resolved against the file's directory, as OpenSim resolves a model's geometry paths, so the
+/// file can move with what it names. The file may hold nothing but [model].
+/// @throws InputError for a missing file, a syntax error, no [model] table or any bad key.
+void readModelConfigFile(const std::string& path, ModelConfig& config);
 
 /// Sets a numeric parameter by its path ("contact.stiffness", "exo.torque_limit", ...).
 /// @throws InputError for an unknown path or a value out of range.
 void setModelParameter(ModelConfig& config, const std::string& path, double value);
+/// Every numeric parameter setModelParameter takes, by path, with its value in `config`.
+std::map<std::string, double> getModelParameters(const ModelConfig& config);
 /// Checks every field against its bounds (InputError naming the field).
 void validate(const ModelConfig& config);
 

@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <ostream>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -296,6 +300,38 @@ bool isAngle(const std::string& signal) { return signal.find("moment") == std::s
 
 }  // namespace
 
+namespace {
+// model_tuned.toml: the tuned model as one --model-config file. Its model.* parameters by section
+// (model.contact.stiffness -> [model.contact] stiffness), and the human file: human_tuned.toml
+// beside it when human.* was tuned (a relative human_file is read against the file's directory),
+// else the config's own, absolute.
+void writeTunedModelConfig(const TuneConfig& config, const TuneResult& r, bool human_tuned,
+                           const std::filesystem::path& path) {
+  std::map<std::string, std::vector<std::pair<std::string, double>>> sections;
+  for (size_t i = 0; i < config.parameters.size(); ++i) {
+    const std::string& p = config.parameters[i].path;
+    if (!isModelPath(p)) continue;
+    const std::string rest = p.substr(6);  // "contact.stiffness"
+    const auto dot = rest.find('.');
+    sections[rest.substr(0, dot)].push_back({rest.substr(dot + 1), r.best[i]});
+  }
+  std::ofstream f(path);
+  f << fmt::format("# exoguard tune --config {}: the tuned model, for --model-config (exoguard simulate, exoguard "
+                   "model)\n# objective before {:.9g}, after {:.9g}; every parameter not named here is the model's "
+                   "default\n[model]\n",
+                   config.file, r.before.objective, r.after.objective);
+  if (human_tuned)
+    f << "human_file = \"human_tuned.toml\"\n";
+  else if (!config.human_file.empty())
+    f << "human_file = " << toml::value<std::string>(std::filesystem::absolute(config.human_file).lexically_normal().string())
+      << "\n";  // toml++ quotes and escapes it
+  for (const auto& [section, keys] : sections) {
+    f << fmt::format("[model.{}]\n", section);
+    for (const auto& [key, value] : keys) f << fmt::format("{} = {:.17g}\n", key, value);
+  }
+}
+}  // namespace
+
 int writeTuneOutputs(const TuneConfig& config, const TuneModel& base, const TuneResult& r,
                      const WinterReference& winter, const std::filesystem::path& dir, bool make_figures,
                      std::ostream& out, std::ostream& err) {
@@ -320,6 +356,7 @@ int writeTuneOutputs(const TuneConfig& config, const TuneModel& base, const Tune
                           fmt::format("{} with the parameters of exoguard tune --config {}\n(see tuned_parameters.toml)",
                                       base.human.name, config.file));
   }
+  writeTunedModelConfig(config, r, anyHuman, dir / "model_tuned.toml");
   nlohmann::json j;
   j["config"] = config.file;
   j["solver"] = getOptimizerKindName(config.solver);

@@ -128,7 +128,8 @@ TuneResult runTuning(const TuneConfig& config, const TuneModel& base, const Tria
                      const WinterReference& winter, std::ostream& out);
 
 /// Writes DIR/tuned_parameters.toml (path = value, with before/after objective in comments),
-/// DIR/tune_result.json, DIR/human_tuned.toml when human.* parameters were tuned, and the report
+/// DIR/tune_result.json, DIR/human_tuned.toml when human.* parameters were tuned, DIR/model_tuned.toml
+/// (the tuned model for --model-config: its model.* parameters and human file), and the report
 /// (DIR/index.html, figures/) with one section: before/after curves against Winter, objective
 /// before/after per term. @return the exit code of the report run (0 / 2).
 int writeTuneOutputs(const TuneConfig& config, const TuneModel& base, const TuneResult& result,

@@ -68,7 +68,13 @@ add_test(NAME cli_analyze_floquet_rimless_wheel
 add_test(NAME cli_scale_winter_table_a1
   COMMAND sh -c "rm -rf cli_scale_out; \"$0\" scale --markers \"$1\" --mass 56.7 --height 1.62 --out cli_scale_out --no-figures --json > scale.json && grep -q '\"pearson_r\"' scale.json && \"$0\" simulate --model cli_scale_out/model.toml --duration 0.1 --json | grep -q '\"fell\": false'"
   ${EXO} ${PROJECT_SOURCE_DIR}/reference_data/winter2009_tableA1/tableA1_markers.csv)
-set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rimless_wheel cli_scale_winter_table_a1 PROPERTIES LABELS unit)
+# tune's model_tuned.toml is the tuned model: --model-config builds it back with tune's best values
+# (a model.* and a human.* parameter), simulate runs on it, and a misspelt key exits 2 naming it.
+add_test(NAME cli_tune_model_config_roundtrip
+  COMMAND sh -c "set -e; rm -rf rt; \"$0\" tune --config \"$1\" --out rt --no-figures > t.txt; grep -q 'human_file = \"human_tuned.toml\"' rt/model_tuned.toml; \"$0\" model --model-config rt/model_tuned.toml --json > m.json; python3 \"$2\" rt/tune_result.json m.json; \"$0\" simulate --controller stand --duration 0.1 --model-config rt/model_tuned.toml --exo sagittal --json | grep -q '\"fell\": false'; printf '[model.contact]\\nstifness = 1e6\\n' > bad.toml; rc=0; \"$0\" model --model-config bad.toml 2>e.txt || rc=$?; test $rc -eq 2; grep -q 'bad.toml:2' e.txt; grep -q stifness e.txt"
+  ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/tune_model_roundtrip.toml ${CMAKE_CURRENT_SOURCE_DIR}/check_model_tuned.py)
+set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rimless_wheel cli_scale_winter_table_a1
+  cli_tune_model_config_roundtrip PROPERTIES LABELS unit)
 # Stability regions (issue 9): the same region with 1 and 2 MPI ranks (directions spread over the ranks).
 add_test(NAME cli_stability_1_and_2_ranks
   COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 200 --max 800 --warmup 0 --settle 1.2 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt; grep -E '\"(count|min|median|p95|max|settle_s)\":' stab1.json > d1.txt; grep -E '\"(count|min|median|p95|max|settle_s)\":' stab2.json > d2.txt; grep -q '\"settle_s\": 1.2' d1.txt; cmp d1.txt d2.txt; grep -A2 '\"simulated_seconds\"' stab1.json > s1.txt; grep -A2 '\"simulated_seconds\"' stab2.json > s2.txt; grep -q survived s1.txt; cmp s1.txt s2.txt"

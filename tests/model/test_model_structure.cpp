@@ -83,3 +83,74 @@ BOOST_AUTO_TEST_CASE(bad_model_files_name_field_and_value) {
     BOOST_CHECK(e3.find("unknown key 'width'") != std::string::npos);
     BOOST_CHECK(loadError(good).empty());
 }
+
+namespace {
+std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+    return path;
+}
+std::string modelConfigError(const std::string& text) {
+    const auto p = writeFile(std::filesystem::temp_directory_path() / "exoguard_test_model_config" / "bad.toml", text);
+    ModelConfig c;
+    try {
+        readModelConfigFile(p.string(), c);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+// --model-config (and tune's model_tuned.toml): the [model] table over a base config; everything
+// not named keeps the base's value; a relative human_file is read against the file's directory.
+BOOST_AUTO_TEST_CASE(model_config_file_sets_named_fields_over_the_base) {
+    const auto dir = std::filesystem::temp_directory_path() / "exoguard_test_model_config" / "sub";
+    const auto p = writeFile(dir / "m.toml",
+                             "[model]\nhuman_file = \"human_tuned.toml\"\n[model.exo]\nvariant = \"sagittal\"\n"
+                             "torque_limit = 25\n[model.contact]\nstiffness = 2.5e6\nenabled = true\n"
+                             "[model.integrator]\nkind = \"implicit_damping_euler\"\nsubstep = 0.002\n");
+    ModelConfig c;
+    c.contact.dissipation = 0.7;  // a base value the file does not name
+    readModelConfigFile(p.string(), c);
+    BOOST_CHECK(c.exo.variant == ExoVariant::Sagittal);
+    BOOST_CHECK_EQUAL(c.exo.torque_limit, 25.0);
+    BOOST_CHECK_EQUAL(c.contact.stiffness, 2.5e6);
+    BOOST_CHECK_EQUAL(c.contact.dissipation, 0.7);
+    BOOST_CHECK(c.integrator.kind == IntegratorKind::ImplicitDampingEuler);
+    BOOST_CHECK_EQUAL(c.integrator.substep, 0.002);
+    BOOST_CHECK_EQUAL(c.human_file, (dir / "human_tuned.toml").lexically_normal().string());
+    BOOST_CHECK_EQUAL(getModelParameters(c).at("contact.stiffness"), 2.5e6);
+    BOOST_CHECK_EQUAL(getModelParameters(c).size(), 19u);  // every path setModelParameter takes
+
+    // An absolute human_file is kept; a file without human_file keeps the base's.
+    ModelConfig d;
+    d.human_file = "/elsewhere/base.toml";
+    readModelConfigFile(writeFile(dir / "n.toml", "[model.exo]\ntorque_limit = 20\n").string(), d);
+    BOOST_CHECK_EQUAL(d.human_file, "/elsewhere/base.toml");
+    readModelConfigFile(writeFile(dir / "a.toml", "[model]\nhuman_file = \"/abs/h.toml\"\n").string(), d);
+    BOOST_CHECK_EQUAL(d.human_file, "/abs/h.toml");
+}
+
+BOOST_AUTO_TEST_CASE(bad_model_config_files_name_file_line_and_key) {
+    const std::string unknown = modelConfigError("[model.contact]\nstifness = 1e6\n");
+    BOOST_TEST_INFO(unknown);
+    BOOST_CHECK(unknown.find("bad.toml:2") != std::string::npos && unknown.find("unknown key 'stifness'") != std::string::npos);
+    const std::string range = modelConfigError("[model.contact]\nstiffness = 1e3\n");
+    BOOST_TEST_INFO(range);
+    BOOST_CHECK(range.find("bad.toml:2") != std::string::npos && range.find("stiffness = 1000") != std::string::npos &&
+                range.find("[100000, 1000000000] Pa") != std::string::npos);
+    const std::string none = modelConfigError("[contact]\nstiffness = 1e6\n");
+    BOOST_TEST_INFO(none);
+    BOOST_CHECK(none.find("no [model] table") != std::string::npos);
+    const std::string extra = modelConfigError("[model.exo]\ntorque_limit = 20\n[other]\nx = 1\n");
+    BOOST_TEST_INFO(extra);
+    BOOST_CHECK(extra.find("unknown key 'other'") != std::string::npos);
+    const std::string kind = modelConfigError("[model.integrator]\nkind = \"euler\"\n");
+    BOOST_TEST_INFO(kind);
+    BOOST_CHECK(kind.find("kind = 'euler'") != std::string::npos && kind.find("implicit_damping_euler") != std::string::npos);
+    const std::string divisor = modelConfigError("[model.integrator]\nsubstep = 0.0007\n");
+    BOOST_TEST_INFO(divisor);
+    BOOST_CHECK(divisor.find("divisor") != std::string::npos);
+    BOOST_CHECK(modelConfigError("[model.exo]\ntorque_limit = 20\n").empty());
+}
