@@ -167,11 +167,11 @@ add_test(NAME cli_snapshot_scores_table_tool
   COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5700\" \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5800\" snaps/; rm snaps/5800/metadata.json; rm -rf ref; mkdir ref; cp -r snaps/5700 ref/walk; python3 \"$0\" snaps --reference ref/walk > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'ref/walk | 60 s | 92.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
   ${PROJECT_SOURCE_DIR}/tools/snapshot_scores_table.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_snapshot_scores_table_tool PROPERTIES LABELS unit)
-# tools/hip_range_survey.py on copies of two committed trials-4 summaries of the quarter-gain
+# tools/walker_check_survey.py on copies of two committed trials-4 summaries of the quarter-gain
 # fine-tune (hip range medians +26.8 / +22.9 % and +34.0 / +25.8 %, 6 of 16 leg-trials inside
-# the band): the medians over the two, the share inside; a tree without summaries and a malformed
-# summary exit 2 naming them.
-add_test(NAME cli_hip_range_survey_tool
-  COMMAND sh -c "set -e; rm -rf tr; for i in 5700 5800; do mkdir -p tr/runA/snapshots/$i; cp \"$1/trained/walk-finetune-exo-hip025-training/snapshots/$i/validate_trials4_summary.json\" tr/runA/snapshots/$i/; done; python3 \"$0\" tr > s.txt; grep -q '^| runA | 2 | +30.4 / +24.3 % | 38 % | 0 % |' s.txt; grep -q '^| all | 2 |' s.txt; set +e; python3 \"$0\" /nonexistent/trained 2>e.txt; test $? -eq 2 && grep -q /nonexistent/trained e.txt || exit 1; echo '{}' > tr/runA/snapshots/5800/validate_trials4_summary.json; python3 \"$0\" tr 2>e.txt; test $? -eq 2 && grep -q 5800/validate_trials4_summary.json e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/hip_range_survey.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_hip_range_survey_tool PROPERTIES LABELS unit)
+# the band): the medians over the two, the share inside, each check's share of snapshots passing it
+# in every trial; a tree without summaries and a malformed summary exit 2 naming them.
+add_test(NAME cli_walker_check_survey_tool
+  COMMAND sh -c "set -e; rm -rf tr; for i in 5700 5800; do mkdir -p tr/runA/snapshots/$i; cp \"$1/trained/walk-finetune-exo-hip025-training/snapshots/$i/validate_trials4_summary.json\" tr/runA/snapshots/$i/; done; python3 \"$0\" tr > s.txt; grep -q '^| runA | 2 | +30.4 / +24.3 % | 38 % | 0 % |' s.txt; grep -q '^| all | 2 |' s.txt; grep -q '^| joint_angles.left.hip_range_error | 0 of 2 (0 %) |' s.txt; grep -q '^| every check | 0 of 2 (0 %) |' s.txt; set +e; python3 \"$0\" /nonexistent/trained 2>e.txt; test $? -eq 2 && grep -q /nonexistent/trained e.txt || exit 1; echo '{}' > tr/runA/snapshots/5800/validate_trials4_summary.json; python3 \"$0\" tr 2>e.txt; test $? -eq 2 && grep -q 5800/validate_trials4_summary.json e.txt"
+  ${PROJECT_SOURCE_DIR}/tools/walker_check_survey.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_walker_check_survey_tool PROPERTIES LABELS unit)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Issue 5's hip range check over every scored walker snapshot in the repository.
+"""Issue 5's validation checks over every scored walker snapshot in the repository.
 
-    tools/hip_range_survey.py [TRAINED_DIR]      (default: trained)
+    tools/walker_check_survey.py [TRAINED_DIR]      (default: trained)
 
 Reads TRAINED_DIR/*/snapshots/*/validate_trials4_summary.json (what tools/score_walking_policy.sh
 writes: `exoguard validate --trials 4`, four start phases) and prints, per training run and over
@@ -9,8 +9,10 @@ all of them: the snapshots, the median over snapshots of each leg's median hip r
 (% of Winter's 32.8 deg range), the share of leg-trials inside the check's band, and the share of
 snapshots that pass the check on both legs in all four trials. The last line is the clip's own
 value, which every summary carries as its "baseline" (the retargeted DeepMimic clip the walkers
-imitate). Why: the check is the one a closer imitation of the clip fails (learning/README.md,
-"Session 26"); this shows it over everything trained, not one snapshot.
+imitate). Then, for every check, the share of all snapshots that pass it in every trial, and the
+share that pass every check in every trial. Why: the hip range is the check a closer imitation of
+the clip fails, and foot placement the one no phase-locked walker passes (learning/README.md,
+"Session 26"); this shows them over everything trained, not one snapshot.
 Exit 2 when no summary is found or one is malformed (naming it).
 """
 import glob
@@ -26,9 +28,11 @@ def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "trained"
     paths = sorted(glob.glob(os.path.join(root, "*", "snapshots", "*", "validate_trials4_summary.json")))
     if not paths:
-        print(f"hip_range_survey: no {root}/*/snapshots/*/validate_trials4_summary.json", file=sys.stderr)
+        print(f"walker_check_survey: no {root}/*/snapshots/*/validate_trials4_summary.json", file=sys.stderr)
         sys.exit(2)
     runs = {}
+    every = {}  # check -> [snapshots passing in every trial, snapshots]
+    all_pass = 0
     clip = set()
     band = None
     for p in paths:
@@ -37,9 +41,15 @@ def main():
             checks = {c["name"]: c for c in d["checks"]}
             legs = [checks[n] for n in NAMES]
         except (OSError, ValueError, KeyError) as e:
-            print(f"hip_range_survey: {p}: {e!r}", file=sys.stderr)
+            print(f"walker_check_survey: {p}: {e!r}", file=sys.stderr)
             sys.exit(2)
         band = legs[0]["threshold"]
+        n = d["num_trials"]
+        for name, c in checks.items():
+            e = every.setdefault(name, [0, 0])
+            e[0] += c["trials_passed"] == n
+            e[1] += 1
+        all_pass += all(c["trials_passed"] == n for c in checks.values())
         for c in legs:
             if "baseline" in c:
                 clip.add(round(c["baseline"]["value"], 1))
@@ -64,6 +74,15 @@ def main():
         print(row(run, runs[run]))
     print(row("all", [s for v in runs.values() for s in v]))
     print("the clip's own: " + (", ".join(f"{v:+.1f} %" for v in sorted(clip)) if clip else "not in these summaries"))
+    total = sum(len(v) for v in runs.values())
+    print()
+    print(f"every check over all {total} snapshots")
+    print("| check | snapshots passing it in every trial |")
+    print("|---|---|")
+    for name in sorted(every, key=lambda k: (every[k][0] / every[k][1], k)):
+        passed, seen = every[name]
+        print(f"| {name} | {passed} of {seen} ({100 * passed / seen:.0f} %) |")
+    print(f"| every check | {all_pass} of {total} ({100 * all_pass / total:.0f} %) |")
 
 
 if __name__ == "__main__":
