@@ -175,3 +175,10 @@ add_test(NAME cli_walker_check_survey_tool
   COMMAND sh -c "set -e; rm -rf tr; for i in 5700 5800; do mkdir -p tr/runA/snapshots/$i; cp \"$1/trained/walk-finetune-exo-hip025-training/snapshots/$i/validate_trials4_summary.json\" tr/runA/snapshots/$i/; done; python3 \"$0\" tr > s.txt; grep -q '^| runA | 2 | +30.4 / +24.3 % | 38 % | 0 % |' s.txt; grep -q '^| all | 2 |' s.txt; grep -q '^| joint_angles.left.hip_range_error | 0 of 2 (0 %) |' s.txt; grep -q '^| every check | 0 of 2 (0 %) |' s.txt; set +e; python3 \"$0\" /nonexistent/trained 2>e.txt; test $? -eq 2 && grep -q /nonexistent/trained e.txt || exit 1; echo '{}' > tr/runA/snapshots/5800/validate_trials4_summary.json; python3 \"$0\" tr 2>e.txt; test $? -eq 2 && grep -q 5800/validate_trials4_summary.json e.txt"
   ${PROJECT_SOURCE_DIR}/tools/walker_check_survey.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_walker_check_survey_tool PROPERTIES LABELS unit)
+# tools/trials8_table.py on two committed 8-start-phase summaries (walker v3 17.12 checks per trial,
+# foot placement Hof 0 of 8; the symmetry-loss snapshot 7500 18.38, one trial passing all): a row
+# each and their mean; a malformed summary exits 2 naming it.
+add_test(NAME cli_trials8_table_tool
+  COMMAND sh -c "set -e; r=\"$1/trained/walk-finetune-exo-symloss4-training\"; python3 \"$0\" \"$r/reference-v3/validate_trials8_summary.json\" \"$r/snapshots/7500/validate_trials8_summary.json\" > t.txt; grep -q '^| reference-v3 | 17.12 | 0 of 8 | 2 of 8, 5.1 cm | 0 of 8, 6.8 cm |' t.txt; grep -q '^| 7500 | 18.38 | 1 of 8 |' t.txt; grep -q 'over the 2 rows: 17.75' t.txt; echo '{}' > bad.json; set +e; python3 \"$0\" bad.json 2>e.txt; test $? -eq 2 && grep -q bad.json e.txt"
+  ${PROJECT_SOURCE_DIR}/tools/trials8_table.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_trials8_table_tool PROPERTIES LABELS unit)
