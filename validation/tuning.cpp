@@ -298,9 +298,6 @@ class TuneSuite : public Suite {
 
 bool isAngle(const std::string& signal) { return signal.find("moment") == std::string::npos && signal.rfind("grf", 0) != 0; }
 
-}  // namespace
-
-namespace {
 // model_tuned.toml: the tuned model as one --model-config file. Its model.* parameters by section
 // (model.contact.stiffness -> [model.contact] stiffness), and the human file: human_tuned.toml
 // beside it when human.* was tuned (a relative human_file is read against the file's directory),
