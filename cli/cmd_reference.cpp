@@ -17,7 +17,7 @@ Runner addReferenceCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("reference", "Convert reference sources into reference_data/");
     auto* retarget = cmd->add_subcommand("retarget", "Retarget the DeepMimic walking clip onto the model");
     cmd->require_subcommand(1);
-    auto clip = std::make_shared<std::string>(dataPath("../shared/reference_sources/deepmimic/humanoid3d_walk.txt"));
+    auto clip = std::make_shared<std::string>(dataPath("reference_data/sources/deepmimic/humanoid3d_walk.txt"));
     auto out = std::make_shared<std::string>(dataPath("reference_data/deepmimic_walk"));
     retarget->add_option("--clip", *clip, "DeepMimic motion file")->capture_default_str();
     retarget->add_option("--out", *out, "Output directory")->capture_default_str();

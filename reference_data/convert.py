@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Convert the raw Winter (1991) transcriptions into ExoGuard's reference table.
 
-Reads  ../shared/reference_sources/winter1991/  (relative to the repository root, or --sources DIR)
+Reads  reference_data/sources/winter1991/  (relative to the repository root, or --sources DIR)
 Writes reference_data/winter1991_normal_cadence.csv and .meta.json (or --out DIR).
 
 Deterministic: the same inputs give the same bytes. Python 3 standard library only.
@@ -181,17 +181,17 @@ def render_meta():
                            "reaction forces (Ch. 4), joint moments (Ch. 5); as transcribed digitally "
                            "by the two sources below (Winter_normal.mat lineage).",
         "sources": [
-            {"file": "../shared/reference_sources/winter1991/" + MEANS_FILE,
+            {"file": "reference_data/sources/winter1991/" + MEANS_FILE,
              "origin": "github.com/mechmotum/gait-closed-loop-id data/Winter_normal.csv "
                        "(commit 9e6434d0160842b98b8f3b0886f5fa4c7fdfcc0c)",
              "licence": "MIT (transcription); the numbers are Winter's, cite Winter 1991",
              "used_for": "all means: angles, GRF, moments"},
-            {"file": "../shared/reference_sources/winter1991/" + VAR_FILE,
+            {"file": "reference_data/sources/winter1991/" + VAR_FILE,
              "origin": "github.com/mad-lab-fau/BioMAC-Sim-Toolbox data/Walking/Winter_normal.mat "
                        "(commit ba7d90a5f012759ad221e3ccee34260626db807b), decoded to CSV",
              "licence": "Apache-2.0 (transcription); the numbers are Winter's, cite Winter 1991",
              "used_for": "SDs of angles and GRF (sqrt of the variances); means cross-checked"},
-            {"file": "../shared/reference_sources/winter1991/" + MERGED_FILE,
+            {"file": "reference_data/sources/winter1991/" + MERGED_FILE,
              "used_for": "cross-check only (SDs and floor flags must agree)"},
         ],
         "generated_by": "reference_data/convert.py",
@@ -253,7 +253,7 @@ def main():
     here = os.path.dirname(os.path.abspath(__file__))
     repo = os.path.dirname(here)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sources", default=os.path.join(repo, "..", "shared", "reference_sources"))
+    ap.add_argument("--sources", default=os.path.join(repo, "reference_data", "sources"))
     ap.add_argument("--out", default=here)
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args()

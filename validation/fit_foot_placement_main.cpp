@@ -3,7 +3,7 @@
 //
 //   exoguard_fit_foot_placement [--moore2015 DIR | --trial FILE.csv] [--out FILE.json] [--leg-length M]
 //
-// Default: --moore2015 <EXOGUARD_SOURCE_DIR>/../shared/reference_sources/moore2015
+// Default: --moore2015 <EXOGUARD_SOURCE_DIR>/reference_data/sources/moore2015
 //          --out <EXOGUARD_SOURCE_DIR>/reference_data/foot_placement_moore2015.json
 // Exit 0 on success, 2 on bad input.
 
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
           {"citation", "Moore JK, Hnat SK, van den Bogert AJ (2015) An elaborate data set on human gait and the "
                        "effect of mechanical perturbations. PeerJ 3:e918."},
           {"doi", "10.7717/peerj.918"},
-          {"source_file", "../shared/reference_sources/moore2015/Moore2013_UnpertPre_data.csv (subject 15, 79.4 kg, "
+          {"source_file", "reference_data/sources/moore2015/Moore2013_UnpertPre_data.csv (subject 15, 79.4 kg, "
                           "1.832 m; 60 s at 0.8 m/s, 100 Hz, unperturbed)"},
           {"source_origin", "VU-HMS/Tutorial-stabilizing-walking ExampleData/Moore2013/ (MIT); data CC0"},
           {"licence", "CC0 (data); fit produced by ExoGuard"},

@@ -10,7 +10,7 @@
 namespace exoguard::validation {
 
 std::filesystem::path getDefaultMoore2015Dir() {
-  return std::filesystem::path(EXOGUARD_SOURCE_DIR) / ".." / "shared" / "reference_sources" / "moore2015";
+  return std::filesystem::path(EXOGUARD_SOURCE_DIR) / "reference_data" / "sources" / "moore2015";
 }
 
 Eigen::Matrix3Xd calcDerivative(const Eigen::Matrix3Xd& p, double dt) {

@@ -1,7 +1,7 @@
 #pragma once
 /// @file moore2015.h
 /// Loader of the Moore, Hnat & van den Bogert (2015) treadmill trial into a GaitTrial, for fitting
-/// foot-placement references. Source format: ../shared/reference_sources/README.md, "moore2015".
+/// foot-placement references. Source format: reference_data/sources/README.md, "moore2015".
 
 #include <filesystem>
 
@@ -9,7 +9,7 @@
 
 namespace exoguard::validation {
 
-/// The raw data folder: EXOGUARD_SOURCE_DIR/../shared/reference_sources/moore2015.
+/// The raw data folder: EXOGUARD_SOURCE_DIR/reference_data/sources/moore2015.
 std::filesystem::path getDefaultMoore2015Dir();
 
 /// Reads `Moore2013_UnpertPre_data.csv` (100 Hz) and `Moore2013_SubjectInfo.csv` (mass) from @p dir.

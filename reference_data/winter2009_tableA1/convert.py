@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Converts Winter (2009) Table A.1 (raw 2-D marker coordinates in cm, ~70 Hz) into SI CSV.
 
-Input:  ../shared/reference_sources/winter2009_tableA1/WinterTableA1.txt (BMClab/BMC, CC-BY 4.0)
+Input:  reference_data/sources/winter2009_tableA1/WinterTableA1.txt (BMClab/BMC, CC-BY 4.0)
 Output: reference_data/winter2009_tableA1/tableA1_markers.csv and tableA1_markers.meta.json
 Only units and names change: positions cm -> m, the sampling time from the first and last TIME
 values (the column is rounded to 1 ms). No filtering: exoguard scale filters (6 Hz by default).
@@ -13,7 +13,7 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
-SOURCE = ROOT.parent / "shared" / "reference_sources" / "winter2009_tableA1" / "WinterTableA1.txt"
+SOURCE = ROOT / "reference_data" / "sources" / "winter2009_tableA1" / "WinterTableA1.txt"
 MARKERS = ["rib_cage", "hip", "knee", "fibula", "ankle", "heel", "mt5", "toe"]
 SOURCE_NAMES = ["RIB CAGE", "RIGHT HIP", "RIGHT KNEE", "RIGHT FIBULA", "RIGHT ANKLE", "RIGHT HEEL",
                 "RIGHT MT5", "RIGHT TOE"]
@@ -48,7 +48,7 @@ def convert():
         "citation": "Winter DA (2009) Biomechanics and Motor Control of Human Movement, 4th ed. John Wiley & Sons, Hoboken NJ. Appendix A, Table A.1 (raw coordinate data). ISBN 978-0-470-39818-0.",
         "doi": "10.1002/9780470549148",
         "source": {
-            "file": "../shared/reference_sources/winter2009_tableA1/WinterTableA1.txt",
+            "file": "reference_data/sources/winter2009_tableA1/WinterTableA1.txt",
             "origin": "github.com/BMClab/BMC data/WinterTableA1.txt",
             "licence": "CC-BY 4.0 (BMClab transcription); the numbers are Winter's, cite Winter 2009",
         },

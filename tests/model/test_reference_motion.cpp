@@ -14,7 +14,7 @@ using namespace exoguard;
 using namespace exoguard::model;
 
 namespace {
-const std::string kClip = std::string(EXOGUARD_SOURCE_DIR) + "/../shared/reference_sources/deepmimic/humanoid3d_walk.txt";
+const std::string kClip = std::string(EXOGUARD_SOURCE_DIR) + "/reference_data/sources/deepmimic/humanoid3d_walk.txt";
 }
 
 BOOST_AUTO_TEST_CASE(one_to_one_joints_keep_the_clip_angles) {

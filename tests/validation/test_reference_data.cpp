@@ -1,5 +1,5 @@
 // Validation tests of the shipped reference data (reference_data/):
-//  - the Winter (1991) table regenerates byte for byte from ../shared/reference_sources with
+//  - the Winter (1991) table regenerates byte for byte from reference_data/sources with
 //    reference_data/convert.py (python3), and reads back with Winter's published values and signs;
 //  - every table has its metadata: citation, sign mapping, the 94 % ankle-moment and variance-floor notes;
 //  - the foot-placement model refits from the raw Moore et al. (2015) trial to the shipped numbers,
@@ -28,7 +28,7 @@ namespace tt = boost::test_tools;
 
 namespace {
 const std::filesystem::path kRefDir = ev::getDefaultReferenceDataDir();
-const std::filesystem::path kSources = std::filesystem::path(EXOGUARD_SOURCE_DIR) / ".." / "shared" / "reference_sources";
+const std::filesystem::path kSources = std::filesystem::path(EXOGUARD_SOURCE_DIR) / "reference_data" / "sources";
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(winter_table_regenerates_from_the_sources) {
