@@ -13,6 +13,7 @@
 #include "bench/engines.h"
 #include "bench/integrator_study.h"
 #include "controllers/pd_hold_controller.h"
+#include "controllers/rollout.h"
 #include "model/simulation.h"
 
 namespace exoguard::bench {
@@ -42,26 +43,27 @@ Trajectory runPushTrial(const model::HumanDescription& human, const model::Model
     push.direction = 0;
     push.start = 0.5;
     push.duration = 0.2;
-    sim.setPushes({push});
-    ctrl.reset(sys, sim.getState());
     Trajectory tr;
-    std::vector<model::JointCommand> commands;
-    const long long n = std::llround(duration / cfg.integrator.control_interval);
+    controllers::RolloutOptions o;
+    o.duration = duration;
+    o.pushes = {push};
+    o.record = false;
+    o.read_sensors = false;
+    o.stop_on_fall = false;  // the study compares trajectories, fallen or not
     const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < n; ++k) {
-        ctrl.compute(sys, sim.getState(), commands);
-        sys.setJointCommands(sim.updCommandState(), commands);
-        if (sim.step() != model::StepStatus::Ok) {
-            tr.ok = false;
-            tr.message = sim.getDivergenceMessage();
-            break;
-        }
-        const SimTK::State& s = sim.getState();
-        tr.p_GP.push_back(sys.getPelvis().getBodyOriginLocation(s));
-        Array23 q;
-        sys.getCoordinateValues(s, q.data());
-        tr.q.push_back(q);
-        ++tr.steps;
+    const controllers::RolloutResult r =
+        controllers::runRollout(sim, ctrl, nullptr, o, [&](const controllers::ControlStep&, const controllers::StepReport&) {
+            const SimTK::State& s = sim.getState();
+            tr.p_GP.push_back(sys.getPelvis().getBodyOriginLocation(s));
+            Array23 q;
+            sys.getCoordinateValues(s, q.data());
+            tr.q.push_back(q);
+            ++tr.steps;
+            return controllers::MonitorVerdict::kContinue;
+        });
+    if (r.diverged) {
+        tr.ok = false;
+        tr.message = r.divergence;
     }
     tr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Constraint violation at the recorded end state (cheap; sampled outside the timing).

@@ -9,8 +9,8 @@
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "controllers/clip_tracking_controller.h"
+#include "controllers/rollout.h"
 #include "learning/walk_task.h"
-#include "model/fall_detector.h"
 #include "model/input_error.h"
 #include "model/reference_motion.h"
 #include "model/simulation.h"
@@ -77,10 +77,8 @@ public:
         auto human = m_make();
         model::Simulation sim(m_sys);
         sim.initialize(start);
-        human->reset(m_sys, sim.getState());
         const double weight = m_sys.getHumanMass() * 9.81;
-        std::vector<model::JointCommand> cmds;
-        bool swung = false;
+        bool swung = false, crossed = false;
         std::vector<double> prev = encode(sim.getState());
         double fPrev = m_sys.calcFootGroundForces(sim.getState())[1][1];
         const double t0 = start.getTime();
@@ -89,17 +87,13 @@ public:
             return fmt::format("right vertical GRF {:.2f}..{:.2f} body weights so far, {}", fMin, fMax,
                                swung ? "a swing seen" : "no swing yet");
         };
-        while (sim.getTime() - t0 < m_maxTime) {
-            human->compute(m_sys, sim.getState(), cmds);
-            m_sys.setJointCommands(sim.updCommandState(), cmds);
-            if (sim.step() != model::StepStatus::Ok)
-                throw validation::StrideFailure(fmt::format("the simulation diverged at t = {:.3f} s: {}", sim.getTime(),
-                                                            sim.getDivergenceMessage()));
+        controllers::RolloutOptions ro;
+        ro.duration = m_maxTime;
+        ro.record = false;
+        ro.read_sensors = false;
+        const auto onStep = [&](const controllers::ControlStep&, const controllers::StepReport& report) {
+            if (report.fall.fell) return controllers::MonitorVerdict::kStop;
             const SimTK::State& s = sim.getState();
-            const auto fall = model::checkFall(m_sys, s);
-            if (fall.fell)
-                throw validation::StrideFailure(fmt::format("the walker fell at t = {:.3f} s ({:.3f} s after the section): {} ({})",
-                                                            s.getTime(), s.getTime() - t0, fall.reason, forces()));
             const double f = m_sys.calcFootGroundForces(s)[1][1];
             fMin = std::min(fMin, f / weight);
             fMax = std::max(fMax, f / weight);
@@ -113,11 +107,21 @@ public:
                 // Phase: the start's plus the elapsed time, wrapped to the start's neighbourhood.
                 y[kN - 1] = start.getTime() + std::remainder(tc - t0, m_ref.getPeriod());
                 if (t_cross) *t_cross = tc;
-                return;
+                crossed = true;
+                return controllers::MonitorVerdict::kStop;
             }
             prev = std::move(cur);
             fPrev = f;
-        }
+            return controllers::MonitorVerdict::kContinue;
+        };
+        const controllers::RolloutResult r = controllers::runRollout(sim, *human, nullptr, ro, onStep);
+        if (r.diverged)
+            throw validation::StrideFailure(fmt::format("the simulation diverged at t = {:.3f} s: {}", sim.getTime(),
+                                                        r.divergence));
+        if (r.fell)
+            throw validation::StrideFailure(fmt::format("the walker fell at t = {:.3f} s ({:.3f} s after the section): {} ({})",
+                                                        r.fall_time, r.fall_time - t0, r.fall_reason, forces()));
+        if (crossed) return;
         throw validation::StrideFailure(fmt::format("no right heel strike within {} s of the section", m_maxTime));
     }
 
@@ -191,10 +195,10 @@ Runner addAnalyzeCommand(CLI::App& app) {
         }
         if (f->system != "human")
             throw InputError(fmt::format("--system '{}': expected human or rimless_wheel", f->system));
-        std::unique_ptr<WalkingPolicy> walker;
+        std::unique_ptr<learning::WalkerPolicy> walker;
         model::ModelConfig mc;
         if (!f->policy.empty()) {
-            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+            walker = std::make_unique<learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
             mc = learning::makeWalkerModelConfig(walker->task);
         }
         model::HumanExoSystem sys(

@@ -22,7 +22,7 @@ std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& p
         if (pushes) *pushes = learning::pushDistributionOf(learning::WalkTaskConfig{});
         return learning::makeStandingWalker(model::ModelConfig{});
     }
-    const WalkingPolicy w = loadWalkingPolicy(policy);
+    const learning::WalkerPolicy w = learning::loadWalkerPolicy(policy);
     if (pushes) *pushes = learning::pushDistributionOf(w.task);
     return learning::makePolicyWalker(w.policy, w.task, policy);
 }

@@ -70,7 +70,7 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
-        const WalkingPolicy walker = loadWalkingPolicy(f->policy);
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
         const learning::ExportedPolicy& policy = walker.policy;
         const learning::WalkTaskConfig& task = walker.task;
         const bool nearBoundary = !f->push_boundary.empty();

@@ -44,7 +44,7 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
             throw InputError(fmt::format("--push-scale = {}: expected 0..1", f->push_scale));
         if (f->episodes < 1 || f->episodes > 100000)
             throw InputError(fmt::format("--episodes = {}: expected 1..100000", f->episodes));
-        const WalkingPolicy walker = loadWalkingPolicy(f->policy);
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
         learning::WalkCurriculumConfig curriculum =
             learning::loadWalkCurriculumConfig(f->policy + "/train_config.toml");
         if (f->assist > 0 && !curriculum.enabled)

@@ -115,7 +115,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             throw InputError(fmt::format("--walk {}: not a directory (a trained walking policy: policy.exgp, "
                                          "train_config.toml; e.g. trained/walk-training)",
                                          f->walk));
-        const WalkingPolicy walker = loadWalkingPolicy(f->walk);
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->walk);
         const std::string devicePath = learning::recoveryDeviceConfigPath(f->out);
         if (f->resume && std::filesystem::exists(devicePath)) {
             const learning::RecoveryTaskConfig was = learning::loadRecoveryTaskConfig(devicePath);

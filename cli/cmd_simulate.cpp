@@ -82,9 +82,9 @@ Runner addSimulateCommand(CLI::App& app) {
             opt.sensors.delay = device->config.sensor_delay;
         }
         if (f->policy.empty() && controllerOption->count() == 0) f->policy = shippedWalkingPolicy();
-        std::unique_ptr<WalkingPolicy> walker;
+        std::unique_ptr<learning::WalkerPolicy> walker;
         if (!f->policy.empty()) {
-            walker = std::make_unique<WalkingPolicy>(loadWalkingPolicy(f->policy));
+            walker = std::make_unique<learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
             // A walker trained wearing the device walks wearing it unless told otherwise (a device
             // given with --device has already set its actuation).
             if (exoOption->count() == 0 && !device) f->model.exo = walker->task.exo;

@@ -64,7 +64,7 @@ Runner addStabilityCommand(CLI::App& app) {
         validation::RegionExperimentOptions o = f->region;
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks
-        auto walker = std::make_shared<const validation::WalkerPolicy>(validation::loadWalkerPolicy(f->policy));
+        auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
         std::shared_ptr<const learning::RecoveryDevice> device;
         if (f->device != "none")
             device = std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));

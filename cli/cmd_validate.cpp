@@ -36,7 +36,7 @@ struct ValidateFlags {
 // 20 s of the policy walking from `start_phase` (fraction of the clip's cycle), with four sagittal
 // pushes of different magnitudes, alternately forward and backward, 4 s apart: the foot-placement
 // suite compares the steps after each with the reference model (issue 5).
-validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::string& dir, const WalkingPolicy& loaded,
+validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::string& dir, const learning::WalkerPolicy& loaded,
                                      double start_phase, std::string& motion) {
     const learning::ExportedPolicy& policy = loaded.policy;
     const learning::WalkTaskConfig& task = loaded.task;
@@ -139,7 +139,7 @@ std::optional<validation::Baseline> validateClipBaseline(const std::string& huma
 // --trials N: the policy's trial from N start phases k/N of the clip's cycle. The first is the main
 // report in --out (with the experiment suites, if selected: they do not depend on the trial); the
 // others run the selected gait suites into --out/trials/phase_PP. Then the spread of every check.
-int validateTrials(const ValidateFlags& f, const std::string& humanFile, const WalkingPolicy& loaded,
+int validateTrials(const ValidateFlags& f, const std::string& humanFile, const learning::WalkerPolicy& loaded,
                    validation::ValidateOptions opt, const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
     const GaitSelection gait = selectGaitSuites(f.suites, experiments);
     const std::vector<std::string>& gaitSuites = gait.names;
@@ -281,7 +281,7 @@ Runner addValidateCommand(CLI::App& app) {
             return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
         }
         if (!f->policy.empty()) {
-            const WalkingPolicy loaded = loadWalkingPolicy(f->policy);
+            const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f->policy);
             if (f->trials == 1) {
                 int clipRc = 0;
                 opt.baseline = validateClipBaseline(humanFile, *f, opt, selectGaitSuites(f->suites, experiments), clipRc);

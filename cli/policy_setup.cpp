@@ -4,14 +4,7 @@
 
 #include "model/data_paths.h"
 
-#include "validation/stability_experiment.h"
-
 namespace exoguard::cli {
-
-WalkingPolicy loadWalkingPolicy(const std::string& dir) {
-    validation::WalkerPolicy w = validation::loadWalkerPolicy(dir);
-    return {std::move(w.policy), std::move(w.task)};
-}
 
 std::string shippedWalkingPolicy() {
     const std::string shipped = dataPath("trained/walk");

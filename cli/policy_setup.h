@@ -1,20 +1,11 @@
-// Loading a trained walking policy directory (policy.exgp + train_config.toml) for the commands.
+// Where the commands find the shipped walking policy (loaded by learning/walking_policy.h).
 #pragma once
 
 #include <string>
 
-#include "learning/exported_policy.h"
-#include "learning/walk_task.h"
+#include "learning/walking_policy.h"
 
 namespace exoguard::cli {
-
-struct WalkingPolicy {
-    learning::ExportedPolicy policy;
-    learning::WalkTaskConfig task;
-};
-
-/// @throws InputError naming `dir` and what is wrong with its files.
-WalkingPolicy loadWalkingPolicy(const std::string& dir);
 
 /// The shipped walking policy, trained/walk under the data root, if one is there (its policy.exgp
 /// exists), else "": the default walker of simulate, validate, evaluate, dataset and stability.

@@ -2,8 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
-#include "model/fall_detector.h"
 
 namespace exoguard::controllers {
 
@@ -35,17 +35,20 @@ RecordedStep record(const model::HumanExoSystem& sys, const SimTK::State& s) {
 }  // namespace
 
 RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoController* exo,
-                         const RolloutOptions& opt) {
+                         const RolloutOptions& opt, const RolloutMonitor& monitor) {
     const auto wall0 = std::chrono::steady_clock::now();
     const model::HumanExoSystem& sys = sim.getModel();
     RolloutResult res;
     sim.setPushes(opt.pushes);
-    if (opt.reset_controllers) human.reset(sys, sim.getState());
-    model::DeviceSensors sensors(sys, opt.sensors, sim.getControlInterval());
-    sensors.reset(sim.getState());
-    if (exo && opt.reset_controllers) exo->reset();
-    std::vector<model::JointCommand> commands;
-    std::vector<double> exoTorques(sys.numExoActuators(), 0.0);
+    std::optional<model::DeviceSensors> sensors;
+    if (exo || opt.read_sensors) sensors.emplace(sys, opt.sensors, sim.getControlInterval());
+    ControlStep step(sim, human);
+    step.setSensors(sensors ? &*sensors : nullptr);
+    if (exo)
+        step.setDevice(exo);
+    else if (sys.hasExo())
+        step.holdExoTorques(std::vector<double>(sys.numExoActuators(), 0.0));  // a worn, unpowered exo
+    step.reset(opt.reset_controllers);
     std::vector<SimTK::Vec3> vStart(opt.pushes.size(), SimTK::Vec3(NAN));
     res.com_velocity_change.assign(opt.pushes.size(), NAN);
     const double t0 = sim.getTime();
@@ -60,31 +63,29 @@ RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoCont
             if (std::isnan(res.com_velocity_change[k]) && t >= p.start + p.duration - 1e-9 && !std::isnan(vStart[k][0]))
                 res.com_velocity_change[k] = (sys.calcHumanComVelocity(s) - vStart[k]).norm();
         }
-        human.compute(sys, s, commands);
-        if (exo) exo->compute(sensors.getDelayed(), exoTorques);
-        SimTK::State& cs = sim.updCommandState();
-        sys.setJointCommands(cs, commands);
-        if (sys.hasExo()) {
-            const std::vector<double> applied = sys.setExoTorques(cs, exoTorques);
-            for (double a : applied) res.max_exo_torque = std::max(res.max_exo_torque, std::abs(a));
-        }
-        if (sim.step() != model::StepStatus::Ok) {
+        const StepReport& report = step.advance();
+        for (double a : step.getAppliedExoTorques()) res.max_exo_torque = std::max(res.max_exo_torque, std::abs(a));
+        if (report.diverged) {
             res.diverged = true;
-            res.divergence = sim.getDivergenceMessage();
+            res.divergence = report.divergence;
             break;
         }
+        ++res.control_steps;
         const SimTK::State& after = sim.getState();
-        sensors.update(after);
         if (opt.record) {
             res.steps.push_back(record(sys, after));
             res.max_constraint_violation = std::max(res.max_constraint_violation, res.steps.back().constraint_violation);
         }
-        const model::FallStatus fall = model::checkFall(sys, after);
-        if (fall.fell && !res.fell) {
+        const bool stop = monitor && monitor(step, report) == MonitorVerdict::kStop;
+        if (report.fall.fell && !res.fell) {
             res.fell = true;
             res.fall_time = after.getTime();
-            res.fall_reason = fall.reason;
+            res.fall_reason = report.fall.reason;
             if (opt.stop_on_fall) break;
+        }
+        if (stop) {
+            res.stopped_by_monitor = true;
+            break;
         }
     }
     res.sim_seconds = sim.getTime() - t0;

@@ -1,13 +1,14 @@
-// One rollout: the loop every experiment is made of. Each 2 ms control step the human controller
-// writes the joint servo commands, the device reads its delayed sensors and writes exo torques,
-// pushes are applied, the state advances, falls are checked and a recorder keeps what validation
-// and learning need.
+// One rollout: the loop every experiment is made of. It repeats the one control step
+// (controllers/control_step.h) for a duration, keeps what validation and learning need, and calls
+// an optional monitor after every step, as Drake's Simulator::set_monitor does, which may end it.
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "controllers/control_step.h"
 #include "controllers/exo_controller.h"
 #include "controllers/human_controller.h"
 #include "model/push.h"
@@ -25,7 +26,17 @@ struct RolloutOptions {
     /// false: keep the controllers' internal state (delay lines) when branching from a snapshot
     /// taken with the same controllers mid-run.
     bool reset_controllers = true;
+    /// false: no device sensors are read (a rollout without a device that needs no reading);
+    /// ignored when there is a device.
+    bool read_sensors = true;
 };
+
+/// What a monitor tells the rollout after a step.
+enum class MonitorVerdict { kContinue, kStop };
+
+/// Called after every control step that did not diverge (before the rollout acts on a fall), with
+/// the step (its simulation, sensors, step count) and its report.
+using RolloutMonitor = std::function<MonitorVerdict(const ControlStep& step, const StepReport& report)>;
 
 /// What the recorder keeps of one control step (after it), in G and SI.
 struct RecordedStep {
@@ -51,6 +62,8 @@ struct RolloutResult {
     double sim_seconds = 0, wall_seconds = 0;
     double max_constraint_violation = 0;  ///< [m]
     double max_exo_torque = 0;            ///< largest |applied exo torque| [N m]
+    bool stopped_by_monitor = false;
+    long long control_steps = 0;          ///< steps advanced without divergence
     std::vector<double> com_velocity_change;  ///< per push: |v_com(end) - v_com(start)| [m/s]
     std::vector<RecordedStep> steps;
 };
@@ -58,6 +71,6 @@ struct RolloutResult {
 /// Runs from the simulation's current state for options.duration (or until a fall/divergence).
 /// Deterministic: the same state, controllers and options give the same result bit for bit.
 RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoController* exo,
-                         const RolloutOptions& options);
+                         const RolloutOptions& options, const RolloutMonitor& monitor = {});
 
 }  // namespace exoguard::controllers

@@ -33,6 +33,7 @@ exoguard_library(learning
     training_log.cpp
     value_network.cpp
     walk_task.cpp
+    walking_policy.cpp
     recovery_task.cpp
     recovery_controller.cpp
     recovery_device.cpp

@@ -14,11 +14,11 @@
 #include <fmt/format.h>
 
 #include "controllers/pd_gains.h"
+#include "controllers/rollout.h"
 #include "controllers/pd_hold_controller.h"
 #include "learning/atomic_file.h"
 #include "learning/binary_io.h"
 #include "learning/mpi_context.h"
-#include "model/fall_detector.h"
 #include "model/input_error.h"
 #include "model/model_description.h"
 #include "model/quaternion.h"
@@ -167,11 +167,7 @@ std::optional<std::vector<FallSample>> labelPushedRollout(const FallDatasetWalke
     std::unique_ptr<controllers::HumanController> ctrl = walker.start(phaseU, s0, phase);
     model::Simulation sim(sys);
     sim.initialize(s0);
-    sim.setPushes({push});
     const double dt = sim.getControlInterval();
-    model::DeviceSensors sensors(sys, opt.sensors, dt);
-    sensors.reset(sim.getState());
-    ctrl->reset(sys, sim.getState());
     // Step k ends at k dt. Records are kept from the first step ending at or after the onset.
     const long long kPush = std::max(1LL, static_cast<long long>(std::ceil(push.start / dt - 1e-9)));
     const long long kHorizon = std::llround(opt.horizon / dt);
@@ -182,22 +178,24 @@ std::optional<std::vector<FallSample>> labelPushedRollout(const FallDatasetWalke
     const long long kEnd = kObsLast + kHorizon;
     std::vector<StepRecord> window;
     window.reserve(static_cast<std::size_t>(kObsLast - kPush + 1));
-    std::vector<model::JointCommand> commands;
+    controllers::RolloutOptions ro;
+    ro.duration = static_cast<double>(kEnd) * dt;
+    ro.pushes = {push};
+    ro.sensors = opt.sensors;
+    ro.record = false;
+    const controllers::RolloutResult res = controllers::runRollout(
+        sim, *ctrl, nullptr, ro, [&](const controllers::ControlStep& step, const controllers::StepReport&) {
+            const long long k = step.getStepCount();
+            if (k >= kPush && k <= kObsLast) window.push_back(recordStep(sys, sim.getState(), step.getSensors()->getDelayed()));
+            return controllers::MonitorVerdict::kContinue;
+        });
+    if (res.diverged) return std::nullopt;
     long long kFall = -1;
     double tFall = 0;
-    for (long long k = 1; k <= kEnd; ++k) {
-        ctrl->compute(sys, sim.getState(), commands);
-        sys.setJointCommands(sim.updCommandState(), commands);
-        if (sim.step() != model::StepStatus::Ok) return std::nullopt;
-        const SimTK::State& s = sim.getState();
-        const model::DeviceReading& delayed = sensors.update(s);
-        if (k >= kPush && k <= kObsLast) window.push_back(recordStep(sys, s, delayed));
-        if (model::checkFall(sys, s).fell) {
-            if (k <= kPush) return std::nullopt;  // fell before (or as) the push began: not its outcome
-            kFall = k;
-            tFall = s.getTime();
-            break;
-        }
+    if (res.fell) {
+        kFall = res.control_steps;
+        if (kFall <= kPush) return std::nullopt;  // fell before (or as) the push began: not its outcome
+        tFall = res.fall_time;
     }
     std::vector<FallSample> out(kObs.size());
     for (std::size_t j = 0; j < kObs.size(); ++j) {

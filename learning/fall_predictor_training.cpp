@@ -15,7 +15,7 @@
 #include <libsvm/svm.h>
 
 #include "learning/atomic_file.h"
-#include "model/fall_detector.h"
+#include "controllers/rollout.h"
 #include "model/input_error.h"
 #include "model/simulation.h"
 
@@ -91,21 +91,18 @@ double monitor(const FallDatasetWalker& walker, const FallPredictor& predictor, 
     auto ctrl = walker.start(phaseU, s0, phase);
     model::Simulation sim(sys);
     sim.initialize(s0);
-    sim.setPushes(pushes);
-    model::DeviceSensors sensors(sys, sensorCfg, sim.getControlInterval());
-    sensors.reset(sim.getState());
-    ctrl->reset(sys, sim.getState());
-    std::vector<model::JointCommand> commands;
-    const long long steps = std::llround(duration / sim.getControlInterval());
-    for (long long k = 1; k <= steps; ++k) {
-        ctrl->compute(sys, sim.getState(), commands);
-        sys.setJointCommands(sim.updCommandState(), commands);
-        if (sim.step() != model::StepStatus::Ok) return sim.getTime();  // a diverging run counts as a fall
-        const SimTK::State& s = sim.getState();
-        onStep(s.getTime(), predictor.predictsFall(sensors.update(s)));
-        if (model::checkFall(sys, s).fell) return s.getTime();
-    }
-    return -1;
+    controllers::RolloutOptions ro;
+    ro.duration = duration;
+    ro.pushes = pushes;
+    ro.sensors = sensorCfg;
+    ro.record = false;
+    const controllers::RolloutResult res = controllers::runRollout(
+        sim, *ctrl, nullptr, ro, [&](const controllers::ControlStep& step, const controllers::StepReport&) {
+            onStep(step.getSimulation().getTime(), predictor.predictsFall(step.getSensors()->getDelayed()));
+            return controllers::MonitorVerdict::kContinue;
+        });
+    if (res.diverged) return sim.getTime();  // a diverging run counts as a fall
+    return res.fell ? res.fall_time : -1;
 }
 
 }  // namespace

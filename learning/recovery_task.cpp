@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "controllers/control_step.h"
 #include "model/fall_detector.h"
 #include "model/input_error.h"
 #include "model/strict_toml.h"
@@ -270,17 +271,17 @@ RecoveryGate::Event RecoveryEnv::decide() {
 
 RecoveryEnv::Advance RecoveryEnv::advance(const std::vector<double>& torques) {
     long long& counter = m_gate.isOn() ? m_stats->active_control_steps : m_stats->reset_control_steps;
+    // The walker and the sensors are replaced at every start, so the step is bound to them here.
+    controllers::ControlStep step(*m_sim, *m_walker);
+    step.setSensors(m_sensors.get());
+    step.holdExoTorques(torques);
     for (int k = 0; k < m_config.device_interval_steps; ++k) {
-        const SimTK::State& s = m_sim->getState();
-        m_walker->compute(*m_system, s, m_commands);
-        SimTK::State& cs = m_sim->updCommandState();
-        m_system->setJointCommands(cs, m_commands);
-        m_applied = m_system->setExoTorques(cs, torques);
         ++counter;
-        if (m_sim->step() != model::StepStatus::Ok) return Advance::kDiverged;
+        const controllers::StepReport& report = step.advance();
+        m_applied = step.getAppliedExoTorques();
+        if (report.diverged) return Advance::kDiverged;
         m_reward->followWalker(m_walker->getTask());
-        m_sensors->update(m_sim->getState());
-        if (model::checkFall(*m_system, m_sim->getState()).fell) return Advance::kFell;
+        if (report.fall.fell) return Advance::kFell;
     }
     return Advance::kOk;
 }

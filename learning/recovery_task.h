@@ -283,7 +283,6 @@ private:
     SimTK::State m_initial;
     std::mt19937_64 m_rng;
     model::Push m_push;
-    std::vector<model::JointCommand> m_commands;
     std::vector<double> m_applied;
     std::vector<Start> m_bank;
 };

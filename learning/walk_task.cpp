@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "controllers/control_step.h"
 #include "model/fall_detector.h"
 #include "model/input_error.h"
 #include "model/sensors.h"
@@ -334,18 +335,38 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     return m_task->observe(m_sim->getState());
 }
 
+namespace {
+
+/// The walk env's person: the task's servo targets for an action held over one policy interval.
+class HeldActionController : public controllers::HumanController {
+public:
+    HeldActionController(WalkTask& task, const Eigen::VectorXd& action) : m_task(task), m_action(action) {}
+    void reset(const model::HumanExoSystem&, const SimTK::State&) override {}
+    void compute(const model::HumanExoSystem&, const SimTK::State& state,
+                 std::vector<model::JointCommand>& commands) override {
+        m_task.commands(state, m_action, commands);
+    }
+
+private:
+    WalkTask& m_task;
+    const Eigen::VectorXd& m_action;
+};
+
+}  // namespace
+
 StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     StepResult r;
     const double assist = m_level && m_curriculum.enabled ? m_level->assist : 0.0;
+    HeldActionController person(*m_task, action);
+    controllers::ControlStep controlStep(*m_sim, person);
     for (int k = 0; k < m_config.policy_interval_steps; ++k) {
         if (assist > 0) {
             const SimTK::State& now = m_sim->getState();
             m_sim->setPelvisAssist(calcAssistWrench(m_curriculum, assist, *m_system, now,
                                                     m_reference->sample(m_task->clipTime(now))));
         }
-        m_task->commands(m_sim->getState(), action, m_commands);
-        m_system->setJointCommands(m_sim->updCommandState(), m_commands);
-        if (m_sim->step() != model::StepStatus::Ok) {
+        const controllers::StepReport& report = controlStep.advance();
+        if (report.diverged) {
             m_lastTerms = WalkRewardTerms{};
             // A diverging simulation ends the episode as a failure; it is reported, not fatal.
             r.end = StepEnd::kTerminated;
@@ -354,7 +375,7 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
             return r;
         }
         m_task->record(m_sim->getState());
-        if (model::checkFall(*m_system, m_sim->getState()).fell) {
+        if (report.fall.fell) {
             r.end = StepEnd::kTerminated;
             break;
         }

@@ -209,7 +209,6 @@ private:
     SimTK::State m_initial;
     std::mt19937_64 m_rng;
     double m_startTime = 0;
-    std::vector<model::JointCommand> m_commands;
     WalkCurriculumConfig m_curriculum;
     std::shared_ptr<const WalkCurriculumLevel> m_level;
 };

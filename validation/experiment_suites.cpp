@@ -41,9 +41,9 @@ Paths resolvePaths(const ExperimentSuiteOptions& o) {
   return p;
 }
 
-std::shared_ptr<const WalkerPolicy> tryWalker(const std::string& dir, std::string* error) {
+std::shared_ptr<const learning::WalkerPolicy> tryWalker(const std::string& dir, std::string* error) {
   try {
-    return std::make_shared<const WalkerPolicy>(loadWalkerPolicy(dir));
+    return std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(dir));
   } catch (const InputError& e) {
     *error = e.what();
     return nullptr;
@@ -175,7 +175,7 @@ std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"
 // The warm-ups of a suite's @p count onsets: the walker alone's successive left swings from ro.warmup
 // (successiveOnsetWarmups), as the stability suite takes them, so that the suites share the regions they
 // have in common. For one onset {ro.warmup}; if the walk has too few swings, {ro.warmup} and *error.
-std::vector<double> onsetWarmups(const std::shared_ptr<const WalkerPolicy>& walker, const RegionExperimentOptions& ro,
+std::vector<double> onsetWarmups(const std::shared_ptr<const learning::WalkerPolicy>& walker, const RegionExperimentOptions& ro,
                                  int count, const std::string& what, std::string* error) {
   if (count <= 1) return {ro.warmup};
   try {

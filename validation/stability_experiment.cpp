@@ -35,18 +35,6 @@ std::string formatTimes(const std::vector<double>& v) {
 
 }  // namespace
 
-WalkerPolicy loadWalkerPolicy(const std::string& dir) {
-  WalkerPolicy w;
-  w.dir = dir;
-  try {
-    w.policy = learning::ExportedPolicy::load(dir + "/policy.exgp");
-  } catch (const std::runtime_error& e) {
-    throw InputError(fmt::format("--policy {}: {}", dir, e.what()));
-  }
-  w.task = learning::loadWalkTaskConfig(dir + "/train_config.toml");
-  return w;
-}
-
 const char* toString(PushTiming timing) {
   switch (timing) {
     case PushTiming::LeftSwing: return "left-swing";
@@ -65,7 +53,7 @@ PushTiming parsePushTiming(const std::string& text, const std::string& what) {
 
 // ---- WalkingScene -------------------------------------------------------------------------------
 
-WalkingScene::WalkingScene(std::shared_ptr<const WalkerPolicy> walker,
+WalkingScene::WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker,
                            std::shared_ptr<const learning::RecoveryDevice> device)
     : m_walker(std::move(walker)), m_device(std::move(device)) {
   m_system = makeSystem();

@@ -20,6 +20,7 @@
 #include "learning/recovery_controller.h"
 #include "learning/recovery_device.h"
 #include "learning/walk_task.h"
+#include "learning/walking_policy.h"
 #include "model/human_exo_system.h"
 #include "model/reference_motion.h"
 #include "model/simulation.h"
@@ -27,14 +28,6 @@
 
 namespace exoguard::validation {
 
-/// A trained walking policy directory: DIR/policy.exgp and DIR/train_config.toml.
-struct WalkerPolicy {
-  std::string dir;
-  learning::ExportedPolicy policy;
-  learning::WalkTaskConfig task;
-};
-/// @throws InputError naming @p dir and the file that is missing or wrong.
-WalkerPolicy loadWalkerPolicy(const std::string& dir);
 
 /// What a push onset percentage is a percentage of.
 enum class PushTiming {
@@ -68,11 +61,11 @@ class WalkingScene {
   /// @param device a loaded recovery device or null (the human alone, exo variant as the walking
   ///        policy's [env] exo). With a device the person wears its actuation's exoskeleton and the
   ///        device's sensors have its delay.
-  WalkingScene(std::shared_ptr<const WalkerPolicy> walker, std::shared_ptr<const learning::RecoveryDevice> device);
+  WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker, std::shared_ptr<const learning::RecoveryDevice> device);
 
   const model::HumanExoSystem& getSystem() const { return *m_system; }
   const model::ReferenceMotion& getReference() const { return *m_reference; }
-  const WalkerPolicy& getWalker() const { return *m_walker; }
+  const learning::WalkerPolicy& getWalker() const { return *m_walker; }
   const learning::RecoveryDevice* getDevice() const { return m_device.get(); }
   /// The initial state: the clip's first frame.
   const SimTK::State& getInitialState() const { return m_initial; }
@@ -97,7 +90,7 @@ class WalkingScene {
   PushOnset findPushOnset(PushTiming timing, double pct, double warmup) const;
 
  private:
-  std::shared_ptr<const WalkerPolicy> m_walker;
+  std::shared_ptr<const learning::WalkerPolicy> m_walker;
   std::shared_ptr<const learning::RecoveryDevice> m_device;
   std::unique_ptr<model::HumanExoSystem> m_system;
   std::unique_ptr<model::ReferenceMotion> m_reference;

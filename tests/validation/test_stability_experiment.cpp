@@ -61,7 +61,7 @@ void checkIdentical(const ev::StabilityRegion& a, const ev::StabilityRegion& b) 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(onset_in_the_left_swing_and_the_region_is_reproducible) {
-  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
   const ev::WalkingScene scene(walker, nullptr);
   const ev::LeftGaitEvents events = scene.findLeftGaitEvents(1.5);
   BOOST_REQUIRE(!events.toe_off.empty());
@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(onset_in_the_left_swing_and_the_region_is_reproducible) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
-  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
   const ev::WalkingScene scene(walker, nullptr);
   ev::RegionExperimentOptions o = cheapOptions();
   o.directions = 2;
@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
     BOOST_TEST(std::string(e.what()).find("without a push the walker falls") != std::string::npos, e.what());
   }
   BOOST_CHECK_THROW(ev::parsePushTiming("right-swing", "--phase-of"), exoguard::InputError);
-  BOOST_CHECK_THROW(ev::loadWalkerPolicy("/nonexistent/walk"), exoguard::InputError);
+  BOOST_CHECK_THROW(exoguard::learning::loadWalkerPolicy("/nonexistent/walk"), exoguard::InputError);
 }
 
 BOOST_AUTO_TEST_CASE(missing_policies_are_failed_checks_naming_the_directory) {
@@ -190,7 +190,7 @@ BOOST_AUTO_TEST_CASE(suites_of_one_run_compute_a_shared_region_once) {
 // successive left swings of the unpushed walk (the shipped walker, which walks on; the interim one
 // falls in its second stride, so asking it for three is an input error).
 BOOST_AUTO_TEST_CASE(successive_onsets_fall_in_successive_left_swings) {
-  auto walker = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(exoguard::dataPath("trained/walk")));
+  auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(exoguard::dataPath("trained/walk")));
   const ev::WalkingScene scene(walker, nullptr);
   const std::vector<double> w = ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 3, "--onsets");
   BOOST_REQUIRE_EQUAL(w.size(), 3u);
@@ -209,7 +209,7 @@ BOOST_AUTO_TEST_CASE(successive_onsets_fall_in_successive_left_swings) {
   BOOST_TEST(which[2] == which[1] + 1);
   BOOST_CHECK_THROW(ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 0, "--onsets"), exoguard::InputError);
   BOOST_CHECK_THROW(ev::successiveOnsetWarmups(scene, ev::PushTiming::LeftSwing, 30, 1.0, 21, "--onsets"), exoguard::InputError);
-  auto interim = std::make_shared<const ev::WalkerPolicy>(ev::loadWalkerPolicy(kWalker));
+  auto interim = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
   const ev::WalkingScene falls(interim, nullptr);
   BOOST_CHECK_THROW(ev::successiveOnsetWarmups(falls, ev::PushTiming::LeftSwing, 30, 0.0, 3, "--onsets"), exoguard::InputError);
 }
