@@ -2,7 +2,10 @@ cmake_minimum_required(VERSION 3.18)
 project(ExoGuard VERSION 0.1.0 LANGUAGES CXX)
 
 # ExoGuard: a Simbody reproduction of Kumar, Ha, Sawicki & Liu (ICRA 2020).
-# Folders are libraries and depend one way: model <- controllers <- learning <- validation <- cli.
+# Folders are libraries and depend one way (each on those above it):
+#   config <- model <- controllers <- tasks/{walk,recovery,falls} <- experiments <- cli
+#   config <- rl <- tasks;  model <- predictor <- tasks/{recovery,falls}
+#   config <- validation <- identification, experiments;  config <- numerics <- identification
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,10 +24,16 @@ include(cmake/SimbodyAbiGuard.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/ExoGuardHelpers.cmake)
 
+add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(controllers)
-add_subdirectory(learning)
+add_subdirectory(rl)
+add_subdirectory(predictor)
+add_subdirectory(tasks)
 add_subdirectory(validation)
+add_subdirectory(numerics)
+add_subdirectory(identification)
+add_subdirectory(experiments)
 add_subdirectory(cli)
 # Optional peer benchmark (DART 6.12 + MuJoCo 2.2); adds nothing when they are missing, and its
 # target is outside `all` (build it with --target exoguard_peer_bench).

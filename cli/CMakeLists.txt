@@ -23,6 +23,7 @@ add_executable(exoguard
   rollout_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(exoguard PRIVATE exoguard::validation_experiments exoguard::validation_model exoguard::validation exoguard::learning exoguard::controllers
-  exoguard::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(exoguard PRIVATE exoguard::experiments exoguard::identification exoguard::numerics
+  exoguard::tasks_falls exoguard::tasks_recovery exoguard::tasks_walk exoguard::tasks_cartpole exoguard::predictor
+  exoguard::rl exoguard::validation exoguard::controllers exoguard::model exoguard::config CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 exoguard_target_defaults(exoguard)

@@ -10,11 +10,11 @@
 #include "cli/policy_setup.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/rollout.h"
-#include "learning/walk_task.h"
-#include "model/input_error.h"
+#include "tasks/walk/walk_task.h"
+#include "config/input_error.h"
 #include "model/reference_motion.h"
 #include "model/simulation.h"
-#include "validation/floquet.h"
+#include "numerics/floquet.h"
 
 namespace exoguard::cli {
 

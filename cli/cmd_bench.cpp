@@ -9,11 +9,11 @@
 #include "cli/commands.h"
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
-#include "learning/bench.h"
-#include "learning/fall_predictor_training.h"
-#include "model/data_paths.h"
-#include "learning/walk_task.h"
-#include "model/input_error.h"
+#include "rl/bench.h"
+#include "tasks/falls/fall_predictor_training.h"
+#include "config/data_paths.h"
+#include "tasks/walk/walk_task.h"
+#include "config/input_error.h"
 #include "model/simulation.h"
 
 namespace exoguard::cli {

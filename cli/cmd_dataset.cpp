@@ -9,10 +9,10 @@
 #include "cli/commands.h"
 #include "cli/source_commit.h"
 #include "cli/policy_setup.h"
-#include "learning/fall_dataset.h"
-#include "learning/mpi_context.h"
-#include "model/data_paths.h"
-#include "model/input_error.h"
+#include "tasks/falls/fall_dataset.h"
+#include "rl/mpi_context.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
 
 namespace exoguard::cli {
 

@@ -8,9 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/policy_setup.h"
-#include "learning/walk_curriculum.h"
-#include "learning/walk_task.h"
-#include "model/input_error.h"
+#include "tasks/walk/walk_curriculum.h"
+#include "tasks/walk/walk_task.h"
+#include "config/input_error.h"
 
 namespace exoguard::cli {
 

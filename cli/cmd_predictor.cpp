@@ -10,9 +10,9 @@
 #include "cli/commands.h"
 #include "cli/policy_setup.h"
 #include "cli/source_commit.h"
-#include "learning/fall_dataset.h"
-#include "learning/fall_predictor_training.h"
-#include "model/input_error.h"
+#include "tasks/falls/fall_dataset.h"
+#include "tasks/falls/fall_predictor_training.h"
+#include "config/input_error.h"
 #include "model/sensors.h"
 
 namespace exoguard::cli {

@@ -12,21 +12,21 @@
 #include "cli/commands.h"
 #include "cli/source_commit.h"
 #include "cli/policy_setup.h"
-#include "learning/mpi_context.h"
-#include "learning/ppo_config.h"
-#include "learning/ppo_trainer.h"
-#include "learning/recovery_device.h"
-#include "learning/recovery_task.h"
-#include "model/data_paths.h"
-#include "model/input_error.h"
-#include "model/strict_toml.h"
+#include "rl/mpi_context.h"
+#include "rl/ppo_config.h"
+#include "rl/ppo_trainer.h"
+#include "tasks/recovery/recovery_device.h"
+#include "tasks/recovery/recovery_task.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
+#include "config/strict_toml.h"
 
 namespace exoguard::cli {
 
 namespace {
 
 struct RecoveryFlags {
-    std::string config = dataPath("learning/configs/recovery.toml");
+    std::string config = dataPath("configs/recovery.toml");
     std::string sensors;
     std::string actuation;
     std::string walk = dataPath("trained/walk");

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "model/data_paths.h"
-#include "model/input_error.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
 #include "model/reference_motion.h"
 
 namespace exoguard::cli {

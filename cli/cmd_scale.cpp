@@ -10,12 +10,12 @@
 
 #include "cli/commands.h"
 #include "cli/model_setup.h"
-#include "model/input_error.h"
+#include "config/input_error.h"
 #include "validation/csv_table.h"
 #include "validation/gait_metrics.h"
-#include "validation/marker_ik.h"
+#include "identification/marker_ik.h"
 #include "validation/report.h"
-#include "validation/subject_scaling.h"
+#include "identification/subject_scaling.h"
 #include "validation/winter_reference.h"
 
 namespace exoguard::cli {

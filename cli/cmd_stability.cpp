@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "learning/mpi_context.h"
-#include "learning/recovery_device.h"
-#include "model/data_paths.h"
-#include "model/input_error.h"
-#include "validation/stability_experiment.h"
+#include "rl/mpi_context.h"
+#include "tasks/recovery/recovery_device.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
+#include "experiments/stability_experiment.h"
 
 namespace exoguard::cli {
 

@@ -10,12 +10,12 @@
 
 #include "cli/commands.h"
 #include "cli/source_commit.h"
-#include "learning/mpi_context.h"
-#include "learning/ppo_config.h"
-#include "learning/ppo_trainer.h"
-#include "learning/walk_task.h"
-#include "model/data_paths.h"
-#include "model/input_error.h"
+#include "rl/mpi_context.h"
+#include "rl/ppo_config.h"
+#include "rl/ppo_trainer.h"
+#include "tasks/walk/walk_task.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
 #include "model/model_config.h"
 
 namespace exoguard::cli {
@@ -23,7 +23,7 @@ namespace exoguard::cli {
 namespace {
 
 struct TrainFlags {
-    std::string config = dataPath("learning/configs/walk.toml");
+    std::string config = dataPath("configs/walk.toml");
     std::string out;
     bool resume = false;
     std::string commandLine;

@@ -8,11 +8,11 @@
 #include "cli/rollout_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/rollout.h"
-#include "model/input_error.h"
+#include "config/input_error.h"
 #include "model/reference_motion.h"
 #include "model/simulation.h"
-#include "model/strict_toml.h"
-#include "validation/tuning.h"
+#include "config/strict_toml.h"
+#include "identification/tuning.h"
 
 namespace exoguard::cli {
 
@@ -50,7 +50,7 @@ validation::GaitTrial buildTuneTrial(const validation::TuneConfig& config, const
 Runner addTuneCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("tune", "Tune model parameters against reference data (Ipopt or CMA-ES)");
     auto f = std::make_shared<TuneFlags>();
-    cmd->add_option("--config", f->config, "Tune config (TOML; see validation/configs/)")->required();
+    cmd->add_option("--config", f->config, "Tune config (TOML; see configs/)")->required();
     cmd->add_option("--out", f->out, "Output directory")->capture_default_str();
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
     return [f]() {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
-#include "model/input_error.h"
+#include "config/input_error.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"ExoGuard: a hip exoskeleton that learns to prevent falls (Kumar et al. ICRA 2020, on Simbody)"};

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "model/input_error.h"
-#include "model/strict_toml.h"
+#include "config/input_error.h"
+#include "config/strict_toml.h"
 
 namespace exoguard::cli {
 

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "model/data_paths.h"
+#include "config/data_paths.h"
 
 namespace exoguard::cli {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "learning/walking_policy.h"
+#include "tasks/walk/walking_policy.h"
 
 namespace exoguard::cli {
 

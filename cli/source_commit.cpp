@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "model/data_paths.h"
+#include "config/data_paths.h"
 
 namespace exoguard::cli {
 

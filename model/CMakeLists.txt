@@ -1,8 +1,6 @@
 # exoguard::model — the Simbody human + exoskeleton, contact, pushes, sensors, reference motion.
 exoguard_library(model
   SOURCES
-    data_paths.cpp
-    strict_toml.cpp
     model_description.cpp
     model_config.cpp
     human_exo_system.cpp
@@ -15,6 +13,7 @@ exoguard_library(model
     fall_detector.cpp
     inverse_dynamics.cpp
   DEPS
+    exoguard::config
     SimTKsimbody SimTKmath SimTKcommon
     Eigen3::Eigen
     tomlplusplus::tomlplusplus

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "model/input_error.h"
+#include "config/input_error.h"
 
 using SimTK::AbstractValue; using SimTK::Body; using SimTK::CPodes; using SimTK::CPodesIntegrator;
 using SimTK::ConstrainedBodyIndex; using SimTK::Constraint; using SimTK::DiscreteVariableIndex;

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "model/data_paths.h"
-#include "model/input_error.h"
-#include "model/strict_toml.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
+#include "config/strict_toml.h"
 
 namespace exoguard::model {
 

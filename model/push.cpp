@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "model/input_error.h"
+#include "config/input_error.h"
 
 namespace exoguard::model {
 

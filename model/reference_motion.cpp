@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "model/data_paths.h"
-#include "model/input_error.h"
+#include "config/data_paths.h"
+#include "config/input_error.h"
 #include "model/quaternion.h"
 
 using SimTK::MobilizedBody;

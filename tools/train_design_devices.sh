@@ -3,7 +3,7 @@
 # one after another on the shipped walker and each sensor set's shipped predictor, with the same
 # config and the same sample budget:
 #   tools/train_design_devices.sh [EXOGUARD] [TOTAL_SAMPLES] [RANKS] [CONFIG] [WALK] [PREDICTOR_PREFIX] [OUT_SUFFIX]
-# CONFIG defaults to learning/configs/recovery.toml, WALK to trained/walk, PREDICTOR_PREFIX to
+# CONFIG defaults to configs/recovery.toml, WALK to trained/walk, PREDICTOR_PREFIX to
 # trained/predictor- (each set's predictor is PREFIX + SENSORS + the part of the prefix after "%",
 # so trained/walk-finetune-exo-hip025-training/predictor-%-5700 names predictor-imu-5700 and so on)
 # and OUT_SUFFIX to -training.
@@ -12,7 +12,7 @@
 # can be killed and started again. Ship each with tools/ship_recovery_device.sh afterwards.
 set -euo pipefail
 exe=${1:-build/cli/exoguard}; budget=${2:-307200}; ranks=${3:-2}
-config=${4:-learning/configs/recovery.toml}; walk=${5:-trained/walk}; predictor_prefix=${6:-trained/predictor-}
+config=${4:-configs/recovery.toml}; walk=${5:-trained/walk}; predictor_prefix=${6:-trained/predictor-}
 out_suffix=${7:--training}
 [ -f "$config" ] || { echo "train_design_devices: CONFIG $config: no such file" >&2; exit 2; }
 [ -f "$walk/policy.exgp" ] || { echo "train_design_devices: WALK $walk: no policy.exgp" >&2; exit 2; }

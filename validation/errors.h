@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/input_error.h"
+#include "config/input_error.h"
 
 namespace exoguard::validation {
 

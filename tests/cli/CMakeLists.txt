@@ -17,7 +17,7 @@ set_tests_properties(cli_evaluate_missing_policy_exits_2 PROPERTIES LABELS unit)
 add_test(NAME cli_train_walk_2ranks
   COMMAND sh -c "rm -rf cli_train_out; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --out cli_train_out > train.txt 2>&1 || { cat train.txt; exit 1; }; test -s cli_train_out/policy.exgp && grep -q '\"ranks\": 2' cli_train_out/metadata.json && test $(wc -l < cli_train_out/curriculum.csv) -eq 5 && tail -1 cli_train_out/curriculum.csv | grep -q '^4,0,'"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
-set_tests_properties(cli_train_walk_2ranks PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(cli_train_walk_2ranks PROPERTIES LABELS integration TIMEOUT 300)
 # Resuming a 1-rank run on 2 ranks is bad input: exit 2, an error that names the checkpoint's field.
 add_test(NAME cli_train_walk_resume_on_other_ranks_exits_2
   COMMAND sh -c "rm -rf cli_resume_out; \"$1\" train walk --config \"$2\" --out cli_resume_out > r1.txt 2>&1 || { cat r1.txt; exit 1; }; test -s cli_resume_out/checkpoint.bin || exit 1; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --resume --out cli_resume_out > r2.txt 2>&1; rc=$?; if test $rc -ne 2; then cat r2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q \"exoguard: error: checkpoint.*field 'rank_count'\" r2.txt || { cat r2.txt; exit 1; }"
@@ -62,7 +62,7 @@ set_tests_properties(cli_train_recovery_resume_and_simulate_device cli_train_rec
 # exoguard tune / scale / analyze floquet (issue 10).
 add_test(NAME cli_tune_bad_parameter_path_exits_2
   COMMAND sh -c "sed 's/human.body.abdomen.com_m.x/model.contact.stifness/' \"$1\" > tune_bad.toml && \"$0\" tune --config tune_bad.toml --out cli_tune_bad 2>tune_err.txt; rc=$?; grep -q 'parameter.*path' tune_err.txt && grep -q 'model.contact.stifness' tune_err.txt && grep -q 'tune_bad.toml' tune_err.txt && test $rc -eq 2 && test ! -e cli_tune_bad"
-  ${EXO} ${PROJECT_SOURCE_DIR}/validation/configs/tune_trunk_com_vs_winter_moments.toml)
+  ${EXO} ${PROJECT_SOURCE_DIR}/configs/tune_trunk_com_vs_winter_moments.toml)
 add_test(NAME cli_analyze_floquet_rimless_wheel
   COMMAND sh -c "\"$0\" analyze floquet --system rimless_wheel --json > fq.json && grep -q '\"max_floquet_multiplier\": 0.68117' fq.json" ${EXO})
 add_test(NAME cli_scale_winter_table_a1
@@ -79,7 +79,7 @@ set_tests_properties(cli_tune_bad_parameter_path_exits_2 cli_analyze_floquet_rim
 add_test(NAME cli_stability_1_and_2_ranks
   COMMAND sh -c "set -e; A='stability --policy '\"$2\"' --device none --directions 4 --resolution 200 --max 800 --warmup 0 --settle 1.2 --threads 1 --json'; \"$1\" $A > stab1.json; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $A > stab2.json 2> stab2.err || { cat stab2.err; exit 1; }; grep -q '\"ranks\": 2' stab2.json; grep -q '\"ranks\": 1' stab1.json; grep -A1 direction_deg stab1.json > r1.txt; grep -A1 direction_deg stab2.json > r2.txt; test -s r1.txt; cmp r1.txt r2.txt; grep '\"area_N2\"' stab1.json > a1.txt; grep '\"area_N2\"' stab2.json > a2.txt; cmp a1.txt a2.txt; grep -E '\"(count|min|median|p95|max|settle_s)\":' stab1.json > d1.txt; grep -E '\"(count|min|median|p95|max|settle_s)\":' stab2.json > d2.txt; grep -q '\"settle_s\": 1.2' d1.txt; cmp d1.txt d2.txt; grep -A2 '\"simulated_seconds\"' stab1.json > s1.txt; grep -A2 '\"simulated_seconds\"' stab2.json > s2.txt; grep -q survived s1.txt; cmp s1.txt s2.txt"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
-set_tests_properties(cli_stability_1_and_2_ranks PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(cli_stability_1_and_2_ranks PROPERTIES LABELS integration TIMEOUT 300)
 # stability --onsets K: K regions, each onset's fields and the areas' summary; a bad count exits 2.
 add_test(NAME cli_stability_onsets
   COMMAND sh -c "set -e; rm -rf cli_onsets; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out cli_onsets --json > on.json; test $(grep -c '\"warmup_s\"' on.json) -eq 2; grep -q '\"area_N2_over_onsets\"' on.json; grep -q '\"wall_seconds_all_onsets\"' on.json; test -s cli_onsets/region.csv; test -s cli_onsets/region_onset2.csv; set +e; \"$0\" stability --onsets 21 2>e.txt; test $? -eq 2 && grep -q 'onsets' e.txt"
@@ -103,7 +103,7 @@ set_tests_properties(cli_fall_predictor_bad_input_exits_2 PROPERTIES LABELS unit
 add_test(NAME cli_dataset_falls_2ranks
   COMMAND sh -c "rm -f cli_falls1.csv cli_falls2.csv; F='dataset falls --samples 8 --observations-per-push 2 --policy standing --push-onset 0.1 0.2 --horizon 0.4 --observe-window 0.2 --quiet'; \"$1\" $F --out cli_falls1.csv > /dev/null && \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" $F --out cli_falls2.csv > o2.txt && grep -q 'on 2 ranks' o2.txt && test $(wc -l < cli_falls2.csv) -eq 11 && tail -n +3 cli_falls1.csv > falls_a.txt && tail -n +3 cli_falls2.csv > falls_b.txt && cmp falls_a.txt falls_b.txt"
   ${MPIEXEC_EXECUTABLE} ${EXO})
-set_tests_properties(cli_dataset_falls_2ranks PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(cli_dataset_falls_2ranks PROPERTIES LABELS integration TIMEOUT 120)
 # exoguard evaluate task: the walking policy's mean action on its training task (episode lengths,
 # reward terms); an out-of-range assistant level exits 2.
 add_test(NAME cli_evaluate_task

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <regex>
 
-#include "model/input_error.h"
+#include "config/input_error.h"
 #include "tests/model/test_helpers.h"
 
 using namespace exoguard;

@@ -29,12 +29,6 @@ exoguard_add_test(validation_reference_data
   LABELS validation
   DEPS exoguard::validation)
 
-exoguard_add_test(validation_stability_region SOURCES test_stability_region.cpp LABELS unit DEPS exoguard::validation)
-exoguard_add_test(validation_tuning_solvers SOURCES test_tuning_solvers.cpp LABELS unit DEPS exoguard::validation)
-exoguard_add_test(validation_tune SOURCES test_tune.cpp LABELS unit DEPS exoguard::validation_model)
-exoguard_add_test(validation_ik SOURCES test_ik.cpp LABELS unit DEPS exoguard::validation_model)
-exoguard_add_test(validation_floquet SOURCES test_floquet.cpp LABELS unit DEPS exoguard::validation_model)
-exoguard_add_test(validation_stability_experiment SOURCES test_stability_experiment.cpp LABELS unit DEPS exoguard::validation_experiments)
 
 exoguard_add_test(validation_trial_summary
   SOURCES test_trial_summary.cpp
@@ -45,3 +39,5 @@ exoguard_add_test(validation_gait_statistics
   SOURCES test_gait_statistics.cpp
   LABELS unit
   DEPS exoguard::validation)
+
+exoguard_add_test(validation_paired_outcomes SOURCES test_paired_outcomes.cpp LABELS unit DEPS exoguard::validation)

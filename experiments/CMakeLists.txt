@@ -1,0 +1,11 @@
+# exoguard::experiments — stability regions of walking policies and recovery devices, and the
+# paper's experiments as `exoguard validate` suites.
+exoguard_library(experiments
+  SOURCES
+    stability_region.cpp
+    stability_experiment.cpp
+    experiment_suites.cpp
+  DEPS
+    exoguard::validation
+    exoguard::tasks_recovery
+)

@@ -1,0 +1,300 @@
+#include "rl/ppo_config.h"
+#include "rl/ppo_config_toml.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace exoguard::learning {
+namespace {
+
+std::string lineOf(const toml::node& node) {
+  const auto& src = node.source();
+  return src.begin.line ? fmt::format(" (line {})", src.begin.line) : std::string();
+}
+
+const char* typeName(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "table";
+    case toml::node_type::array: return "array";
+    case toml::node_type::string: return "string";
+    case toml::node_type::integer: return "integer";
+    case toml::node_type::floating_point: return "float";
+    case toml::node_type::boolean: return "boolean";
+    default: return "date/time";
+  }
+}
+
+/// Reads the keys of one [section]; every key of the table must be read exactly by name.
+class SectionReader {
+ public:
+  SectionReader(const toml::table& table, std::string section, std::string source,
+                std::vector<std::string> known)
+      : m_table(table), m_section(std::move(section)), m_source(std::move(source)),
+        m_known(std::move(known)) {
+    for (const auto& [key, node] : m_table) {
+      const std::string k(key.str());
+      if (std::find(m_known.begin(), m_known.end(), k) == m_known.end())
+        throw std::runtime_error(fmt::format(
+            "config '{}': unknown key '{}' in [{}]{}; known keys: {}", m_source, k, m_section,
+            lineOf(node), fmt::join(m_known, ", ")));
+    }
+  }
+
+  void readDouble(const char* key, double& out, double lo, double hi, bool loOpen, bool hiOpen) {
+    const toml::node* node = m_table.get(key);
+    if (!node) return;
+    double v;
+    if (auto f = node->value_exact<double>())
+      v = *f;
+    else if (auto i = node->value_exact<std::int64_t>())
+      v = double(*i);
+    else
+      throw typeError(key, *node, "a number");
+    const bool ok = (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+    if (!ok)
+      throw std::runtime_error(fmt::format("config '{}': [{}] {} = {}{} is out of range; expected "
+                                           "{}{}, {}{}",
+                                           m_source, m_section, key, v, lineOf(*node),
+                                           loOpen ? "(" : "[", lo, hi, hiOpen ? ")" : "]"));
+    out = v;
+  }
+
+  template <class Int>
+  void readInt(const char* key, Int& out, std::int64_t lo, std::int64_t hi) {
+    const toml::node* node = m_table.get(key);
+    if (!node) return;
+    auto i = node->value_exact<std::int64_t>();
+    if (!i) throw typeError(key, *node, "an integer");
+    if (*i < lo || *i > hi)
+      throw std::runtime_error(fmt::format(
+          "config '{}': [{}] {} = {}{} is out of range; expected an integer in [{}, {}]",
+          m_source, m_section, key, *i, lineOf(*node), lo, hi));
+    out = Int(*i);
+  }
+
+  void readBool(const char* key, bool& out) {
+    const toml::node* node = m_table.get(key);
+    if (!node) return;
+    auto b = node->value_exact<bool>();
+    if (!b) throw typeError(key, *node, "true or false");
+    out = *b;
+  }
+
+  /// Returns the index of the chosen string in `choices`, or -1 when the key is absent.
+  int readChoice(const char* key, const std::vector<std::string>& choices) {
+    const toml::node* node = m_table.get(key);
+    if (!node) return -1;
+    auto s = node->value_exact<std::string>();
+    if (!s) throw typeError(key, *node, fmt::format("one of \"{}\"", fmt::join(choices, "\", \"")));
+    for (std::size_t c = 0; c < choices.size(); ++c)
+      if (*s == choices[c]) return int(c);
+    throw std::runtime_error(fmt::format("config '{}': [{}] {} = \"{}\"{} is not allowed; "
+                                         "expected one of \"{}\"",
+                                         m_source, m_section, key, *s, lineOf(*node),
+                                         fmt::join(choices, "\", \"")));
+  }
+
+  void readWidths(const char* key, std::vector<int>& out) {
+    const toml::node* node = m_table.get(key);
+    if (!node) return;
+    const toml::array* arr = node->as_array();
+    if (!arr || arr->empty())
+      throw typeError(key, *node, "a non-empty array of layer widths, e.g. [64, 64]");
+    std::vector<int> widths;
+    for (const auto& element : *arr) {
+      auto i = element.value_exact<std::int64_t>();
+      if (!i || *i < 1 || *i > 4096)
+        throw std::runtime_error(fmt::format(
+            "config '{}': [{}] {}{}: every width must be an integer in [1, 4096]", m_source,
+            m_section, key, lineOf(element)));
+      widths.push_back(int(*i));
+    }
+    out = std::move(widths);
+  }
+
+ private:
+  std::runtime_error typeError(const char* key, const toml::node& node,
+                               const std::string& expected) const {
+    return std::runtime_error(fmt::format("config '{}': [{}] {}{} has type {}; expected {}",
+                                          m_source, m_section, key, lineOf(node),
+                                          typeName(node),
+                                          expected));
+  }
+
+  const toml::table& m_table;
+  std::string m_section, m_source;
+  std::vector<std::string> m_known;
+};
+
+const toml::table& sectionOf(const toml::table& root, const char* name, const std::string& source,
+                             const toml::table& empty) {
+  const toml::node* node = root.get(name);
+  if (!node) return empty;
+  if (!node->is_table())
+    throw std::runtime_error(fmt::format("config '{}': '{}'{} must be a table [{}]", source, name,
+                                         lineOf(*node), name));
+  return *node->as_table();
+}
+
+}  // namespace
+
+PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
+                         const std::vector<std::string>& otherSections) {
+  const std::vector<std::string> sections{"training", "ppo", "optimizer", "network", "normalizer"};
+  for (const auto& [key, node] : root) {
+    const std::string k(key.str());
+    if (std::find(sections.begin(), sections.end(), k) == sections.end() &&
+        std::find(otherSections.begin(), otherSections.end(), k) == otherSections.end())
+      throw std::runtime_error(fmt::format("config '{}': unknown key '{}'{}; known sections: [{}]",
+                                           source, k, lineOf(node), fmt::join(sections, "], [")));
+  }
+  const toml::table empty;
+  PpoConfig c;
+  {
+    SectionReader r(sectionOf(root, "training", source, empty), "training", source,
+                    {"seed", "total_samples", "samples_per_iteration", "checkpoint_every", "keep_policy_every"});
+    std::int64_t seed = std::int64_t(c.seed);
+    r.readInt("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
+    c.seed = std::uint64_t(seed);
+    r.readInt("total_samples", c.totalSamples, 1, std::int64_t(1) << 50);
+    r.readInt("samples_per_iteration", c.samplesPerIteration, 1, 100'000'000);
+    r.readInt("checkpoint_every", c.checkpointEvery, 1, 1'000'000);
+    r.readInt("keep_policy_every", c.keepPolicyEvery, 0, 1'000'000);
+  }
+  {
+    SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
+                    {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
+                     "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
+                     "normalize_advantages", "mirror_augmentation", "mirror_loss_weight",
+                     "action_noise_correlation", "asymmetric_critic"});
+    r.readInt("epochs", c.epochs, 1, 1000);
+    r.readInt("minibatch_size", c.minibatchSize, 1, 100'000'000);
+    r.readDouble("gamma", c.gamma, 0, 1, false, false);
+    r.readDouble("gae_lambda", c.gaeLambda, 0, 1, false, false);
+    r.readDouble("clip_ratio", c.clipRatio, 0, 1, true, true);
+    r.readDouble("value_loss_coef", c.valueLossCoef, 0, 1000, false, false);
+    r.readDouble("entropy_coef", c.entropyCoef, 0, 1, false, false);
+    r.readDouble("max_grad_norm", c.maxGradNorm, 0, 1e6, true, false);
+    r.readDouble("target_kl", c.targetKl, 0, 10, false, false);
+    const int klStop = r.readChoice("kl_stop", {"epoch", "minibatch"});
+    if (klStop >= 0) c.klStop = KlStop(klStop);
+    r.readBool("normalize_advantages", c.normalizeAdvantages);
+    r.readBool("mirror_augmentation", c.mirrorAugmentation);
+    r.readDouble("mirror_loss_weight", c.mirrorLossWeight, 0, 1e4, false, false);
+    r.readDouble("action_noise_correlation", c.actionNoiseCorrelation, 0, 1, false, true);
+    r.readBool("asymmetric_critic", c.asymmetricCritic);
+  }
+  {
+    SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
+                    {"learning_rate", "lr_schedule", "lr_final_fraction", "desired_kl",
+                     "lr_min", "lr_max", "lr_adapt", "adam_beta1", "adam_beta2", "adam_epsilon"});
+    r.readDouble("learning_rate", c.learningRate, 0, 1, true, false);
+    const int schedule = r.readChoice("lr_schedule", {"constant", "linear", "adaptive_kl"});
+    if (schedule >= 0) c.lrSchedule = LrSchedule(schedule);
+    r.readDouble("lr_final_fraction", c.lrFinalFraction, 0, 1, false, false);
+    r.readDouble("desired_kl", c.adaptiveLr.desiredKl, 0, 1, true, false);
+    r.readDouble("lr_min", c.adaptiveLr.minRate, 0, 1, true, false);
+    r.readDouble("lr_max", c.adaptiveLr.maxRate, 0, 1, true, false);
+    const int adapt = r.readChoice("lr_adapt", {"minibatch", "update"});
+    if (adapt >= 0) c.lrAdapt = LrAdapt(adapt);
+    r.readDouble("adam_beta1", c.adamBeta1, 0, 1, false, true);
+    r.readDouble("adam_beta2", c.adamBeta2, 0, 1, false, true);
+    r.readDouble("adam_epsilon", c.adamEpsilon, 0, 1, true, true);
+  }
+  {
+    SectionReader r(sectionOf(root, "network", source, empty), "network", source,
+                    {"policy_hidden", "value_hidden", "init_log_std", "precision"});
+    r.readWidths("policy_hidden", c.policyHidden);
+    r.readWidths("value_hidden", c.valueHidden);
+    // Up to e^5 (about 150): actions are in the env's units, e.g. N m for the recovery device.
+  r.readDouble("init_log_std", c.initLogStd, -10, 5, false, false);
+    const int precision = r.readChoice("precision", {"float", "double"});
+    if (precision >= 0) c.precision = Precision(precision);
+  }
+  {
+    SectionReader r(sectionOf(root, "normalizer", source, empty), "normalizer", source,
+                    {"enabled", "clip"});
+    r.readBool("enabled", c.normalizeObservations);
+    r.readDouble("clip", c.observationClip, 0, 1e6, true, false);
+  }
+  validatePpoConfig(c, source);
+  return c;
+}
+
+void validatePpoConfig(const PpoConfig& c, const std::string& source) {
+  if (c.lrSchedule == LrSchedule::kAdaptiveKl &&
+      !(c.adaptiveLr.minRate <= c.learningRate && c.learningRate <= c.adaptiveLr.maxRate))
+    throw std::runtime_error(fmt::format(
+        "config '{}': [optimizer] learning_rate = {} is outside [lr_min, lr_max] = [{}, {}]; "
+        "expected lr_min <= learning_rate <= lr_max for lr_schedule = \"adaptive_kl\"",
+        source, c.learningRate, c.adaptiveLr.minRate, c.adaptiveLr.maxRate));
+  if (c.minibatchSize > c.samplesPerIteration)
+    throw std::runtime_error(fmt::format(
+        "config '{}': [ppo] minibatch_size = {} exceeds [training] samples_per_iteration = {}; "
+        "expected minibatch_size <= samples_per_iteration",
+        source, c.minibatchSize, c.samplesPerIteration));
+  if (c.asymmetricCritic && c.mirrorAugmentation)
+    throw std::runtime_error(fmt::format(
+        "config '{}': [ppo] asymmetric_critic = true with mirror_augmentation = true; the mirrored "
+        "samples have no mirrored privileged inputs: expected at most one of them",
+        source));
+  if (c.keepPolicyEvery % c.checkpointEvery != 0)
+    throw std::runtime_error(fmt::format(
+        "config '{}': [training] keep_policy_every = {} is not a multiple of checkpoint_every = {}; "
+        "policies are kept at checkpoints",
+        source, c.keepPolicyEvery, c.checkpointEvery));
+}
+
+PpoConfig loadPpoConfig(const std::filesystem::path& path,
+                        const std::vector<std::string>& otherSections) {
+  toml::table table;
+  try {
+    table = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(fmt::format("config '{}': TOML syntax error at line {}, column {}: {}",
+                                         path.string(), e.source().begin.line,
+                                         e.source().begin.column, e.description()));
+  }
+  return parsePpoConfig(table, path.string(), otherSections);
+}
+
+std::string formatPpoConfig(const PpoConfig& c) {
+  auto num = [](double v) { return fmt::format("{:.17g}", v); };
+  auto widths = [](const std::vector<int>& w) { return fmt::format("[{}]", fmt::join(w, ", ")); };
+  std::string s;
+  s += fmt::format("[training]\nseed = {}\ntotal_samples = {}\nsamples_per_iteration = {}\n"
+                   "checkpoint_every = {}\nkeep_policy_every = {}\n\n",
+                   c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery, c.keepPolicyEvery);
+  s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
+                   "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
+                   "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"
+                   "mirror_loss_weight = {}\naction_noise_correlation = {}\nasymmetric_critic = {}\n\n",
+                   c.epochs, c.minibatchSize, num(c.gamma), num(c.gaeLambda), num(c.clipRatio),
+                   num(c.valueLossCoef), num(c.entropyCoef), num(c.maxGradNorm), num(c.targetKl),
+                   c.klStop == KlStop::kMinibatch ? "minibatch" : "epoch",
+                   c.normalizeAdvantages, c.mirrorAugmentation, num(c.mirrorLossWeight),
+                   num(c.actionNoiseCorrelation), c.asymmetricCritic);
+  const char* schedule = c.lrSchedule == LrSchedule::kLinear       ? "linear"
+                         : c.lrSchedule == LrSchedule::kAdaptiveKl ? "adaptive_kl"
+                                                                   : "constant";
+  s += fmt::format("[optimizer]\nlearning_rate = {}\nlr_schedule = \"{}\"\nlr_final_fraction = {}\n"
+                   "desired_kl = {}\nlr_min = {}\nlr_max = {}\nlr_adapt = \"{}\"\n"
+                   "adam_beta1 = {}\nadam_beta2 = {}\nadam_epsilon = {}\n\n",
+                   num(c.learningRate), schedule, num(c.lrFinalFraction), num(c.adaptiveLr.desiredKl),
+                   num(c.adaptiveLr.minRate), num(c.adaptiveLr.maxRate),
+                   c.lrAdapt == LrAdapt::kUpdate ? "update" : "minibatch", num(c.adamBeta1),
+                   num(c.adamBeta2), num(c.adamEpsilon));
+  s += fmt::format("[network]\npolicy_hidden = {}\nvalue_hidden = {}\ninit_log_std = {}\n"
+                   "precision = \"{}\"\n\n",
+                   widths(c.policyHidden), widths(c.valueHidden), num(c.initLogStd),
+                   c.precision == Precision::kFloat ? "float" : "double");
+  s += fmt::format("[normalizer]\nenabled = {}\nclip = {}\n", c.normalizeObservations,
+                   num(c.observationClip));
+  return s;
+}
+
+}  // namespace exoguard::learning
