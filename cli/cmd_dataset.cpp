@@ -75,7 +75,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
     return [f, commandLine]() {
         if (f->policy.empty())
             throw InputError("--policy: trained/walk does not exist yet: give a walking policy directory (e.g. "
-                             "trained/walk-training) or 'standing'");
+                             "trained/walk) or 'standing'");
         if (f->samples < 1 || f->samples > 10000000)
             throw InputError(fmt::format("--samples = {}: expected 1..10000000", f->samples));
         learning::FallDatasetOptions opt;

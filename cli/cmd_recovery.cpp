@@ -113,7 +113,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
         }
         if (!std::filesystem::is_directory(f->walk))
             throw InputError(fmt::format("--walk {}: not a directory (a trained walking policy: policy.exgp, "
-                                         "train_config.toml; e.g. trained/walk-training)",
+                                         "train_config.toml; e.g. trained/walk)",
                                          f->walk));
         const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->walk);
         const std::string devicePath = learning::recoveryDeviceConfigPath(f->out);

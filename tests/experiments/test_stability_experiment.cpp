@@ -1,5 +1,5 @@
 // Stability regions of a real simulated walker (validation/stability_experiment.h) on the interim
-// walking policy tests/data/interim_walker (frozen copy of trained/walk-training), kept cheap (3 directions, 200 N resolution, a 1.2 s settle):
+// walking policy tests/data/interim_walker (a frozen copy of an early walker, tests/data/interim_walker/README.md), kept cheap (3 directions, 200 N resolution, a 1.2 s settle):
 // the push onset lies inside a left swing found from the walk's ground forces; the same region twice
 // (one and two threads) is identical bit for bit; a higher resolution only refines it; a missing
 // walking policy makes each experiment suite report a failed check naming the directory.
