@@ -11,6 +11,7 @@
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/rollout.h"
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walker_scene.h"
 #include "config/input_error.h"
 #include "model/reference_motion.h"
 #include "model/simulation.h"
@@ -195,20 +196,27 @@ Runner addAnalyzeCommand(CLI::App& app) {
         }
         if (f->system != "human")
             throw InputError(fmt::format("--system '{}': expected human or rimless_wheel", f->system));
+        // The walker's scene, or for the clip the default model and the clip posed on it.
         std::unique_ptr<learning::WalkerPolicy> walker;
-        model::ModelConfig mc;
+        std::unique_ptr<learning::WalkerScene> scene;
+        std::unique_ptr<model::HumanExoSystem> clipSystem;
+        std::unique_ptr<model::ReferenceMotion> clipReference;
+        learning::WalkerSceneOptions so;
+        so.human_file = humanDescriptionFile(f->model_file);
         if (!f->policy.empty()) {
             walker = std::make_unique<learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
-            mc = learning::makeWalkerModelConfig(walker->task);
+            scene = std::make_unique<learning::WalkerScene>(*walker, so);
+        } else {
+            clipSystem = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(so.human_file),
+                                                                 model::ModelConfig{});
+            clipReference = std::make_unique<model::ReferenceMotion>(
+                model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *clipSystem));
         }
-        model::HumanExoSystem sys(
-            model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);
-        const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+        const model::HumanExoSystem& sys = scene ? scene->getSystem() : *clipSystem;
+        const model::ReferenceMotion& ref = scene ? scene->getReference() : *clipReference;
         std::function<std::unique_ptr<controllers::HumanController>()> make;
         if (walker)
-            make = [&]() -> std::unique_ptr<controllers::HumanController> {
-                return std::make_unique<learning::WalkPolicyController>(sys, ref, walker->policy, walker->task);
-            };
+            make = [&]() -> std::unique_ptr<controllers::HumanController> { return scene->makeWalker(0.0); };
         else
             make = [&]() -> std::unique_ptr<controllers::HumanController> {
                 return std::make_unique<controllers::ClipTrackingController>(ref, controllers::defaultPdGains());
@@ -216,8 +224,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
         const std::string what = walker ? "walking policy " + f->policy : "PD tracking of the reference clip";
         HumanStrideMap map(sys, ref, make, f->max_stride_time);
         // The first section crossing from the clip's first frame is the start of the search.
-        SimTK::State s = sys.makeDefaultState();
-        model::applyReferencePose(sys, ref.sample(0.0), s);
+        SimTK::State s = model::makeReferenceStartState(sys, ref, 0.0);
         std::vector<double> x0;
         validation::OrbitAnalysis a;
         try {

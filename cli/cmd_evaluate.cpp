@@ -17,6 +17,7 @@
 #include "tasks/recovery/recovery_controller.h"
 #include "tasks/recovery/recovery_device.h"
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walker_scene.h"
 #include "config/data_paths.h"
 #include "config/input_error.h"
 #include "model/reference_motion.h"
@@ -71,7 +72,6 @@ Runner addEvaluateCommand(CLI::App& app) {
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
-        const learning::ExportedPolicy& policy = walker.policy;
         const learning::WalkTaskConfig& task = walker.task;
         const bool nearBoundary = !f->push_boundary.empty();
         const double pushMin = f->push_min.value_or(0.0);
@@ -96,12 +96,13 @@ Runner addEvaluateCommand(CLI::App& app) {
         std::unique_ptr<learning::RecoveryDevice> device;
         if (!f->device.empty())
             device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
-        model::ModelConfig mc = learning::makeWalkerModelConfig(task);
+        learning::WalkerSceneOptions so;
+        so.human_file = humanDescriptionFile(f->model_file);
         // With a device the person wears its exo in both arms of a pair (unpowered without it).
-        mc.exo.variant = device ? device->config.getExoVariant() : model::parseExoVariant(task.exo, "[env] exo");
-        model::HumanExoSystem sys(
-            model::loadHumanDescription(humanDescriptionFile(f->model_file)), mc);
-        const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+        so.exo = device ? device->config.getExoVariant() : model::parseExoVariant(task.exo, "[env] exo");
+        const learning::WalkerScene scene(walker, so);
+        const model::HumanExoSystem& sys = scene.getSystem();
+        const model::ReferenceMotion& ref = scene.getReference();
         std::mt19937_64 rng(f->seed);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         // Four equal bins of the magnitude over [min, max] (0-200 ... 600-800 N for the training
@@ -136,7 +137,6 @@ Runner addEvaluateCommand(CLI::App& app) {
         double maxTorque = 0;
         long long switchOns = 0;
         int trialsOn = 0, chattering = 0;
-        const SimTK::State s0 = sys.makeDefaultState();
         const double controlInterval = sys.getConfig().integrator.control_interval;
         for (int k = 0; k < f->pushes; ++k) {
             // By default the training distribution: uniform magnitude and direction, 50 ms, at a random
@@ -155,17 +155,15 @@ Runner addEvaluateCommand(CLI::App& app) {
             int b = 0;
             while (b < 3 && binned >= bins[b + 1]) ++b;
             auto trial = [&](learning::RecoveryController* exo) {
-                SimTK::State s = s0;
-                model::applyReferencePose(sys, ref.sample(phase), s);
-                learning::WalkPolicyController ctrl(sys, ref, policy, task, phase);
+                const auto ctrl = scene.makeWalker(phase);
                 model::Simulation sim(sys);
-                sim.initialize(s);
+                sim.initialize(scene.makeStartState(phase));
                 controllers::RolloutOptions opt;
                 opt.duration = p.start + p.duration + f->after;
                 opt.pushes = {p};
                 opt.record = false;
                 if (exo) opt.sensors.delay = device->config.sensor_delay;
-                return controllers::runRollout(sim, ctrl, exo, opt);
+                return controllers::runRollout(sim, *ctrl, exo, opt);
             };
             const auto r = trial(nullptr);
             const bool alive = !r.fell && !r.diverged;

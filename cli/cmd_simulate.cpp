@@ -109,12 +109,11 @@ Runner addSimulateCommand(CLI::App& app) {
                                              ref->getPeriod()));
         }
         if (walker) {
-            const learning::ExportedPolicy& policy = walker->policy;
-            const learning::WalkTaskConfig& task = walker->task;
-            model::applyReferencePose(*sys, ref->sample(f->start_phase), s);
-            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, policy, task, f->start_phase);
+            s = model::makeReferenceStartState(*sys, *ref, f->start_phase, &s);
+            human = std::make_unique<learning::WalkPolicyController>(*sys, *ref, walker->policy, walker->task,
+                                                                     f->start_phase);
         } else if (f->controller == "clip") {
-            model::applyReferencePose(*sys, ref->sample(f->start_phase), s);
+            s = model::makeReferenceStartState(*sys, *ref, f->start_phase, &s);
             human = std::make_unique<controllers::ClipTrackingController>(*ref, controllers::defaultPdGains(),
                                                                           f->start_phase);
         } else {

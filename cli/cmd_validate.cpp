@@ -16,6 +16,7 @@
 #include "controllers/rollout.h"
 #include "rl/exported_policy.h"
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walker_scene.h"
 #include "config/input_error.h"
 #include "experiments/experiment_suites.h"
 #include "validation/gait_suites.h"
@@ -38,17 +39,15 @@ struct ValidateFlags {
 // suite compares the steps after each with the reference model (issue 5).
 validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::string& dir, const learning::WalkerPolicy& loaded,
                                      double start_phase, std::string& motion) {
-    const learning::ExportedPolicy& policy = loaded.policy;
     const learning::WalkTaskConfig& task = loaded.task;
-    const model::ModelConfig mc = learning::makeWalkerModelConfig(task);
-    model::HumanExoSystem sys(model::loadHumanDescription(humanFile), mc);
-    const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
-    const double start = start_phase * ref.getPeriod();
-    SimTK::State s = sys.makeDefaultState();
-    model::applyReferencePose(sys, ref.sample(start), s);
-    learning::WalkPolicyController ctrl(sys, ref, policy, task, start);
+    learning::WalkerSceneOptions so;
+    so.human_file = humanFile;
+    const learning::WalkerScene scene(loaded, so);
+    const model::HumanExoSystem& sys = scene.getSystem();
+    const double start = start_phase * scene.getPeriod();
+    const auto ctrl = scene.makeWalker(start);
     model::Simulation sim(sys);
-    sim.initialize(s);
+    sim.initialize(scene.makeStartState(start));
     controllers::RolloutOptions ro;
     ro.duration = 20.0;
     const double kMagnitudes[4] = {75.0, 150.0, 225.0, 300.0};
@@ -60,7 +59,7 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
         p.duration = 0.050;
         ro.pushes.push_back(p);
     }
-    const auto r = controllers::runRollout(sim, ctrl, nullptr, ro);
+    const auto r = controllers::runRollout(sim, *ctrl, nullptr, ro);
     const std::string from = start_phase == 0 ? std::string("the clip's first frame")
                                               : fmt::format("{:.0f} % of the clip's cycle", 100 * start_phase);
     if (r.fell)
@@ -68,8 +67,8 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
                                  from, r.fall_time, r.fall_reason);
     // A policy whose reference phase is reset at its landings says so: its gait depends on it.
     const std::string sync = task.phase_sync == learning::WalkTaskConfig::PhaseSync::kTouchdown
-                                 ? fmt::format("; its phase reset at each landing, {} of {} landings", ctrl.getTask().getPhaseResets(),
-                                               ctrl.getTask().getPhaseResets() + ctrl.getTask().getPhaseResetsSkipped())
+                                 ? fmt::format("; its phase reset at each landing, {} of {} landings", ctrl->getTask().getPhaseResets(),
+                                               ctrl->getTask().getPhaseResets() + ctrl->getTask().getPhaseResetsSkipped())
                                  : std::string();
     // The simulation it ran on, when not the model's default (the gait depends on it: bench/README.md,
     // "Implicit damping").

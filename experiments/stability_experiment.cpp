@@ -56,19 +56,20 @@ PushTiming parsePushTiming(const std::string& text, const std::string& what) {
 WalkingScene::WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker,
                            std::shared_ptr<const learning::RecoveryDevice> device)
     : m_walker(std::move(walker)), m_device(std::move(device)) {
-  m_system = makeSystem();
-  m_reference = std::make_unique<model::ReferenceMotion>(
-      model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
-  m_initial = m_system->makeDefaultState();
-  model::applyReferencePose(*m_system, m_reference->sample(0.0), m_initial);
+  m_scene = makeWalkerScene();
+  m_initial = m_scene->makeStartState(0.0);
 }
 
-std::unique_ptr<model::HumanExoSystem> WalkingScene::makeSystem() const {
-  model::ModelConfig mc = learning::makeWalkerModelConfig(m_walker->task);
-  mc.exo.variant = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
-                            : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
-  if (m_device) mc.exo.torque_limit = std::min(mc.exo.torque_limit, m_device->config.torque_limit);
-  return std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
+learning::WalkerSceneOptions WalkingScene::makeSceneOptions() const {
+  learning::WalkerSceneOptions o;
+  o.exo = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
+                   : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
+  if (m_device) o.exo_torque_limit = m_device->config.torque_limit;
+  return o;
+}
+
+std::unique_ptr<learning::WalkerScene> WalkingScene::makeWalkerScene() const {
+  return std::make_unique<learning::WalkerScene>(*m_walker, makeSceneOptions());
 }
 
 controllers::RolloutOptions WalkingScene::makeRolloutOptions(double duration, bool record) const {
@@ -80,7 +81,7 @@ controllers::RolloutOptions WalkingScene::makeRolloutOptions(double duration, bo
 }
 
 int WalkingScene::getCoordinateIndex(const std::string& name) const {
-  const int i = m_system->findCoordinate(name);
+  const int i = getSystem().findCoordinate(name);
   if (i < 0 || i >= model::HumanExoSystem::kNumActuated)
     throw InputError(fmt::format("coordinate '{}': not an actuated coordinate of the human model", name));
   return i;
@@ -88,23 +89,23 @@ int WalkingScene::getCoordinateIndex(const std::string& name) const {
 
 controllers::RolloutResult WalkingScene::simulate(const std::vector<model::Push>& pushes, double duration,
                                                   bool record) const {
-  model::Simulation sim(*m_system);
+  model::Simulation sim(getSystem());
   sim.initialize(m_initial);
-  learning::WalkPolicyController human(*m_system, *m_reference, m_walker->policy, m_walker->task);
+  const auto human = m_scene->makeWalker(0.0);
   std::unique_ptr<learning::RecoveryController> exo;
   if (m_device)
     exo = std::make_unique<learning::RecoveryController>(m_device->policy, m_device->config, m_device->predictor,
                                                          sim.getControlInterval());
   controllers::RolloutOptions o = makeRolloutOptions(duration, record);
   o.pushes = pushes;
-  return controllers::runRollout(sim, human, exo.get(), o);
+  return controllers::runRollout(sim, *human, exo.get(), o);
 }
 
 LeftGaitEvents WalkingScene::findLeftGaitEvents(double horizon) const {
   const controllers::RolloutResult r = simulate({}, horizon, true);
   GaitTrial t;
   t.name = "unpushed walk";
-  t.body_mass = m_system->getHumanMass();
+  t.body_mass = getSystem().getHumanMass();
   const int n = static_cast<int>(r.steps.size());
   t.time.resize(n);
   for (auto& f : t.feet) f.F_GFoot.resize(3, n);
@@ -130,14 +131,14 @@ PushOnset WalkingScene::findPushOnset(PushTiming timing, double pct, double warm
   const double dt = 0.002;
   PushOnset o;
   if (timing == PushTiming::ClipCycle) {
-    const double T = m_reference->getPeriod();
+    const double T = getReference().getPeriod();
     o.interval_start = std::ceil(warmup / T - 1e-9) * T;
     o.interval_end = o.interval_start + T;
     o.time = roundToStep(o.interval_start + pct / 100.0 * T, dt);
     return o;
   }
   // Enough walking for the warm-up and two more strides.
-  const double horizon = warmup + 2.5 * m_reference->getPeriod() + 0.5;
+  const double horizon = warmup + 2.5 * getReference().getPeriod() + 0.5;
   const LeftGaitEvents ev = findLeftGaitEvents(horizon);
   const std::vector<double>& starts = timing == PushTiming::LeftSwing ? ev.toe_off : ev.heel_strike;
   for (double a : starts) {
@@ -185,8 +186,7 @@ SampleSummary summarize(const std::vector<double>& v) {
 // ---- PushBrancher -------------------------------------------------------------------------------
 
 struct PushBrancher::Slot {
-  std::unique_ptr<model::HumanExoSystem> system;
-  std::unique_ptr<model::ReferenceMotion> reference;
+  std::unique_ptr<learning::WalkerScene> scene;  // a system of its own for its thread
   learning::ExportedPolicy walker_policy;
   std::unique_ptr<learning::WalkPolicyController> human;
   learning::ExportedPolicy device_policy;
@@ -203,18 +203,13 @@ PushBrancher::PushBrancher(const WalkingScene& scene, double onset_time, int slo
   m_branchTime = std::max(0.0, roundToStep(onset_time - kLead, dt));
   for (int k = 0; k < slots; ++k) m_slots.push_back(std::make_unique<Slot>());
   auto approach = [&](Slot& s) {
-    s.system = scene.makeSystem();
-    s.reference = std::make_unique<model::ReferenceMotion>(
-        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *s.system));
-    SimTK::State initial = s.system->makeDefaultState();
-    model::applyReferencePose(*s.system, s.reference->sample(0.0), initial);
-    model::Simulation sim(*s.system);
-    sim.initialize(initial);
+    s.scene = scene.makeWalkerScene();
+    model::Simulation sim(s.scene->getSystem());
+    sim.initialize(s.scene->makeStartState(0.0));
     if (sim.getControlInterval() != dt)
       throw InputError(fmt::format("control interval {} s: the brancher expects {} s", sim.getControlInterval(), dt));
     s.walker_policy = scene.getWalker().policy;
-    s.human = std::make_unique<learning::WalkPolicyController>(*s.system, *s.reference, s.walker_policy,
-                                                               scene.getWalker().task);
+    s.human = s.scene->makeWalker(0.0, &s.walker_policy);
     if (device) {
       s.device_policy = device->policy;
       s.exo = std::make_unique<learning::RecoveryController>(s.device_policy, device->config, device->predictor, dt);
@@ -227,7 +222,7 @@ PushBrancher::PushBrancher(const WalkingScene& scene, double onset_time, int slo
                               scene.getWalker().dir, device ? " with the device" : "", a.fall_time,
                               a.diverged ? a.divergence : a.fall_reason, onset_time);
     } else {
-      s.human->reset(*s.system, sim.getState());
+      s.human->reset(s.scene->getSystem(), sim.getState());
       if (s.exo) s.exo->reset();
     }
     s.snapshot = sim.saveSnapshot();
@@ -275,7 +270,7 @@ controllers::RolloutResult PushBrancher::branch(const std::vector<model::Push>& 
   learning::WalkPolicyController human(*slot.human, slot.walker_policy);
   std::unique_ptr<learning::RecoveryController> exo;
   if (slot.exo) exo = std::make_unique<learning::RecoveryController>(*slot.exo);  // references slot.device_policy
-  model::Simulation sim(*slot.system);
+  model::Simulation sim(slot.scene->getSystem());
   sim.restoreSnapshot(slot.snapshot);
   controllers::RolloutOptions o = m_scene.makeRolloutOptions(std::max(0.0, until - m_branchTime), record);
   o.pushes = pushes;

@@ -20,6 +20,7 @@
 #include "tasks/recovery/recovery_controller.h"
 #include "tasks/recovery/recovery_device.h"
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walker_scene.h"
 #include "tasks/walk/walking_policy.h"
 #include "model/human_exo_system.h"
 #include "model/reference_motion.h"
@@ -63,16 +64,16 @@ class WalkingScene {
   ///        device's sensors have its delay.
   WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker, std::shared_ptr<const learning::RecoveryDevice> device);
 
-  const model::HumanExoSystem& getSystem() const { return *m_system; }
-  const model::ReferenceMotion& getReference() const { return *m_reference; }
+  const model::HumanExoSystem& getSystem() const { return m_scene->getSystem(); }
+  const model::ReferenceMotion& getReference() const { return m_scene->getReference(); }
   const learning::WalkerPolicy& getWalker() const { return *m_walker; }
   const learning::RecoveryDevice* getDevice() const { return m_device.get(); }
   /// The initial state: the clip's first frame.
   const SimTK::State& getInitialState() const { return m_initial; }
   /// Rollout options of this scene (sensor delay of the device) without pushes.
   controllers::RolloutOptions makeRolloutOptions(double duration, bool record) const;
-  /// A new system like getSystem() (the same model and exoskeleton), for a thread of its own.
-  std::unique_ptr<model::HumanExoSystem> makeSystem() const;
+  /// A new walker scene like this one's (the same model and exoskeleton), for a thread of its own.
+  std::unique_ptr<learning::WalkerScene> makeWalkerScene() const;
   /// Index (0..22) of a human coordinate; @throws InputError if there is none of that name.
   int getCoordinateIndex(const std::string& name) const;
 
@@ -92,8 +93,8 @@ class WalkingScene {
  private:
   std::shared_ptr<const learning::WalkerPolicy> m_walker;
   std::shared_ptr<const learning::RecoveryDevice> m_device;
-  std::unique_ptr<model::HumanExoSystem> m_system;
-  std::unique_ptr<model::ReferenceMotion> m_reference;
+  learning::WalkerSceneOptions makeSceneOptions() const;
+  std::unique_ptr<learning::WalkerScene> m_scene;
   SimTK::State m_initial;
 };
 

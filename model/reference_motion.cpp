@@ -248,6 +248,14 @@ void applyReferencePose(const HumanExoSystem& system, const ReferencePose& pose,
     system.setHumanState(state, pose.X_GP, pose.V_GP, pose.q.data(), pose.u.data());
 }
 
+State makeReferenceStartState(const HumanExoSystem& system, const ReferenceMotion& reference, double clipTime,
+                              const State* base) {
+    State s = base ? *base : system.makeDefaultState();
+    s.setTime(0.0);
+    applyReferencePose(system, reference.sample(clipTime), s);
+    return s;
+}
+
 void ReferenceMotion::writeTable(const std::string& path) const {
     const std::string tmp = path + ".tmp";
     {

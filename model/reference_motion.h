@@ -86,4 +86,9 @@ private:
 /// Sets `state` to a reference pose (exo assembled). Stage::Velocity.
 void applyReferencePose(const HumanExoSystem& system, const ReferencePose& pose, SimTK::State& state);
 
+/// The one start of every walking run: `base` (the system's default state when null) at time 0 in
+/// the reference's pose and velocity at clip time `clipTime` [s]. Stage::Velocity.
+SimTK::State makeReferenceStartState(const HumanExoSystem& system, const ReferenceMotion& reference, double clipTime,
+                                     const SimTK::State* base = nullptr);
+
 }  // namespace exoguard::model

@@ -15,6 +15,7 @@
 
 #include "controllers/pd_gains.h"
 #include "controllers/rollout.h"
+#include "tasks/walk/walker_scene.h"
 #include "controllers/pd_hold_controller.h"
 #include "config/atomic_file.h"
 #include "rl/binary_io.h"
@@ -82,36 +83,25 @@ private:
 class PolicyWalker : public FallDatasetWalker {
 public:
     PolicyWalker(const ExportedPolicy& policy, const WalkTaskConfig& task, const std::string& dir)
-        : m_sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), modelConfig(task)),
-          m_ref(model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), m_sys)),
-          m_policy(policy), m_task(task), m_dir(dir), m_s0(m_sys.makeDefaultState()) {}
-    const model::HumanExoSystem& getSystem() const override { return m_sys; }
+        : m_walker{dir, policy, task}, m_scene(m_walker) {}
+    const model::HumanExoSystem& getSystem() const override { return m_scene.getSystem(); }
     std::unique_ptr<controllers::HumanController> start(double u01, SimTK::State& state, double& phase) const override {
-        phase = u01 * m_ref.getPeriod();
-        state = m_s0;
-        state.setTime(0.0);
-        model::applyReferencePose(m_sys, m_ref.sample(phase), state);
-        return std::make_unique<WalkPolicyController>(m_sys, m_ref, m_policy, m_task, phase);
+        phase = u01 * m_scene.getPeriod();
+        state = m_scene.makeStartState(phase);
+        return m_scene.makeWalker(phase);
     }
     nlohmann::json describe() const override {
         return {{"kind", "policy"},
-                {"policy_dir", m_dir},
-                {"policy_fnv1a64", fileChecksum(m_dir + "/policy.exgp")},
-                {"train_config_fnv1a64", fileChecksum(m_dir + "/train_config.toml")},
-                {"exo", m_task.exo},
-                {"gait_period_s", m_ref.getPeriod()}};
+                {"policy_dir", m_walker.dir},
+                {"policy_fnv1a64", fileChecksum(m_walker.dir + "/policy.exgp")},
+                {"train_config_fnv1a64", fileChecksum(m_walker.dir + "/train_config.toml")},
+                {"exo", m_walker.task.exo},
+                {"gait_period_s", m_scene.getPeriod()}};
     }
 
 private:
-    static model::ModelConfig modelConfig(const WalkTaskConfig& task) {
-        return makeWalkerModelConfig(task);
-    }
-    model::HumanExoSystem m_sys;
-    model::ReferenceMotion m_ref;
-    ExportedPolicy m_policy;  // this walker's own copy (inference uses work buffers)
-    WalkTaskConfig m_task;
-    std::string m_dir;
-    SimTK::State m_s0;
+    WalkerPolicy m_walker;  // this walker's own copy of the policy (inference uses work buffers)
+    WalkerScene m_scene;
 };
 
 /// What one control step leaves for a possible observation.

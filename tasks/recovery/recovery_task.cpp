@@ -385,9 +385,7 @@ void RecoveryEnv::drawFreshStart() {
         m_push.magnitude = c.drawPushMagnitude(uMagnitude, m_push.direction);
         m_push.start = c.push_time_min + (c.push_time_max - c.push_time_min) * u01(m_rng);
         m_push.duration = c.push_duration;
-        SimTK::State s = m_initial;
-        s.setTime(0.0);
-        model::applyReferencePose(*m_system, m_reference->sample(clipStart), s);
+        const SimTK::State s = model::makeReferenceStartState(*m_system, *m_reference, clipStart, &m_initial);
         m_sim->initialize(s);
         m_sim->setPushes({m_push});
         m_walker = std::make_unique<WalkPolicyController>(*m_system, *m_reference, m_walkerPolicy, m_walkTask, clipStart);

@@ -5,6 +5,7 @@ exoguard_library(tasks_walk
     walk_task.cpp
     walk_curriculum.cpp
     walking_policy.cpp
+    walker_scene.cpp
   DEPS
     exoguard::rl
     exoguard::controllers

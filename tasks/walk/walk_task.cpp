@@ -324,9 +324,7 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     // Start at a random phase of the clip, in its pose and velocity (Reference State Init).
     const double clipStart = u01(m_rng) * m_reference->getPeriod();
-    SimTK::State s = m_initial;
-    s.setTime(0.0);
-    model::applyReferencePose(*m_system, m_reference->sample(clipStart), s);
+    const SimTK::State s = model::makeReferenceStartState(*m_system, *m_reference, clipStart, &m_initial);
     m_startTime = 0.0;
     m_sim->initialize(s);
     m_task->reset(m_sim->getState(), clipStart);
