@@ -89,12 +89,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             throw InputError(fmt::format("--actuation = '{}': expected sagittal or sagittal+frontal", f->actuation));
         if (!std::filesystem::exists(f->config))
             throw InputError(fmt::format("--config {}: no such file", f->config));
-        learning::PpoConfig ppo;
-        try {
-            ppo = learning::loadPpoConfig(f->config, {"env"});
-        } catch (const std::runtime_error& e) {
-            throw InputError(e.what());
-        }
+        learning::PpoConfig ppo = learning::loadPpoConfig(f->config, {"env"});  // InputError on bad input
         if (f->totalSamples > 0) ppo.totalSamples = f->totalSamples;
         checkDeviceKey(f->config, "sensors", "--sensors", f->sensors);
         checkDeviceKey(f->config, "actuation", "--actuation", f->actuation);

@@ -44,12 +44,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
     const Runner recovery = withTrainPredictorCommand(*cmd, commandLine, addTrainRecoveryCommand(*cmd, commandLine));
     return [f, walk, recovery]() {
         if (!walk->parsed()) return recovery();
-        learning::PpoConfig ppo;
-        try {
-            ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});
-        } catch (const std::runtime_error& e) {
-            throw InputError(e.what());
-        }
+        learning::PpoConfig ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});  // InputError on bad input
         const learning::WalkTaskConfig env = learning::loadWalkTaskConfig(f->config);
         const auto t0 = std::chrono::steady_clock::now();
         learning::TrainerOptions opt;

@@ -164,12 +164,20 @@ std::optional<StrictTable> StrictTable::getTable(const std::string& key) {
     return StrictTable(*t, m_file, m_context.empty() ? key : m_context + "." + key);
 }
 
-void StrictTable::finish() const {
+const toml::node* StrictTable::find(const std::string& key) {
+    const toml::node* n = m_table->get(key);
+    if (n) m_used.insert(key);
+    return n;
+}
+
+void StrictTable::finish(const std::vector<std::string>& known) const {
     for (const auto& [k, v] : *m_table) {
         std::string key(k.str());
         if (!m_used.count(key)) {
-            throw InputError(fmt::format("{}:{}: {}unknown key '{}'", m_file, lineOf(v),
-                                         m_context.empty() ? "" : m_context + ": ", key));
+            std::string hint;
+            for (const auto& n : known) hint += (hint.empty() ? "; known keys: " : ", ") + n;
+            throw InputError(fmt::format("{}:{}: {}unknown key '{}'{}", m_file, lineOf(v),
+                                         m_context.empty() ? "" : m_context + ": ", key, hint));
         }
     }
 }
@@ -182,6 +190,15 @@ toml::table parseTomlFile(const std::string& path) {
         if (b.line == 0) throw InputError(fmt::format("{}: cannot read: {}", path, e.description()));
         throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", path, b.line, b.column,
                                      e.description()));
+    }
+}
+
+toml::table parseTomlText(const std::string& text, const std::string& source) {
+    try {
+        return toml::parse(text, source);
+    } catch (const toml::parse_error& e) {
+        const auto& b = e.source().begin;
+        throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", source, b.line, b.column, e.description()));
     }
 }
 

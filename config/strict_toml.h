@@ -38,13 +38,17 @@ public:
     /// The table's keys, in the file's order (for tables keyed by names, e.g. coordinates).
     std::vector<std::string> keys() const;
 
-    /// Throws InputError if any key was not read.
-    void finish() const;
+    /// Marks `key` as read by another component's reader (a section of a shared file).
+    void ignore(const std::string& key) { m_used.insert(key); }
+    /// Throws InputError if any key was not read; with `known`, the message lists them as a hint.
+    void finish(const std::vector<std::string>& known = {}) const;
 
     const std::string& file() const { return m_file; }
     const std::string& context() const { return m_context; }
     /// "file:line: context key" for messages.
     std::string where(const std::string& key) const;
+    /// The node of `key` (marked read), or null when absent: for readers of their own value kinds.
+    const toml::node* find(const std::string& key);
 
 private:
     const toml::node& require(const std::string& key);
@@ -56,5 +60,7 @@ private:
 
 /// Parses a TOML file; a syntax error becomes an InputError naming the file and line.
 toml::table parseTomlFile(const std::string& path);
+/// Parses TOML text read from `source` (named in messages) as parseTomlFile does.
+toml::table parseTomlText(const std::string& text, const std::string& source);
 
 }  // namespace exoguard

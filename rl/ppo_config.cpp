@@ -1,6 +1,9 @@
 #include "rl/ppo_config.h"
 #include "rl/ppo_config_toml.h"
 
+#include "config/input_error.h"
+#include "config/strict_toml.h"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -11,132 +14,72 @@
 namespace exoguard::learning {
 namespace {
 
-std::string lineOf(const toml::node& node) {
-  const auto& src = node.source();
-  return src.begin.line ? fmt::format(" (line {})", src.begin.line) : std::string();
-}
-
-const char* typeName(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table: return "table";
-    case toml::node_type::array: return "array";
-    case toml::node_type::string: return "string";
-    case toml::node_type::integer: return "integer";
-    case toml::node_type::floating_point: return "float";
-    case toml::node_type::boolean: return "boolean";
-    default: return "date/time";
-  }
-}
-
-/// Reads the keys of one [section]; every key of the table must be read exactly by name.
+/// Reads one [section] of a PPO config through the project's strict TOML reader
+/// (config/strict_toml.h): every key of the section must be one of `known`, and every error names
+/// the file, line, section, key, the value received and what was expected.
 class SectionReader {
  public:
-  SectionReader(const toml::table& table, std::string section, std::string source,
+  SectionReader(const toml::table& table, const std::string& section, const std::string& source,
                 std::vector<std::string> known)
-      : m_table(table), m_section(std::move(section)), m_source(std::move(source)),
-        m_known(std::move(known)) {
-    for (const auto& [key, node] : m_table) {
-      const std::string k(key.str());
-      if (std::find(m_known.begin(), m_known.end(), k) == m_known.end())
-        throw std::runtime_error(fmt::format(
-            "config '{}': unknown key '{}' in [{}]{}; known keys: {}", m_source, k, m_section,
-            lineOf(node), fmt::join(m_known, ", ")));
-    }
-  }
+      : m_table(table, source, "[" + section + "]"), m_known(std::move(known)) {}
+  /// Throws InputError naming the first key of the section that no read* call asked for.
+  void finish() const { m_table.finish(m_known); }
 
   void readDouble(const char* key, double& out, double lo, double hi, bool loOpen, bool hiOpen) {
-    const toml::node* node = m_table.get(key);
-    if (!node) return;
-    double v;
-    if (auto f = node->value_exact<double>())
-      v = *f;
-    else if (auto i = node->value_exact<std::int64_t>())
-      v = double(*i);
-    else
-      throw typeError(key, *node, "a number");
+    if (!m_table.has(key)) return;
+    const double v = m_table.requireDouble(key);
     const bool ok = (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
     if (!ok)
-      throw std::runtime_error(fmt::format("config '{}': [{}] {} = {}{} is out of range; expected "
-                                           "{}{}, {}{}",
-                                           m_source, m_section, key, v, lineOf(*node),
-                                           loOpen ? "(" : "[", lo, hi, hiOpen ? ")" : "]"));
+      throw InputError(fmt::format("{} = {}: expected {}{}, {}{}", m_table.where(key), v, loOpen ? "(" : "[", lo, hi,
+                                   hiOpen ? ")" : "]"));
     out = v;
   }
 
   template <class Int>
   void readInt(const char* key, Int& out, std::int64_t lo, std::int64_t hi) {
-    const toml::node* node = m_table.get(key);
-    if (!node) return;
-    auto i = node->value_exact<std::int64_t>();
-    if (!i) throw typeError(key, *node, "an integer");
-    if (*i < lo || *i > hi)
-      throw std::runtime_error(fmt::format(
-          "config '{}': [{}] {} = {}{} is out of range; expected an integer in [{}, {}]",
-          m_source, m_section, key, *i, lineOf(*node), lo, hi));
-    out = Int(*i);
+    out = Int(m_table.getInteger(key, static_cast<long long>(out), lo, hi));
   }
 
-  void readBool(const char* key, bool& out) {
-    const toml::node* node = m_table.get(key);
-    if (!node) return;
-    auto b = node->value_exact<bool>();
-    if (!b) throw typeError(key, *node, "true or false");
-    out = *b;
-  }
+  void readBool(const char* key, bool& out) { out = m_table.getBool(key, out); }
 
   /// Returns the index of the chosen string in `choices`, or -1 when the key is absent.
   int readChoice(const char* key, const std::vector<std::string>& choices) {
-    const toml::node* node = m_table.get(key);
-    if (!node) return -1;
-    auto s = node->value_exact<std::string>();
-    if (!s) throw typeError(key, *node, fmt::format("one of \"{}\"", fmt::join(choices, "\", \"")));
+    if (!m_table.has(key)) return -1;
+    const std::string quoted = fmt::format("one of \"{}\"", fmt::join(choices, "\", \""));
+    const toml::node* node = m_table.find(key);
+    if (!node->is_string()) throw InputError(fmt::format("{}: expected {}", m_table.where(key), quoted));
+    const std::string v = *node->value<std::string>();
     for (std::size_t c = 0; c < choices.size(); ++c)
-      if (*s == choices[c]) return int(c);
-    throw std::runtime_error(fmt::format("config '{}': [{}] {} = \"{}\"{} is not allowed; "
-                                         "expected one of \"{}\"",
-                                         m_source, m_section, key, *s, lineOf(*node),
-                                         fmt::join(choices, "\", \"")));
+      if (v == choices[c]) return int(c);
+    throw InputError(fmt::format("{} = \"{}\": expected {}", m_table.where(key), v, quoted));
   }
 
   void readWidths(const char* key, std::vector<int>& out) {
-    const toml::node* node = m_table.get(key);
+    const toml::node* node = m_table.find(key);
     if (!node) return;
     const toml::array* arr = node->as_array();
     if (!arr || arr->empty())
-      throw typeError(key, *node, "a non-empty array of layer widths, e.g. [64, 64]");
+      throw InputError(fmt::format("{}: expected a non-empty array of layer widths, e.g. [64, 64]", m_table.where(key)));
     std::vector<int> widths;
     for (const auto& element : *arr) {
       auto i = element.value_exact<std::int64_t>();
       if (!i || *i < 1 || *i > 4096)
-        throw std::runtime_error(fmt::format(
-            "config '{}': [{}] {}{}: every width must be an integer in [1, 4096]", m_source,
-            m_section, key, lineOf(element)));
+        throw InputError(fmt::format("{}: expected every width an integer in [1, 4096]", m_table.where(key)));
       widths.push_back(int(*i));
     }
     out = std::move(widths);
   }
 
  private:
-  std::runtime_error typeError(const char* key, const toml::node& node,
-                               const std::string& expected) const {
-    return std::runtime_error(fmt::format("config '{}': [{}] {}{} has type {}; expected {}",
-                                          m_source, m_section, key, lineOf(node),
-                                          typeName(node),
-                                          expected));
-  }
-
-  const toml::table& m_table;
-  std::string m_section, m_source;
+  StrictTable m_table;
   std::vector<std::string> m_known;
 };
 
-const toml::table& sectionOf(const toml::table& root, const char* name, const std::string& source,
-                             const toml::table& empty) {
-  const toml::node* node = root.get(name);
+const toml::table& sectionOf(StrictTable& root, const char* name, const toml::table& empty) {
+  const toml::node* node = root.find(name);
   if (!node) return empty;
   if (!node->is_table())
-    throw std::runtime_error(fmt::format("config '{}': '{}'{} must be a table [{}]", source, name,
-                                         lineOf(*node), name));
+    throw InputError(fmt::format("{}: expected a table [{}]", root.where(name), name));
   return *node->as_table();
 }
 
@@ -145,17 +88,12 @@ const toml::table& sectionOf(const toml::table& root, const char* name, const st
 PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
                          const std::vector<std::string>& otherSections) {
   const std::vector<std::string> sections{"training", "ppo", "optimizer", "network", "normalizer"};
-  for (const auto& [key, node] : root) {
-    const std::string k(key.str());
-    if (std::find(sections.begin(), sections.end(), k) == sections.end() &&
-        std::find(otherSections.begin(), otherSections.end(), k) == otherSections.end())
-      throw std::runtime_error(fmt::format("config '{}': unknown key '{}'{}; known sections: [{}]",
-                                           source, k, lineOf(node), fmt::join(sections, "], [")));
-  }
+  StrictTable top(root, source, "");
+  for (const auto& other : otherSections) top.ignore(other);  // their owners read them strictly
   const toml::table empty;
   PpoConfig c;
   {
-    SectionReader r(sectionOf(root, "training", source, empty), "training", source,
+    SectionReader r(sectionOf(top, "training", empty), "training", source,
                     {"seed", "total_samples", "samples_per_iteration", "checkpoint_every", "keep_policy_every"});
     std::int64_t seed = std::int64_t(c.seed);
     r.readInt("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
@@ -164,9 +102,10 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readInt("samples_per_iteration", c.samplesPerIteration, 1, 100'000'000);
     r.readInt("checkpoint_every", c.checkpointEvery, 1, 1'000'000);
     r.readInt("keep_policy_every", c.keepPolicyEvery, 0, 1'000'000);
+    r.finish();
   }
   {
-    SectionReader r(sectionOf(root, "ppo", source, empty), "ppo", source,
+    SectionReader r(sectionOf(top, "ppo", empty), "ppo", source,
                     {"epochs", "minibatch_size", "gamma", "gae_lambda", "clip_ratio",
                      "value_loss_coef", "entropy_coef", "max_grad_norm", "target_kl", "kl_stop",
                      "normalize_advantages", "mirror_augmentation", "mirror_loss_weight",
@@ -187,9 +126,10 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readDouble("mirror_loss_weight", c.mirrorLossWeight, 0, 1e4, false, false);
     r.readDouble("action_noise_correlation", c.actionNoiseCorrelation, 0, 1, false, true);
     r.readBool("asymmetric_critic", c.asymmetricCritic);
+    r.finish();
   }
   {
-    SectionReader r(sectionOf(root, "optimizer", source, empty), "optimizer", source,
+    SectionReader r(sectionOf(top, "optimizer", empty), "optimizer", source,
                     {"learning_rate", "lr_schedule", "lr_final_fraction", "desired_kl",
                      "lr_min", "lr_max", "lr_adapt", "adam_beta1", "adam_beta2", "adam_epsilon"});
     r.readDouble("learning_rate", c.learningRate, 0, 1, true, false);
@@ -204,9 +144,10 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readDouble("adam_beta1", c.adamBeta1, 0, 1, false, true);
     r.readDouble("adam_beta2", c.adamBeta2, 0, 1, false, true);
     r.readDouble("adam_epsilon", c.adamEpsilon, 0, 1, true, true);
+    r.finish();
   }
   {
-    SectionReader r(sectionOf(root, "network", source, empty), "network", source,
+    SectionReader r(sectionOf(top, "network", empty), "network", source,
                     {"policy_hidden", "value_hidden", "init_log_std", "precision"});
     r.readWidths("policy_hidden", c.policyHidden);
     r.readWidths("value_hidden", c.valueHidden);
@@ -214,13 +155,18 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   r.readDouble("init_log_std", c.initLogStd, -10, 5, false, false);
     const int precision = r.readChoice("precision", {"float", "double"});
     if (precision >= 0) c.precision = Precision(precision);
+    r.finish();
   }
   {
-    SectionReader r(sectionOf(root, "normalizer", source, empty), "normalizer", source,
+    SectionReader r(sectionOf(top, "normalizer", empty), "normalizer", source,
                     {"enabled", "clip"});
     r.readBool("enabled", c.normalizeObservations);
     r.readDouble("clip", c.observationClip, 0, 1e6, true, false);
+    r.finish();
   }
+  std::vector<std::string> known;
+  for (const auto& k : sections) known.push_back("[" + k + "]");
+  top.finish(known);
   validatePpoConfig(c, source);
   return c;
 }
@@ -228,22 +174,22 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
 void validatePpoConfig(const PpoConfig& c, const std::string& source) {
   if (c.lrSchedule == LrSchedule::kAdaptiveKl &&
       !(c.adaptiveLr.minRate <= c.learningRate && c.learningRate <= c.adaptiveLr.maxRate))
-    throw std::runtime_error(fmt::format(
+    throw InputError(fmt::format(
         "config '{}': [optimizer] learning_rate = {} is outside [lr_min, lr_max] = [{}, {}]; "
         "expected lr_min <= learning_rate <= lr_max for lr_schedule = \"adaptive_kl\"",
         source, c.learningRate, c.adaptiveLr.minRate, c.adaptiveLr.maxRate));
   if (c.minibatchSize > c.samplesPerIteration)
-    throw std::runtime_error(fmt::format(
+    throw InputError(fmt::format(
         "config '{}': [ppo] minibatch_size = {} exceeds [training] samples_per_iteration = {}; "
         "expected minibatch_size <= samples_per_iteration",
         source, c.minibatchSize, c.samplesPerIteration));
   if (c.asymmetricCritic && c.mirrorAugmentation)
-    throw std::runtime_error(fmt::format(
+    throw InputError(fmt::format(
         "config '{}': [ppo] asymmetric_critic = true with mirror_augmentation = true; the mirrored "
         "samples have no mirrored privileged inputs: expected at most one of them",
         source));
   if (c.keepPolicyEvery % c.checkpointEvery != 0)
-    throw std::runtime_error(fmt::format(
+    throw InputError(fmt::format(
         "config '{}': [training] keep_policy_every = {} is not a multiple of checkpoint_every = {}; "
         "policies are kept at checkpoints",
         source, c.keepPolicyEvery, c.checkpointEvery));
@@ -251,15 +197,7 @@ void validatePpoConfig(const PpoConfig& c, const std::string& source) {
 
 PpoConfig loadPpoConfig(const std::filesystem::path& path,
                         const std::vector<std::string>& otherSections) {
-  toml::table table;
-  try {
-    table = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(fmt::format("config '{}': TOML syntax error at line {}, column {}: {}",
-                                         path.string(), e.source().begin.line,
-                                         e.source().begin.column, e.description()));
-  }
-  return parsePpoConfig(table, path.string(), otherSections);
+  return parsePpoConfig(parseTomlFile(path.string()), path.string(), otherSections);
 }
 
 std::string formatPpoConfig(const PpoConfig& c) {

@@ -92,7 +92,7 @@ struct PpoConfig {
 /// Reads and parses `path` (TOML) with the sections [training], [ppo], [optimizer], [network],
 /// [normalizer]; `otherSections` are top-level sections that belong to someone else and are
 /// skipped (see parsePpoConfig() in ppo_config_toml.h). Strict: an unknown key, a wrong type or
-/// an out-of-range value throws std::runtime_error naming the file, key, line, value and range;
+/// an out-of-range value throws InputError (config/strict_toml.h: FILE:LINE: [section] key = VALUE: expected RANGE);
 /// a syntax error names the line and column.
 PpoConfig loadPpoConfig(const std::filesystem::path& path,
                         const std::vector<std::string>& otherSections = {});
@@ -102,7 +102,7 @@ PpoConfig loadPpoConfig(const std::filesystem::path& path,
 std::string formatPpoConfig(const PpoConfig& config);
 
 /// Checks ranges that span fields (minibatchSize ≤ samplesPerIteration).
-/// @throws std::runtime_error naming the fields.
+/// @throws InputError naming the fields.
 void validatePpoConfig(const PpoConfig& config, const std::string& sourceName);
 
 }  // namespace exoguard::learning

@@ -12,8 +12,8 @@ namespace exoguard::learning {
 
 /// Parses a PPO config from a TOML table with the sections [training], [ppo], [optimizer],
 /// [network], [normalizer] (all optional; missing keys keep their defaults). Strict: an unknown
-/// section or key, a wrong type or an out-of-range value throws std::runtime_error naming
-/// `sourceName`, the key, the line, the value and the expected range.
+/// section or key, a wrong type or an out-of-range value throws InputError in the one format of
+/// config/strict_toml.h (`sourceName`:LINE: [section] key = VALUE: expected RANGE).
 /// A file shared with other components (e.g. the walking env's [env] section) names those
 /// sections in `otherSections`: they are skipped here, for their owner to parse strictly; any
 /// other unknown top-level key is still an error.

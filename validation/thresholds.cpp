@@ -1,5 +1,7 @@
 #include "validation/thresholds.h"
 
+#include <optional>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "config/strict_toml.h"
 #include "validation/errors.h"
 
 namespace exoguard::validation {
@@ -53,69 +56,46 @@ Thresholds Thresholds::load(const std::filesystem::path& path) {
 }
 
 Thresholds Thresholds::parse(const std::string& text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}: line {}: {}", source, e.source().begin.line, e.description()));
-  }
+  const toml::table root = parseTomlText(text, source);
   Thresholds t;
   t.m_source = source;
   std::map<std::string, const ThresholdSpec*> specs;
   for (const auto& s : getThresholdSpecs()) specs[s.name] = &s;
+  StrictTable top(root, source, "");
   for (const auto& [key, node] : root) {
     const std::string name(key.str());
-    const int line = static_cast<int>(node.source().begin.line);
     const auto it = specs.find(name);
     if (it == specs.end())
-      throw InputError(fmt::format("{}: line {}: unknown threshold [{}] (no suite uses it; known: see "
-                                   "getThresholdSpecs() in validation/thresholds.cpp)",
-                                   source, line, name));
-    const toml::table* tab = node.as_table();
-    if (!tab) throw InputError(fmt::format("{}: line {}: '{}' must be a table [{}]", source, line, name, name));
+      throw InputError(fmt::format("{}: unknown threshold [{}]: expected one a suite uses (getThresholdSpecs() in "
+                                   "validation/thresholds.cpp)",
+                                   top.where(name), name));
+    std::optional<StrictTable> tab = top.getTable(name);  // InputError unless a table
+    StrictTable& r = *tab;
+    const std::string at = top.where(name);
     Threshold th;
     th.name = name;
-    for (const auto& [k, v] : *tab) {
-      const std::string kk(k.str());
-      const int kl = static_cast<int>(v.source().begin.line);
-      auto num = [&]() {
-        if (auto d = v.value<double>()) return *d;
-        throw InputError(fmt::format("{}: line {}: [{}].{} must be a number", source, kl, name, kk));
-      };
-      if (kk == "min") th.min = num();
-      else if (kk == "max") th.max = num();
-      else if (kk == "required") {
-        if (!v.is_boolean())
-          throw InputError(fmt::format("{}: line {}: [{}].required must be true or false", source, kl, name));
-        th.required = v.value<bool>();
-      } else if (kk == "unit" || kk == "reason") {
-        if (!v.is_string())
-          throw InputError(fmt::format("{}: line {}: [{}].{} must be a string", source, kl, name, kk));
-        (kk == "unit" ? th.unit : th.reason) = *v.value<std::string>();
-      } else {
-        throw InputError(fmt::format("{}: line {}: [{}]: unknown key '{}' (expected min, max, required, unit, reason)",
-                                     source, kl, name, kk));
-      }
-    }
+    if (r.has("min")) th.min = r.requireDouble("min");
+    if (r.has("max")) th.max = r.requireDouble("max");
+    if (r.has("required")) th.required = r.getBool("required", false);
+    th.unit = r.getString("unit", "");
+    th.reason = r.getString("reason", "");
+    r.finish({"min", "max", "required", "unit", "reason"});
     const ThresholdSpec& spec = *it->second;
     if (th.reason.empty())
-      throw InputError(fmt::format("{}: line {}: [{}] has no reason (every threshold says why)", source, line, name));
+      throw InputError(fmt::format("{}: no reason: expected one (every threshold says why)", at));
     if (th.unit != spec.unit)
-      throw InputError(fmt::format("{}: line {}: [{}].unit is '{}', expected '{}' (the unit the check reports in)",
-                                   source, line, name, th.unit, spec.unit));
+      throw InputError(fmt::format("{}.unit = '{}': expected '{}' (the unit the check reports in)", at, th.unit, spec.unit));
     if (spec.is_boolean && (!th.required || th.min || th.max))
-      throw InputError(fmt::format("{}: line {}: [{}] is a yes/no check: give 'required' and no min/max", source,
-                                   line, name));
+      throw InputError(fmt::format("{}: a yes/no check: expected 'required' and no min/max", at));
     if (!spec.is_boolean && (th.required || (!th.min && !th.max)))
-      throw InputError(fmt::format("{}: line {}: [{}] is numeric: give min and/or max and no 'required'", source,
-                                   line, name));
+      throw InputError(fmt::format("{}: a numeric check: expected min and/or max and no 'required'", at));
     if (th.min && th.max && !(*th.min <= *th.max))
-      throw InputError(fmt::format("{}: line {}: [{}]: min {} > max {}", source, line, name, *th.min, *th.max));
+      throw InputError(fmt::format("{}: min = {}, max = {}: expected min <= max", at, *th.min, *th.max));
     t.m_thresholds[name] = th;
   }
   for (const auto& s : getThresholdSpecs())
     if (!t.m_thresholds.count(s.name))
-      throw InputError(fmt::format("{}: threshold [{}] is missing (unit '{}')", source, s.name, s.unit));
+      throw InputError(fmt::format("{}: threshold [{}] is missing: expected it (unit '{}')", source, s.name, s.unit));
   return t;
 }
 

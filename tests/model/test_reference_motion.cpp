@@ -18,10 +18,7 @@ const std::string kClip = std::string(EXOGUARD_SOURCE_DIR) + "/reference_data/so
 }
 
 BOOST_AUTO_TEST_CASE(one_to_one_joints_keep_the_clip_angles) {
-    if (!std::filesystem::exists(kClip)) {
-        BOOST_TEST_MESSAGE("shared reference sources not present: " << kClip);
-        return;
-    }
+    BOOST_TEST_REQUIRE(std::filesystem::exists(kClip), "the clip is missing at " << kClip);  // fail, not skip
     auto sys = test::makeSystem();
     const ReferenceMotion m = ReferenceMotion::loadDeepMimic(kClip, *sys);
     BOOST_REQUIRE_EQUAL(m.numFrames(), 38);  // 39 frames, the last closes the loop
@@ -41,7 +38,7 @@ BOOST_AUTO_TEST_CASE(one_to_one_joints_keep_the_clip_angles) {
 }
 
 BOOST_AUTO_TEST_CASE(shipped_table_matches_a_fresh_retarget) {
-    if (!std::filesystem::exists(kClip)) return;
+    BOOST_TEST_REQUIRE(std::filesystem::exists(kClip), "the clip is missing at " << kClip);
     auto sys = test::makeSystem();
     const ReferenceMotion fresh = ReferenceMotion::loadDeepMimic(kClip, *sys);
     const ReferenceMotion table = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);

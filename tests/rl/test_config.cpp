@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE rl_config
 #include <boost/test/unit_test.hpp>
 
+#include "config/input_error.h"
 #include "rl/ppo_config.h"
 #include "tests/scratch_dir.h"
 
@@ -14,7 +15,7 @@ namespace {
 std::string errorOf(const std::filesystem::path& path) {
   try {
     loadPpoConfig(path);
-  } catch (const std::runtime_error& e) {
+  } catch (const exoguard::InputError& e) {  // bad input, not an internal error
     return e.what();
   }
   return "(no error)";
@@ -99,8 +100,7 @@ BOOST_AUTO_TEST_CASE(unknown_keys_are_errors_that_name_key_file_and_line) {
   BOOST_TEST_MESSAGE(e);
   BOOST_CHECK(contains(e, "unknown key 'clip_ration'"));
   BOOST_CHECK(contains(e, "[ppo]"));
-  BOOST_CHECK(contains(e, path.string()));
-  BOOST_CHECK(contains(e, "line 3"));
+  BOOST_CHECK(contains(e, path.string() + ":3:"));  // FILE:LINE, the one message format
   BOOST_CHECK(contains(e, "clip_ratio"));  // lists the known keys as a hint
   const std::string e2 = errorOf(dir.write("section.toml", "[optimiser]\nlearning_rate = 1e-3\n"));
   BOOST_CHECK(contains(e2, "unknown key 'optimiser'"));
@@ -117,9 +117,7 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_name_field_value_and_range) {
   ScratchDir dir("config_range");
   const std::string e = errorOf(dir.write("range.toml", "[ppo]\n\nclip_ratio = 1.5\n"));
   BOOST_TEST_MESSAGE(e);
-  BOOST_CHECK(contains(e, "[ppo] clip_ratio = 1.5"));
-  BOOST_CHECK(contains(e, "line 3"));
-  BOOST_CHECK(contains(e, "expected (0, 1)"));
+  BOOST_CHECK(contains(e, "range.toml:3: [ppo] clip_ratio = 1.5: expected (0, 1)"));
   const std::string e2 = errorOf(dir.write("epochs.toml", "[ppo]\nepochs = 0\n"));
   BOOST_CHECK(contains(e2, "epochs = 0") && contains(e2, "[1, 1000]"));
   const std::string e3 = errorOf(dir.write("width.toml", "[network]\npolicy_hidden = [64, 0]\n"));
@@ -178,7 +176,7 @@ BOOST_AUTO_TEST_CASE(wrong_types_and_syntax_errors_are_reported) {
   BOOST_CHECK(contains(e, "epochs") && contains(e, "string") && contains(e, "an integer"));
   const std::string e2 = errorOf(dir.write("syntax.toml", "[ppo]\nepochs = = 3\n"));
   BOOST_TEST_MESSAGE(e2);
-  BOOST_CHECK(contains(e2, "syntax error") && contains(e2, "line 2"));
+  BOOST_CHECK(contains(e2, "syntax error") && contains(e2, "syntax.toml:2:"));
   const std::string e3 = errorOf(dir.path() / "missing.toml");
   BOOST_CHECK(contains(e3, "missing.toml"));
 }

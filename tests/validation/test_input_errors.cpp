@@ -57,21 +57,21 @@ BOOST_AUTO_TEST_CASE(shipped_thresholds_parse_and_carry_the_issue_values) {
 BOOST_AUTO_TEST_CASE(bad_thresholds_name_file_line_and_key) {
   const std::string good = readFile(ev::Thresholds::getDefaultPath());
   expectInputError([&] { ev::Thresholds::parse(replaceOnce(good, "max = 6.0\n", "max = 6.0\nmaximum = 7\n"), "th.toml"); },
-                   {"th.toml", "line ", "hip_angle_rmse_offset_removed", "unknown key 'maximum'"});
+                   {"th.toml:", "hip_angle_rmse_offset_removed", "unknown key 'maximum'"});
   expectInputError([&] { ev::Thresholds::parse(replaceOnce(good, "unit = \"deg\"", "unit = \"rad\""), "th.toml"); },
-                   {"th.toml", "line ", "'rad'", "expected 'deg'"});
+                   {"th.toml:", "unit = 'rad'", "expected 'deg'"});
   expectInputError([&] { ev::Thresholds::parse(good + "\n[hip_speed]\nmax = 1\nunit = \"1\"\nreason = \"x\"\n", "th.toml"); },
                    {"th.toml", "unknown threshold [hip_speed]"});
   expectInputError([&] { ev::Thresholds::parse(replaceOnce(good, "[knee_angle_rmse]", "[knee_angle_rmse_x]"), "th.toml"); },
                    {"knee_angle_rmse_x"});
   expectInputError([&] { ev::Thresholds::parse("[min_strides_per_leg\nmin = 1\n", "broken.toml"); },
-                   {"broken.toml", "line 1"});
+                   {"broken.toml:1:"});
   // A missing reason.
   const auto i = good.find("[min_strides_per_leg]");
   const auto r = good.find("reason", i);
   const auto e = good.find('\n', r);
   expectInputError([&] { ev::Thresholds::parse(good.substr(0, r) + good.substr(e + 1), "th.toml"); },
-                   {"[min_strides_per_leg] has no reason"});
+                   {"min_strides_per_leg: no reason"});
 }
 
 BOOST_AUTO_TEST_CASE(csv_errors_name_file_line_and_column) {
