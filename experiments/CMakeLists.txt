@@ -5,6 +5,10 @@ exoguard_library(experiments
     stability_region.cpp
     stability_experiment.cpp
     experiment_suites.cpp
+    stability_suite.cpp
+    timing_suite.cpp
+    torques_suite.cpp
+    design_suite.cpp
   DEPS
     exoguard::validation
     exoguard::tasks_recovery

@@ -1,0 +1,156 @@
+// The `stability` suite of `exoguard validate`: the paper's Fig. 6, stability regions with and without the device.
+#include "experiments/suite_support.h"
+
+namespace exoguard::validation {
+
+namespace {
+
+using namespace suite_support;
+
+// ---- stability ------------------------------------------------------------------------------------
+
+class StabilitySuite : public Suite {
+ public:
+  StabilitySuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}
+  std::string getName() const override { return "stability"; }
+  std::string getDescription() const override {
+    return "stability region without and with the default recovery device (paper: +35 % area)";
+  }
+  SuiteResult run(const Thresholds& th) const override {
+    const Paths p = resolvePaths(m_o);
+    SuiteResult res;
+    Section s;
+    s.id = "stability";
+    s.title = "Stability region with and without the recovery device";
+    s.citation = kCitation;
+    RegionExperimentOptions ro = m_o.region;
+    ro.timing = PushTiming::LeftSwing;
+    ro.phase_pct = m_o.stability_phase_pct;
+    s.paragraphs.push_back(fmt::format(
+        "Paper (Fig. 6): with the learned recovery policy (IMU + hip encoders, sagittal hip actuation) the area of "
+        "the stability region grows by 35 %; the region covers little of the rightward side, the push being in "
+        "the left leg's swing. Here: pushes at {} % of the left swing (from the walk's own left toe-off and heel "
+        "strike), {}",
+        ro.phase_pct, regionSettings(ro)));
+    std::string walk_err, dev_err;
+    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto device = tryDevice(p.device, &dev_err);
+    s.checks.push_back(inputCheck(th, "stability.walking_policy", "walking policy " + p.walk, walk_err));
+    s.checks.push_back(inputCheck(th, "stability.device", "recovery device " + p.device, dev_err));
+    std::vector<NamedRegion> drawn;
+    std::optional<RegionExperimentResult> none, with;
+    bool none_reused = false, with_reused = false;
+    std::unique_ptr<WalkingScene> scene, dscene;
+    if (walker) {
+      scene = std::make_unique<WalkingScene>(walker, nullptr);
+      RegionAttempt a = m_memo->get(*scene, p.walk, "", ro);
+      none_reused = a.reused;
+      s.checks.push_back(inputCheck(th, "stability.region_without_device",
+                                    "the region without a device can be computed", a.error));
+      none = a.result;
+      if (device) {
+        dscene = std::make_unique<WalkingScene>(walker, device);
+        RegionAttempt b = m_memo->get(*dscene, p.walk, p.device, ro);
+        s.checks.push_back(inputCheck(th, "stability.region_with_device", "the region with the device can be computed",
+                                      b.error));
+        with = b.result;
+        with_reused = b.reused;
+      }
+    }
+    if (none) {
+      drawn.push_back({"no device", none->region});
+      addRegionMetrics(s, th, "stability.no_device", "walking policy alone", *none, none_reused);
+      res.tables.push_back(regionTable("stability_no_device", none->region));
+    }
+    if (with) {
+      drawn.push_back({"with recovery device", with->region});
+      addRegionMetrics(s, th, "stability.with_device", "with the device " + p.device, *with, with_reused);
+      res.tables.push_back(regionTable("stability_with_device", with->region));
+    }
+    double gain = kNaN;
+    if (none && with && none->region.area_N2 > 0) gain = 100.0 * (with->region.area_N2 / none->region.area_N2 - 1.0);
+    // More onsets: the same pair at the next left swings, each from its own saved state.
+    const int K = m_o.stability_onsets;
+    std::vector<double> gains{gain};
+    std::string onset_error;
+    if (K > 1 && none && with) {
+      std::vector<double> warmups;
+      try {
+        warmups = successiveOnsetWarmups(*scene, ro.timing, ro.phase_pct, ro.warmup, K, "--stability-onsets");
+      } catch (const InputError& e) {
+        onset_error = e.what();
+      }
+      for (std::size_t k = 1; k < warmups.size() && onset_error.empty(); ++k) {
+        RegionExperimentOptions rk = ro;
+        rk.warmup = warmups[k];
+        const RegionAttempt a = m_memo->get(*scene, p.walk, "", rk), b = m_memo->get(*dscene, p.walk, p.device, rk);
+        if (!a.result || !b.result) {
+          onset_error = fmt::format("onset {}: {}", k + 1, !a.result ? a.error : b.error);
+          break;
+        }
+        const std::string pre = fmt::format("stability.onset{}", k + 1);
+        addRegionMetrics(s, th, pre + ".no_device", fmt::format("walking policy alone, onset {}", k + 1), *a.result, a.reused);
+        addRegionMetrics(s, th, pre + ".with_device", fmt::format("with the device, onset {}", k + 1), *b.result, b.reused);
+        res.tables.push_back(regionTable(fmt::format("stability_onset{}_no_device", k + 1), a.result->region));
+        res.tables.push_back(regionTable(fmt::format("stability_onset{}_with_device", k + 1), b.result->region));
+        const double g = a.result->region.area_N2 > 0 ? 100.0 * (b.result->region.area_N2 / a.result->region.area_N2 - 1.0) : kNaN;
+        s.metrics.push_back({pre + ".area_gain", g, "%", fmt::format("change of the region's area with the device at onset {}", k + 1)});
+        gains.push_back(g);
+      }
+      s.checks.push_back(inputCheck(th, "stability.onsets", fmt::format("the regions at {} successive onsets", K), onset_error));
+    }
+    const SampleSummary gs = summarize(gains);
+    const bool all_gains = static_cast<int>(gains.size()) == K && std::none_of(gains.begin(), gains.end(), [](double g) { return std::isnan(g); });
+    const double tested = K == 1 ? gain : all_gains ? gs.mean : kNaN;
+    if (K > 1 && all_gains) {
+      s.metrics.push_back({"stability.onset1.area_gain", gain, "%", "change of the region's area with the device at onset 1"});
+      s.metrics.push_back({"stability.area_gain_mean", gs.mean, "%", fmt::format("mean of the area changes at {} onsets", K)});
+      s.metrics.push_back({"stability.area_gain_sd", gs.sd, "%", fmt::format("their sample standard deviation ({} onsets)", K)});
+      s.metrics.push_back({"stability.onsets_with_gain", static_cast<double>(std::count_if(gains.begin(), gains.end(), [](double g) { return g > 0; })),
+                           "1", fmt::format("onsets (of {}) at which the device enlarged the region", K)});
+    }
+    Check c = th.makeCheck("stability.area_gain", "device_region_area_gain", tested,
+                           K == 1 ? "change of the region's area with the device (paper: +35 %)"
+                                  : fmt::format("mean change of the region's area with the device over {} onsets (paper: +35 %)", K));
+    if (std::isnan(tested))
+      s.paragraphs.push_back(
+          "Ours: the area change cannot be computed: " +
+          std::string(!walker ? "the walking policy is missing (" + walk_err + ")"
+                      : !device ? "the recovery device is missing (" + dev_err + ")"
+                      : !none || !with ? "a region could not be computed (see the failed checks)"
+                      : !onset_error.empty() ? "a later onset's regions could not be computed (" + onset_error + ")"
+                                       : "the region without the device has zero area") +
+          ". The comparison with the paper is therefore not made; it counts as failed.");
+    else if (K == 1)
+      s.paragraphs.push_back(fmt::format("Ours: area {:.0f} N^2 without and {:.0f} N^2 with the device, {:+.1f} %; this "
+                                         "{} with the paper's +35 % (accepted band {}).",
+                                         none->region.area_N2, with->region.area_N2, gain, agreeWord(c.pass),
+                                         c.formatThreshold()));
+    else {
+      std::string each;
+      for (double g : gains) each += fmt::format("{}{:+.1f} %", each.empty() ? "" : ", ", g);
+      s.paragraphs.push_back(fmt::format(
+          "Ours, at {} successive left swings (each pair from its own saved walking state; the figure shows the first): "
+          "area changes {}; mean {:+.1f} %, sample SD {:.1f} %. The mean {} with the paper's +35 % (accepted band {}).",
+          K, each, gs.mean, gs.sd, agreeWord(c.pass), c.formatThreshold()));
+    }
+    s.checks.push_back(c);
+    if (!drawn.empty())
+      s.figures.push_back(makeStabilityRegionFigure(drawn, "stability_region_device", "Stability region with and without the device"));
+    res.sections.push_back(std::move(s));
+    return res;
+  }
+
+ private:
+  ExperimentSuiteOptions m_o;
+  std::shared_ptr<RegionMemo> m_memo;
+};
+
+
+}  // namespace
+
+std::shared_ptr<const Suite> suite_support::makeStabilitySuite(const ExperimentSuiteOptions& o, std::shared_ptr<RegionMemo> memo) {
+  return std::make_shared<StabilitySuite>(o, std::move(memo));
+}
+
+}  // namespace exoguard::validation
