@@ -19,8 +19,6 @@ add_executable(exoguard
   cmd_tune.cpp
   cmd_scale.cpp
   cmd_analyze.cpp
-  clip_trial.cpp
-  rollout_trial.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(exoguard PRIVATE exoguard::experiments exoguard::identification exoguard::numerics

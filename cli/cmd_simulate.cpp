@@ -8,7 +8,7 @@
 #include "cli/commands.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
-#include "cli/rollout_trial.h"
+#include "experiments/rollout_gait_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/pd_hold_controller.h"
 #include "controllers/rollout.h"
@@ -129,7 +129,7 @@ Runner addSimulateCommand(CLI::App& app) {
                                                                  sim.getControlInterval());
         const double t0 = sim.getTime();
         const controllers::RolloutResult r = controllers::runRollout(sim, *human, exo.get(), opt);
-        const validation::GaitTrial gait = makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate");
+        const validation::GaitTrial gait = validation::makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate");
         if (!f->out.empty()) {
             std::filesystem::create_directories(f->out);
             controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
@@ -169,7 +169,7 @@ Runner addSimulateCommand(CLI::App& app) {
             j["phase_resets"] = w->getTask().getPhaseResets();
             j["phase_resets_skipped"] = w->getTask().getPhaseResetsSkipped();
         }
-        j["gait"] = calcGaitStatistics(gait);
+        j["gait"] = validation::calcGaitStatisticsJson(gait);
         if (!r.steps.empty()) {
             const auto& a = r.steps.front().p_GP;
             const auto& b = r.steps.back().p_GP;

@@ -3,9 +3,9 @@
 
 #include <fmt/format.h>
 
-#include "cli/clip_trial.h"
+#include "experiments/clip_gait_trial.h"
 #include "cli/commands.h"
-#include "cli/rollout_trial.h"
+#include "experiments/rollout_gait_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/rollout.h"
 #include "config/input_error.h"
@@ -30,7 +30,7 @@ validation::GaitTrial buildTuneTrial(const validation::TuneConfig& config, const
         cfg.exo.variant = model::ExoVariant::None;
         model::HumanExoSystem sys(m.human, cfg);
         const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
-        return makeClipGaitTrial(sys, clip, 2);
+        return validation::makeClipGaitTrial(sys, clip, 2);
     }
     // clip_tracking: the PD tracking controller on the candidate model, from the clip's first frame.
     model::HumanExoSystem sys(m.human, m.config);
@@ -43,7 +43,7 @@ validation::GaitTrial buildTuneTrial(const validation::TuneConfig& config, const
     controllers::RolloutOptions ro;
     ro.duration = config.duration;
     const auto r = controllers::runRollout(sim, human, nullptr, ro);
-    return makeRolloutGaitTrial(sys, r, {}, "clip tracking (tune)");
+    return validation::makeRolloutGaitTrial(sys, r, {}, "clip tracking (tune)");
 }
 }  // namespace
 

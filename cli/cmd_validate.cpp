@@ -8,11 +8,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "cli/clip_trial.h"
+#include "experiments/clip_gait_trial.h"
 #include "cli/commands.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
-#include "cli/rollout_trial.h"
+#include "experiments/rollout_gait_trial.h"
 #include "controllers/rollout.h"
 #include "rl/exported_policy.h"
 #include "tasks/walk/walk_task.h"
@@ -79,7 +79,7 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
     motion = fmt::format("walking policy {} (20 s from {}; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N "
                          "forward at 12 s, 300 N backward at 16 s, 50 ms each{}{})",
                          dir, from, sync, integ);
-    return makeRolloutGaitTrial(sys, r, ro.pushes, motion);
+    return validation::makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 
 // The selected suites that judge the gait (not the experiments). No names and `any` true: every gait
@@ -105,7 +105,7 @@ validation::GaitTrial makeDefaultClipTrial(const std::string& humanFile) {
     cfg.contact.enabled = false;
     model::HumanExoSystem sys(model::loadHumanDescription(humanFile), cfg);
     const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
-    return makeClipGaitTrial(sys, clip);
+    return validation::makeClipGaitTrial(sys, clip);
 }
 
 // A walking policy imitates the clip: the same gait checks on the clip (its own report in

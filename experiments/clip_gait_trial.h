@@ -5,10 +5,10 @@
 #include "model/reference_motion.h"
 #include "validation/gait_trial.h"
 
-namespace exoguard::cli {
+namespace exoguard::validation {
 
 /// Samples `cycles` loops of the clip at the 2 ms control interval on a model without an exo.
-validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& system, const model::ReferenceMotion& clip,
+GaitTrial makeClipGaitTrial(const model::HumanExoSystem& system, const model::ReferenceMotion& clip,
                                         int cycles = 3);
 
-}  // namespace exoguard::cli
+}  // namespace exoguard::validation

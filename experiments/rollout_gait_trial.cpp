@@ -1,13 +1,13 @@
-#include "cli/rollout_trial.h"
+#include "experiments/rollout_gait_trial.h"
 
 #include <cmath>
 
 #include "validation/gait_statistics.h"
 
-namespace exoguard::cli {
+namespace exoguard::validation {
 
-validation::GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& sys, int n, const std::string& name) {
-    validation::GaitTrial t;
+GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& sys, int n, const std::string& name) {
+    GaitTrial t;
     t.name = name;
     t.body_mass = sys.getHumanMass();
     t.time.resize(n);
@@ -28,10 +28,10 @@ validation::GaitTrial makeSizedGaitTrial(const model::HumanExoSystem& sys, int n
     return t;
 }
 
-validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, const controllers::RolloutResult& r,
+GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, const controllers::RolloutResult& r,
                                            const std::vector<model::Push>& pushes, const std::string& name) {
     const int n = static_cast<int>(r.steps.size());
-    validation::GaitTrial t = makeSizedGaitTrial(sys, n, name);
+    GaitTrial t = makeSizedGaitTrial(sys, n, name);
     const auto& coords = sys.getCoordinates();
     auto put = [](Eigen::Matrix3Xd& m, int i, const SimTK::Vec3& v) { m.col(i) << v[0], v[1], v[2]; };
     for (int i = 0; i < n; ++i) {
@@ -59,7 +59,7 @@ validation::GaitTrial makeRolloutGaitTrial(const model::HumanExoSystem& sys, con
     return t;
 }
 
-nlohmann::json calcGaitStatistics(const validation::GaitTrial& t) {
+nlohmann::json calcGaitStatisticsJson(const GaitTrial& t) {
     const validation::GaitStatistics g = validation::calcGaitStatistics(t);
     auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     nlohmann::json j;
@@ -76,4 +76,4 @@ nlohmann::json calcGaitStatistics(const validation::GaitTrial& t) {
     return j;
 }
 
-}  // namespace exoguard::cli
+}  // namespace exoguard::validation

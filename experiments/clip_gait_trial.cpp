@@ -1,11 +1,11 @@
-#include "cli/clip_trial.h"
+#include "experiments/clip_gait_trial.h"
 
-#include "cli/rollout_trial.h"
+#include "experiments/rollout_gait_trial.h"
 #include "model/inverse_dynamics.h"
 
-namespace exoguard::cli {
+namespace exoguard::validation {
 
-validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const model::ReferenceMotion& clip, int cycles) {
+GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const model::ReferenceMotion& clip, int cycles) {
     const double dt = 0.002;
     const int n = static_cast<int>(std::lround(cycles * clip.getPeriod() / dt));
     // Inverse dynamics on the smoothed clip (Fourier series, 8 harmonics ~ 6.3 Hz), over exactly
@@ -21,7 +21,7 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
     // kinematics, as gait labs filter before inverse dynamics but report measured angles.
     for (int i = 0; i < n; ++i) poses.push_back(clip.sample(i * dtc));
 
-    validation::GaitTrial t = makeSizedGaitTrial(sys, n, "retargeted DeepMimic walking clip, inverse dynamics");
+    GaitTrial t = makeSizedGaitTrial(sys, n, "retargeted DeepMimic walking clip, inverse dynamics");
     for (auto& f : t.feet) f.contact.resize(n);
     t.F_GPelvisResidual.resize(3, n);
     t.M_GPelvisResidual.resize(3, n);
@@ -55,4 +55,4 @@ validation::GaitTrial makeClipGaitTrial(const model::HumanExoSystem& sys, const 
     return t;
 }
 
-}  // namespace exoguard::cli
+}  // namespace exoguard::validation
