@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "controllers/rollout.h"
@@ -48,7 +49,9 @@ Runner addEvaluateCommand(CLI::App& app) {
     auto f = std::make_shared<EvaluateFlags>();
     walk->add_option("--policy", f->policy, "Policy directory (policy.exgp, train_config.toml)")->capture_default_str();
     walk->add_option("--pushes", f->pushes, "Number of pushed trials")->capture_default_str();
-    walk->add_option("--seed", f->seed, "Seed of the push draws and start phases")->capture_default_str();
+    walk->add_option("--seed", f->seed, "Seed of the push draws and start phases")
+        ->check(nonNegativeInteger())
+        ->capture_default_str();
     walk->add_option("--warmup", f->warmup, "Walking before the push window [s]")->capture_default_str();
     walk->add_option("--after", f->after, "Walking after the push to count as survived [s]")->capture_default_str();
     walk->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
@@ -71,6 +74,10 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
+        if (!(f->warmup >= 0 && f->warmup <= 600))
+            throw InputError(fmt::format("--warmup = {} s: expected a value in [0, 600] s", f->warmup));
+        if (!(f->after > 0 && f->after <= 600))
+            throw InputError(fmt::format("--after = {} s: expected a value in (0, 600] s", f->after));
         const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
         const learning::WalkTaskConfig& task = walker.task;
         const bool nearBoundary = !f->push_boundary.empty();

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/policy_setup.h"
 #include "tasks/walk/walk_curriculum.h"
 #include "tasks/walk/walk_task.h"
@@ -36,7 +37,9 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         ->capture_default_str();
     sub->add_option("--push-scale", f->push_scale, "Pushes of [env], scaled by this, 0..1")->capture_default_str();
     sub->add_option("--episodes", f->episodes, "Episodes; episode e starts from seed + e")->capture_default_str();
-    sub->add_option("--seed", f->seed, "Seed of the first episode (start phase and pushes)")->capture_default_str();
+    sub->add_option("--seed", f->seed, "Seed of the first episode (start phase and pushes)")
+        ->check(nonNegativeInteger())
+        ->capture_default_str();
     sub->add_flag("--json", f->json, "Machine-readable output on stdout");
     Runner mine = [f]() {
         if (!(f->assist >= 0 && f->assist <= 1)) throw InputError(fmt::format("--assist = {}: expected 0..1", f->assist));

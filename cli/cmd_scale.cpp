@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "config/input_error.h"
 #include "validation/csv_table.h"
@@ -54,6 +55,7 @@ Runner addScaleCommand(CLI::App& app) {
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
     cmd->add_flag("--json", f->json, "Print the summary as JSON");
     return [f]() {
+        checkOutputDirectory("--out", f->out);
         namespace v = validation;
         const std::string baseFile = humanDescriptionFile(f->model_file);
         const auto base = model::loadHumanDescription(baseFile);

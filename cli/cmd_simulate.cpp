@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "experiments/rollout_gait_trial.h"
@@ -64,6 +65,7 @@ Runner addSimulateCommand(CLI::App& app) {
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
     cmd->get_option("--policy")->excludes(controllerOption);
     return [f, exoOption, controllerOption, phaseOption]() {
+        checkOutputDirectory("--out", f->out);
         // Check all input before building or writing anything.
         if (!(f->duration > 0 && f->duration <= 3600))
             throw InputError(fmt::format("--duration = {} s: expected a value in (0, 3600] s", f->duration));
@@ -71,7 +73,12 @@ Runner addSimulateCommand(CLI::App& app) {
             throw InputError(fmt::format("--controller = '{}': expected clip or stand", f->controller));
         controllers::RolloutOptions opt;
         opt.duration = f->duration;
-        for (const auto& p : f->pushes) opt.pushes.push_back(model::parsePush(p));
+        for (const auto& p : f->pushes) {
+            opt.pushes.push_back(model::parsePush(p));
+            if (opt.pushes.back().start >= f->duration)
+                throw InputError(fmt::format("--push '{}': start = {} s: expected a time before the end of the run, "
+                                             "--duration = {} s", p, opt.pushes.back().start, f->duration));
+        }
         std::unique_ptr<learning::RecoveryDevice> device;
         if (!f->device.empty()) {
             device = std::make_unique<learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));

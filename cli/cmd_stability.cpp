@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "rl/mpi_context.h"
 #include "tasks/recovery/recovery_device.h"
 #include "config/data_paths.h"
@@ -61,6 +62,7 @@ Runner addStabilityCommand(CLI::App& app) {
     cmd->add_option("--out", f->out, "Write region.csv (region_onsetK.csv), region.json and the polar figure here");
     cmd->add_flag("--json", f->json, "area_N2, max_survived_N_by_direction, cost and timing on stdout");
     return [f]() {
+        checkOutputDirectory("--out", f->out);
         validation::RegionExperimentOptions o = f->region;
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks

@@ -5,6 +5,7 @@
 
 #include "experiments/clip_gait_trial.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "experiments/rollout_gait_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/rollout.h"
@@ -54,6 +55,7 @@ Runner addTuneCommand(CLI::App& app) {
     cmd->add_option("--out", f->out, "Output directory")->capture_default_str();
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
     return [f]() {
+        checkOutputDirectory("--out", f->out);
         // The human file first (the config may name one), then the strict read against it.
         std::string humanFile = model::defaultHumanDescriptionPath();
         {

@@ -10,6 +10,7 @@
 
 #include "experiments/clip_gait_trial.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "experiments/rollout_gait_trial.h"
@@ -247,6 +248,7 @@ Runner addValidateCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
+        checkOutputDirectory("--out", f->out);
         // The shipped walker is what `exoguard validate` validates unless told otherwise.
         if (f->motion.empty() && f->policy.empty() && !f->clip) f->policy = shippedWalkingPolicy();
         if (f->policy.empty() && f->trials != 1)
@@ -266,6 +268,11 @@ Runner addValidateCommand(CLI::App& app) {
             throw InputError(fmt::format("--trials = {}: expected 1..20", f->trials));
         if (ex.torque_trials < 1 || ex.torque_trials > 10000)
             throw InputError(fmt::format("--torque-trials = {}: expected 1..10000", ex.torque_trials));
+        try {
+            validation::checkRegionOptions(ex.region);  // bad input before any work, not a failed check
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("--stability-* options: {}", e.what()));
+        }
         const auto experiments = validation::makeExperimentSuites(ex);
         if (!f->motion.empty()) {
             opt.motion = f->motion;

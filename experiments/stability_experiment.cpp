@@ -321,8 +321,7 @@ nlohmann::ordered_json RegionExperimentResult::toJson() const {
   return j;
 }
 
-RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, const RegionExperimentOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+void checkRegionOptions(const RegionExperimentOptions& o) {
   if (o.directions < 3 || o.directions > 3600)
     throw InputError(fmt::format("directions = {}: expected 3..3600", o.directions));
   if (o.threads < 1 || o.threads > 64) throw InputError(fmt::format("threads = {}: expected 1..64", o.threads));
@@ -337,6 +336,11 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
     throw InputError(fmt::format("ladder step = {} N: expected 0 (bisection) or between the resolution ({} N) and the "
                                  "max magnitude ({} N)",
                                  o.ladder_step_N, o.resolution_N, o.max_magnitude_N));
+}
+
+RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, const RegionExperimentOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  checkRegionOptions(o);
   RegionExperimentResult res;
   res.ladder_step_N = o.ladder_step_N;
   res.onset = scene.findPushOnset(o.timing, o.phase_pct, o.warmup);

@@ -170,6 +170,9 @@ struct RegionExperimentResult {
   nlohmann::ordered_json toJson() const;
 };
 
+/// @throws InputError naming the option, its value and the expected range, before any simulation.
+void checkRegionOptions(const RegionExperimentOptions& options);
+
 /// Checks the options (InputError naming the field), finds the onset, verifies that the unpushed
 /// walker stays up for the settle time (InputError otherwise: the region would be empty by
 /// definition, not by the pushes), and searches every direction (ladder or bisection).

@@ -56,6 +56,9 @@ Push parsePush(const std::string& spec) {
         throw InputError(fmt::format("--push '{}': duration = {} s: expected a value in (0, 10] s", spec, p.duration));
     if (p.start < 0)
         throw InputError(fmt::format("--push '{}': start = {} s: expected a time >= 0 s", spec, p.start));
+    if (!(values["direction"] >= -360 && values["direction"] <= 360))
+        throw InputError(fmt::format("--push '{}': direction = {} deg: expected a value in [-360, 360] deg", spec,
+                                     values["direction"]));
     return p;
 }
 
