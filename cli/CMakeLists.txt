@@ -19,9 +19,17 @@ add_executable(exoguard
   cmd_tune.cpp
   cmd_scale.cpp
   cmd_analyze.cpp
+  cmd_dataset_pack.cpp
+  cmd_policy.cpp
+  cmd_predictor_ship.cpp
+  cmd_device_ship.cpp
+  artifact_dir.cpp
+  fall_data_parts.cpp
+  policy_score.cpp
+  self_process.cpp
 )
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(exoguard PRIVATE exoguard::experiments exoguard::identification exoguard::numerics
   exoguard::tasks_falls exoguard::tasks_recovery exoguard::tasks_walk exoguard::tasks_cartpole exoguard::predictor
-  exoguard::rl exoguard::validation exoguard::controllers exoguard::model exoguard::config CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+  exoguard::rl exoguard::validation exoguard::controllers exoguard::model exoguard::config CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 exoguard_target_defaults(exoguard)

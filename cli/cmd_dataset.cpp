@@ -44,7 +44,7 @@ struct DatasetFlags {
 }  // namespace
 
 Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
-    auto* cmd = app.add_subcommand("dataset", "Generate a dataset (mpirun -np N exoguard dataset ... for N ranks)");
+    auto* cmd = app.add_subcommand("dataset", "Generate a dataset (mpirun -np N exoguard dataset falls ... for N ranks); pack one into gzip parts");
     cmd->require_subcommand(1);
     auto* falls = cmd->add_subcommand(
         "falls", "Labelled states for the fall predictor: walk, push (the walking policy's training distribution), "
@@ -72,7 +72,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         ->expected(2);
     falls->add_option("--chunk", f->chunk, "Rollouts per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
-    return [f, commandLine]() {
+    return withDatasetPackCommand(*cmd, [f, commandLine]() {
         if (f->policy.empty())
             throw InputError("--policy: trained/walk does not exist yet: give a walking policy directory (e.g. "
                              "trained/walk) or 'standing'");
@@ -105,7 +105,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
                        f->out, s.total, s.written, s.fell, s.skipped, s.wall_seconds,
                        s.written / std::max(s.wall_seconds, 1e-9), mpi.getSize());
         return 0;
-    };
+    });
 }
 
 }  // namespace exoguard::cli

@@ -21,6 +21,8 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine);
 Runner addEvaluateCommand(CLI::App& app);
 Runner addStabilityCommand(CLI::App& app);
 Runner addDatasetCommand(CLI::App& app, const std::string& commandLine);
+/// `dataset pack` beside `dataset falls` (cmd_dataset_pack.cpp).
+Runner withDatasetPackCommand(CLI::App& dataset, Runner other);
 /// `train predictor` / `evaluate predictor` beside the existing subcommands (cmd_predictor.cpp).
 Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine, Runner other);
 Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other);
@@ -29,5 +31,10 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other);
 Runner addTuneCommand(CLI::App& app);
 Runner addScaleCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
+/// The pipeline subcommands (scoring and shipping artifacts): they run this program's own subcommands
+/// as child processes (cli/self_process.h) and ship into temporary directories renamed into place.
+Runner addPolicyCommand(CLI::App& app);     ///< policy score, policy ship (cmd_policy.cpp)
+Runner addPredictorCommand(CLI::App& app);  ///< predictor ship (cmd_predictor_ship.cpp)
+Runner addDeviceCommand(CLI::App& app);     ///< device ship (cmd_device_ship.cpp)
 
 }  // namespace exoguard::cli

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
     add(exoguard::cli::addTuneCommand(app));
     add(exoguard::cli::addScaleCommand(app));
     add(exoguard::cli::addAnalyzeCommand(app));
+    add(exoguard::cli::addPolicyCommand(app));
+    add(exoguard::cli::addPredictorCommand(app));
+    add(exoguard::cli::addDeviceCommand(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -9,6 +9,8 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(SUNDIALS REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(PkgConfig REQUIRED)
+# zlib1g-dev: exoguard dataset pack writes and predictor ship reads the fall data's gzip parts.
+find_package(ZLIB REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Debian's ipopt.pc lists its private dependencies in Libs, among them -ldmumps_seq, the
 # sequential MUMPS with a stub MPI (MPI_Init & co. that do nothing). Linked directly, that stub

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libsimbody-dev libeigen3-dev libsundials-dev coinor-libipopt-dev libsvm-dev
   libboost-test-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
-  libopenmpi-dev openmpi-bin gnuplot-nox python3
+  libopenmpi-dev openmpi-bin gnuplot-nox python3 zlib1g-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -85,11 +85,11 @@ add_test(NAME cli_stability_onsets
   COMMAND sh -c "set -e; rm -rf cli_onsets; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out cli_onsets --json > on.json; test $(grep -c '\"warmup_s\"' on.json) -eq 2; grep -q '\"area_N2_over_onsets\"' on.json; grep -q '\"wall_seconds_all_onsets\"' on.json; test -s cli_onsets/region.csv; test -s cli_onsets/region_onset2.csv; set +e; \"$0\" stability --onsets 21 2>e.txt; test $? -eq 2 && grep -q 'onsets' e.txt"
   ${EXO})
 set_tests_properties(cli_stability_onsets PROPERTIES LABELS unit TIMEOUT 300)
-# tools/region_change.py on two `stability --onsets 2` outputs: a region against itself changes by 0 % in
+# studies/region_change.py on two `stability --onsets 2` outputs: a region against itself changes by 0 % in
 # every direction; onset 1's area x 1.1 gives +10 % and a mean of +5 %; pushes at other times exit 2.
 add_test(NAME cli_region_change_tool
   COMMAND sh -c "set -e; rm -rf rc_a rc_b; \"$0\" stability --device none --directions 3 --resolution 200 --max 1200 --settle 1 --threads 1 --onsets 2 --out rc_a > /dev/null; \"$1\" rc_a rc_a > same.txt; grep -q 'mean +0.0 +- 0.0 %' same.txt; grep -q '0 better, 0 worse, 6 the same' same.txt; cp -r rc_a rc_b; python3 -c 'import json,sys; p=sys.argv[1]; d=json.load(open(p)); d[\"onsets\"][0][\"area_N2\"]*=1.1; json.dump(d,open(p,\"w\"))' rc_b/region.json; \"$1\" rc_a rc_b > up.txt; grep -q '+10.0 %' up.txt; grep -q 'mean +5.0' up.txt; python3 -c 'import json,sys; p=sys.argv[1]; d=json.load(open(p)); d[\"onsets\"][1][\"push_time_s\"]+=0.002; json.dump(d,open(p,\"w\"))' rc_b/region.json; set +e; \"$1\" rc_a rc_b 2>e.txt; test $? -eq 2 && grep -q 'not paired' e.txt"
-  ${EXO} ${PROJECT_SOURCE_DIR}/tools/region_change.py)
+  ${EXO} ${PROJECT_SOURCE_DIR}/studies/region_change.py)
 set_tests_properties(cli_region_change_tool PROPERTIES LABELS unit TIMEOUT 300)
 # validate --timing-onsets / --design-onsets: a count outside [1, 20] exits 2 naming the flag, before any simulation.
 add_test(NAME cli_validate_onsets_bad_counts_exit_2
@@ -139,49 +139,89 @@ add_test(NAME cli_simulate_integrator
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk)
 set_tests_properties(cli_simulate_integrator PROPERTIES LABELS unit)
 
+# studies/hip_authority.sh: a held +30 N m flexes both hips and the walker's own hip torque answers
+# against it; a held 0 N m changes nothing (the two walks are the same); a missing policy exits 2.
+add_test(NAME cli_hip_authority_tool
+  COMMAND sh -c "set -e; \"$0\" \"$2\" \"$1\" \"$3\" 30 > auth30.json; \"$0\" \"$2\" \"$1\" \"$3\" 0 > auth0.json; python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); z=json.load(open(sys.argv[2])); h=[a[k] for k in (\"hip_l\",\"hip_r\")]; assert all(x[\"dq_mean_deg\"] > 1 and x[\"own_torque_change_mean_Nm\"] < -10 and abs(x[\"exo_mean_Nm\"] - 30) < 1 for x in h), a; assert all(z[k][\"dq_mean_deg\"] == 0 and z[k][\"own_torque_change_mean_Nm\"] == 0 and z[k][\"exo_mean_Nm\"] == 0 for k in (\"hip_l\",\"hip_r\")), z' auth30.json auth0.json; set +e; \"$0\" /nonexistent/walker \"$1\" 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walker e.txt"
+  ${PROJECT_SOURCE_DIR}/studies/hip_authority.sh ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
+set_tests_properties(cli_hip_authority_tool PROPERTIES LABELS unit TIMEOUT 300)
+# studies/paired_probe_table.py: the union of two devices' saves on the same pushes ({1, 2} and {2, 3}
+# save 3 of the walker's falls); files of other pushes, or without the paired part, exit 2.
+add_test(NAME cli_paired_probe_table_tool
+  COMMAND sh -c "set -e; python3 -c 'import json; mk=lambda s, seed=7: {\"policy\": \"w\", \"seed\": seed, \"pushes\": 10, \"push_distribution\": {\"a\": 1}, \"survival_rate\": 0.6, \"with_device\": {\"survival_rate\": 0.7, \"saved_by_device\": [{\"trial\": t} for t in s], \"lost_with_device\": [{\"trial\": 9}], \"mcnemar_exact_p\": 0.62}}; json.dump(mk([1, 2]), open(\"pa.json\", \"w\")); json.dump(mk([2, 3]), open(\"pb.json\", \"w\")); json.dump(mk([1], 8), open(\"pc.json\", \"w\")); json.dump({\"survival_rate\": 0.6}, open(\"pd.json\", \"w\"))'; python3 \"$0\" pa.json pb.json > t.txt; grep -q 'saves 3 of the 4 falls' t.txt; grep -q '| pa | 60 % | 70 % | 2 | 1 | 0.62 |' t.txt; set +e; python3 \"$0\" pa.json pc.json 2>e.txt; test $? -eq 2 && grep -q 'pc.json: not the pushes' e.txt || exit 1; python3 \"$0\" pd.json 2>e.txt; test $? -eq 2 && grep -q 'with_device' e.txt"
+  ${PROJECT_SOURCE_DIR}/studies/paired_probe_table.py)
+set_tests_properties(cli_paired_probe_table_tool PROPERTIES LABELS unit)
+# studies/snapshot_scores_table.py on copies of two snapshots of the quarter-gain fine-tune
+# (tests/data/studies/README.md), the second without its metadata.json (its scores): a row each
+# (that one "not scored") and one for the reference (a copy of the first, so that shipping another
+# walker does not change the test); a missing directory exits 2.
+add_test(NAME cli_snapshot_scores_table_tool
+  COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/snapshots/5700\" \"$1/snapshots/5800\" snaps/; test ! -e snaps/5800/metadata.json; rm -rf ref; mkdir ref; cp -r snaps/5700 ref/walk; python3 \"$0\" snaps --reference ref/walk > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'ref/walk | 60 s | 92.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
+  ${PROJECT_SOURCE_DIR}/studies/snapshot_scores_table.py ${PROJECT_SOURCE_DIR}/tests/data/studies/walk-finetune-exo-hip025-training)
+set_tests_properties(cli_snapshot_scores_table_tool PROPERTIES LABELS unit)
+# studies/walker_check_survey.py on copies of two trials-4 summaries of the quarter-gain
+# fine-tune (hip range medians +26.8 / +22.9 % and +34.0 / +25.8 %, 6 of 16 leg-trials inside
+# the band): the medians over the two, the share inside, each check's share of snapshots passing it
+# in every trial; a tree without summaries and a malformed summary exit 2 naming them.
+add_test(NAME cli_walker_check_survey_tool
+  COMMAND sh -c "set -e; rm -rf tr; for i in 5700 5800; do mkdir -p tr/runA/snapshots/$i; cp \"$1/snapshots/$i/validate_trials4_summary.json\" tr/runA/snapshots/$i/; done; python3 \"$0\" tr > s.txt; grep -q '^| runA | 2 | +30.4 / +24.3 % | 38 % | 0 % |' s.txt; grep -q '^| all | 2 |' s.txt; grep -q '^| joint_angles.left.hip_range_error | 0 of 2 (0 %) |' s.txt; grep -q '^| every check | 0 of 2 (0 %) |' s.txt; set +e; python3 \"$0\" /nonexistent/trained 2>e.txt; test $? -eq 2 && grep -q /nonexistent/trained e.txt || exit 1; echo '{}' > tr/runA/snapshots/5800/validate_trials4_summary.json; python3 \"$0\" tr 2>e.txt; test $? -eq 2 && grep -q 5800/validate_trials4_summary.json e.txt"
+  ${PROJECT_SOURCE_DIR}/studies/walker_check_survey.py ${PROJECT_SOURCE_DIR}/tests/data/studies/walk-finetune-exo-hip025-training)
+set_tests_properties(cli_walker_check_survey_tool PROPERTIES LABELS unit)
+# studies/trials8_table.py on two 8-start-phase summaries (walker v3 17.12 checks per trial,
+# foot placement Hof 0 of 8; the symmetry-loss snapshot 7500 18.38, one trial passing all): a row
+# each and their mean; a malformed summary exits 2 naming it.
+add_test(NAME cli_trials8_table_tool
+  COMMAND sh -c "set -e; r=\"$1\"; python3 \"$0\" \"$r/reference-v3/validate_trials8_summary.json\" \"$r/snapshots/7500/validate_trials8_summary.json\" > t.txt; grep -q '^| reference-v3 | 17.12 | 0 of 8 | 2 of 8, 5.1 cm | 0 of 8, 6.8 cm |' t.txt; grep -q '^| 7500 | 18.38 | 1 of 8 |' t.txt; grep -q 'over the 2 rows: 17.75' t.txt; echo '{}' > bad.json; set +e; python3 \"$0\" bad.json 2>e.txt; test $? -eq 2 && grep -q bad.json e.txt"
+  ${PROJECT_SOURCE_DIR}/studies/trials8_table.py ${PROJECT_SOURCE_DIR}/tests/data/studies/walk-finetune-exo-symloss4-training)
+set_tests_properties(cli_trials8_table_tool PROPERTIES LABELS unit)
+
+# exoguard dataset pack: a 6-sample dataset (rollouts of 2) packs its first 4 samples (whole groups
+# of --observations-per-push 4) as part000, `zcat` of the parts is the file's first 7 lines, a
+# second pack finds nothing new; resumed to 8 samples it packs 4..7 as part001 and the parts give
+# the whole file back; a line still being written is left out. A missing dataset and a bad count
+# exit 2 naming them; parts of another dataset exit 1 and write nothing.
+add_test(NAME cli_dataset_pack
+  COMMAND sh -c "set -e; rm -rf falls.csv parts parts2 other.csv; F='dataset falls --observations-per-push 2 --policy standing --push-onset 0.1 0.2 --horizon 0.4 --observe-window 0.2 --quiet --out falls.csv'; \"$0\" $F --samples 6 > /dev/null; \"$0\" dataset pack falls.csv parts > p1.txt; grep -q 'parts/part000.csv.gz: samples 0..3' p1.txt || { cat p1.txt; exit 1; }; zcat parts/part*.csv.gz > z1.txt; head -n 7 falls.csv > h1.txt; cmp z1.txt h1.txt; \"$0\" dataset pack falls.csv parts > p2.txt; grep -q 'nothing new (4 samples packed)' p2.txt; \"$0\" $F --samples 8 > /dev/null; test $(wc -l < falls.csv) -eq 11; \"$0\" dataset pack falls.csv parts --observations-per-push 2 > p3.txt; grep -q 'parts/part001.csv.gz: samples 4..7' p3.txt || { cat p3.txt; exit 1; }; zcat parts/part*.csv.gz | cmp - falls.csv; cp falls.csv growing.csv; printf '8,0,0.1' >> growing.csv; \"$0\" dataset pack growing.csv parts2 --observations-per-push 2 > /dev/null; zcat parts2/part*.csv.gz | cmp - falls.csv; set +e; \"$0\" dataset pack missing.csv parts 2>e.txt; test $? -eq 2 && grep -q 'missing.csv' e.txt || exit 1; \"$0\" dataset pack falls.csv parts --observations-per-push 0 2>e.txt; test $? -eq 2 && grep -q 'observations-per-push = 0' e.txt || exit 1; sed '5s/,/;/' falls.csv > other.csv; \"$0\" dataset pack other.csv parts 2>e.txt; test $? -eq 1 && grep -q 'does not hold a prefix of other.csv' e.txt || exit 1; test $(ls parts | wc -l) -eq 2"
+  ${EXO})
+set_tests_properties(cli_dataset_pack PROPERTIES LABELS unit TIMEOUT 120)
+# exoguard policy score / policy ship: bad input exits 2 naming the file or flag before any scoring
+# (which takes minutes) and leaves nothing behind: a directory without policy.exgp, a snapshot
+# without policy.exgp, an iteration the run's log.csv has no row for, a --dest whose folder does not
+# exist, a missing --command.
+add_test(NAME cli_policy_bad_input_exits_2
+  COMMAND sh -c "rm -rf snap run out; mkdir -p snap run out; cp \"$1/policy.exgp\" \"$1/train_config.toml\" snap/; printf 'iteration,samples,wall_time_s\\n1,2048,5.1\\n2,4096,10.2\\n' > run/log.csv; \"$0\" policy score out 2>e.txt; test $? -eq 2 && grep -q 'out/policy.exgp: no such file' e.txt || exit 1; test -z \"$(ls -A out)\" || exit 1; \"$0\" policy ship /nonexistent/snap --run run --iteration 2 --command c --dest out/walk 2>e.txt; test $? -eq 2 && grep -q '/nonexistent/snap/policy.exgp' e.txt || exit 1; \"$0\" policy ship snap --run run --iteration 5 --command c --dest out/walk 2>e.txt; test $? -eq 2 && grep -q -- '--iteration 5: run/log.csv has no row for it' e.txt || exit 1; \"$0\" policy ship snap --run run --iteration 2 --command c --dest nowhere/walk 2>e.txt; test $? -eq 2 && grep -q -- '--dest nowhere/walk: the folder nowhere does not exist' e.txt || exit 1; \"$0\" policy ship snap --run run --iteration 2 --dest out/walk 2>e.txt; test $? -eq 2 && grep -q -- '--command' e.txt || exit 1; test -z \"$(ls -A out)\" && test ! -e nowhere"
+  ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker)
+# exoguard predictor ship: an unknown or repeated sensor set, a negative --max-train, a data folder
+# without parts and a working directory without trained/ exit 2 naming them.
+add_test(NAME cli_predictor_ship_bad_input_exits_2
+  COMMAND sh -c "rm -rf trained nodata; \"$0\" predictor ship --sets elbow 2>e.txt; test $? -eq 2 && grep -q \"'elbow'\" e.txt || exit 1; \"$0\" predictor ship --sets imu imu 2>e.txt; test $? -eq 2 && grep -q \"'imu' given twice\" e.txt || exit 1; \"$0\" predictor ship --max-train -1 2>e.txt; test $? -eq 2 && grep -q 'max-train = -1' e.txt || exit 1; \"$0\" predictor ship --data-dir nodata 2>e.txt; test $? -eq 2 && grep -q 'no folder trained/' e.txt || exit 1; mkdir -p trained nodata; \"$0\" predictor ship --data-dir nodata 2>e.txt; test $? -eq 2 && grep -q -- '--data-dir nodata: no part' e.txt || exit 1; test -z \"$(ls -A trained)\""
+  ${EXO})
+# exoguard device ship: a run without device.toml, a device.toml without sensors, and a bad
+# --pushes exit 2 naming them before any scoring, and leave no temporary directory behind.
+add_test(NAME cli_device_ship_bad_input_exits_2
+  COMMAND sh -c "rm -rf run out; mkdir -p run out; \"$0\" device ship run --command c --dest out/dev 2>e.txt; test $? -eq 2 && grep -q 'run/device.toml: no such file' e.txt || exit 1; printf '[env]\\nactuation = \"sagittal\"\\n' > run/device.toml; \"$0\" device ship run --command c --dest out/dev 2>e.txt; test $? -eq 2 && grep -q 'run/device.toml: \\[env\\] has no sensors or actuation' e.txt || exit 1; \"$0\" device ship run --command c --pushes 0 2>e.txt; test $? -eq 2 && grep -q 'pushes = 0' e.txt || exit 1; test -z \"$(ls -A out)\""
+  ${EXO})
+set_tests_properties(cli_policy_bad_input_exits_2 cli_predictor_ship_bad_input_exits_2 cli_device_ship_bad_input_exits_2
+  PROPERTIES LABELS unit)
+
+# exoguard device ship on a two-iteration device of the interim walker (recovery_tiny.toml) that
+# holds a push boundary (the shipped default device's, appended to its device.toml): it ships as
+# trained/recovery-imu+encoder-sagittal under the working directory, replacing what was there,
+# with both paired scores, the torques suite and metadata.json's keys; the scores name the shipped
+# directory, not the temporary one, and no temporary directory is left.
+add_test(NAME cli_device_ship
+  COMMAND sh -c "set -e; rm -rf run trained; d=trained/recovery-imu+encoder-sagittal; mkdir -p $d; touch $d/old_file; \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$1\" --config \"$2\" --out run > train.txt 2>&1 || { cat train.txt; exit 1; }; grep '^push_boundary_\\(directions_deg\\|N\\) = ' \"$3/device.toml\" >> run/device.toml; sed -i 's/^push_boundary_scale_min = .*/push_boundary_scale_min = 0.8/; s/^push_boundary_scale_max = .*/push_boundary_scale_max = 1.2/' run/device.toml; \"$0\" device ship run --command 'the tiny run' --pushes 2 > ship.txt 2>&1 || { cat ship.txt; exit 1; }; grep -q \"shipped $d\" ship.txt; test ! -e $d/old_file; test \"$(ls -A trained)\" = recovery-imu+encoder-sagittal; test -s $d/policy.exgp; test -s $d/training_metadata.json; test -s $d/validate_torques/metrics.json; grep -q '\"with_device\"' $d/evaluate_walk_device_seed1.json; grep -q '\"survival_rate_by_boundary_scale\"' $d/evaluate_walk_device_own_pushes_seed1.json; ! grep -rqF 'trained/.recovery.' $d; python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); keys=[\"what\",\"sensors\",\"actuation\",\"gate\",\"walking_policy\",\"fall_predictor\",\"training_command\",\"training\",\"training_wall_time_s\",\"commit_at_shipping\",\"shipped_utc\",\"scores\",\"score_commands\",\"score_wall_time_s\",\"score_note\"]; assert list(m) == keys, list(m); assert m[\"training_command\"] == \"the tiny run\"; assert m[\"training\"][\"iterations\"] == 2; s=m[\"scores\"]; assert s[\"evaluate_walk_device_seed1\"][\"pushes\"] == 2 and s[\"validate_torques\"][\"checks\"], s; c=m[\"score_commands\"][1]; assert \"--push-boundary trained/recovery-imu+encoder-sagittal/own_push_boundary.json --boundary-scale-min 0.8 --boundary-scale-max 1.2 --json\" in c, c' $d/metadata.json"
+  ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_tiny.toml ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
+set_tests_properties(cli_device_ship PROPERTIES LABELS unit TIMEOUT 300)
 # Every CLI test runs in a directory of its own: they write scratch files with common names
 # (e.txt, out.json) and ctest -j2 runs them side by side, so a shared directory is a race
-# (CI saw cli_simulate_start_phase read another test's e.txt).
+# (CI saw cli_simulate_start_phase read another test's e.txt). Keep this block last, so that it
+# reaches every test above.
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 foreach(cli_test IN LISTS cli_tests)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
   set_tests_properties(${cli_test} PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work/${cli_test})
 endforeach()
-# tools/hip_authority.sh: a held +30 N m flexes both hips and the walker's own hip torque answers
-# against it; a held 0 N m changes nothing (the two walks are the same); a missing policy exits 2.
-add_test(NAME cli_hip_authority_tool
-  COMMAND sh -c "set -e; \"$0\" \"$2\" \"$1\" \"$3\" 30 > auth30.json; \"$0\" \"$2\" \"$1\" \"$3\" 0 > auth0.json; python3 -c 'import json,sys; a=json.load(open(sys.argv[1])); z=json.load(open(sys.argv[2])); h=[a[k] for k in (\"hip_l\",\"hip_r\")]; assert all(x[\"dq_mean_deg\"] > 1 and x[\"own_torque_change_mean_Nm\"] < -10 and abs(x[\"exo_mean_Nm\"] - 30) < 1 for x in h), a; assert all(z[k][\"dq_mean_deg\"] == 0 and z[k][\"own_torque_change_mean_Nm\"] == 0 and z[k][\"exo_mean_Nm\"] == 0 for k in (\"hip_l\",\"hip_r\")), z' auth30.json auth0.json; set +e; \"$0\" /nonexistent/walker \"$1\" 2>e.txt; test $? -eq 2 && grep -q /nonexistent/walker e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/hip_authority.sh ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
-set_tests_properties(cli_hip_authority_tool PROPERTIES LABELS unit TIMEOUT 300)
-# tools/paired_probe_table.py: the union of two devices' saves on the same pushes ({1, 2} and {2, 3}
-# save 3 of the walker's falls); files of other pushes, or without the paired part, exit 2.
-add_test(NAME cli_paired_probe_table_tool
-  COMMAND sh -c "set -e; python3 -c 'import json; mk=lambda s, seed=7: {\"policy\": \"w\", \"seed\": seed, \"pushes\": 10, \"push_distribution\": {\"a\": 1}, \"survival_rate\": 0.6, \"with_device\": {\"survival_rate\": 0.7, \"saved_by_device\": [{\"trial\": t} for t in s], \"lost_with_device\": [{\"trial\": 9}], \"mcnemar_exact_p\": 0.62}}; json.dump(mk([1, 2]), open(\"pa.json\", \"w\")); json.dump(mk([2, 3]), open(\"pb.json\", \"w\")); json.dump(mk([1], 8), open(\"pc.json\", \"w\")); json.dump({\"survival_rate\": 0.6}, open(\"pd.json\", \"w\"))'; python3 \"$0\" pa.json pb.json > t.txt; grep -q 'saves 3 of the 4 falls' t.txt; grep -q '| pa | 60 % | 70 % | 2 | 1 | 0.62 |' t.txt; set +e; python3 \"$0\" pa.json pc.json 2>e.txt; test $? -eq 2 && grep -q 'pc.json: not the pushes' e.txt || exit 1; python3 \"$0\" pd.json 2>e.txt; test $? -eq 2 && grep -q 'with_device' e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/paired_probe_table.py)
-set_tests_properties(cli_paired_probe_table_tool PROPERTIES LABELS unit)
-# tools/snapshot_scores_table.py on a copy of two committed snapshots of the quarter-gain fine-tune,
-# one of them with its scores removed: a row each (that one "not scored") and one for the reference
-# (a copy of the first, so that shipping another walker does not change the test);
-# a missing directory exits 2.
-add_test(NAME cli_snapshot_scores_table_tool
-  COMMAND sh -c "set -e; rm -rf snaps; mkdir snaps; cp -r \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5700\" \"$1/trained/walk-finetune-exo-hip025-training/snapshots/5800\" snaps/; rm snaps/5800/metadata.json; rm -rf ref; mkdir ref; cp -r snaps/5700 ref/walk; python3 \"$0\" snaps --reference ref/walk > s.txt; test $(grep -c '^| [0-9]* |' s.txt) -eq 2; grep -q '^| 5700 | 60 s | 92.0 % | 100.0 % | 14.75 |' s.txt; grep -q '^| 5800 | not scored |' s.txt; grep -q 'ref/walk | 60 s | 92.0 %' s.txt; set +e; python3 \"$0\" /nonexistent/snaps 2>e.txt; test $? -eq 2 && grep -q /nonexistent/snaps e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/snapshot_scores_table.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_snapshot_scores_table_tool PROPERTIES LABELS unit)
-# tools/walker_check_survey.py on copies of two committed trials-4 summaries of the quarter-gain
-# fine-tune (hip range medians +26.8 / +22.9 % and +34.0 / +25.8 %, 6 of 16 leg-trials inside
-# the band): the medians over the two, the share inside, each check's share of snapshots passing it
-# in every trial; a tree without summaries and a malformed summary exit 2 naming them.
-add_test(NAME cli_walker_check_survey_tool
-  COMMAND sh -c "set -e; rm -rf tr; for i in 5700 5800; do mkdir -p tr/runA/snapshots/$i; cp \"$1/trained/walk-finetune-exo-hip025-training/snapshots/$i/validate_trials4_summary.json\" tr/runA/snapshots/$i/; done; python3 \"$0\" tr > s.txt; grep -q '^| runA | 2 | +30.4 / +24.3 % | 38 % | 0 % |' s.txt; grep -q '^| all | 2 |' s.txt; grep -q '^| joint_angles.left.hip_range_error | 0 of 2 (0 %) |' s.txt; grep -q '^| every check | 0 of 2 (0 %) |' s.txt; set +e; python3 \"$0\" /nonexistent/trained 2>e.txt; test $? -eq 2 && grep -q /nonexistent/trained e.txt || exit 1; echo '{}' > tr/runA/snapshots/5800/validate_trials4_summary.json; python3 \"$0\" tr 2>e.txt; test $? -eq 2 && grep -q 5800/validate_trials4_summary.json e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/walker_check_survey.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_walker_check_survey_tool PROPERTIES LABELS unit)
-# tools/trials8_table.py on two committed 8-start-phase summaries (walker v3 17.12 checks per trial,
-# foot placement Hof 0 of 8; the symmetry-loss snapshot 7500 18.38, one trial passing all): a row
-# each and their mean; a malformed summary exits 2 naming it.
-add_test(NAME cli_trials8_table_tool
-  COMMAND sh -c "set -e; r=\"$1/trained/walk-finetune-exo-symloss4-training\"; python3 \"$0\" \"$r/reference-v3/validate_trials8_summary.json\" \"$r/snapshots/7500/validate_trials8_summary.json\" > t.txt; grep -q '^| reference-v3 | 17.12 | 0 of 8 | 2 of 8, 5.1 cm | 0 of 8, 6.8 cm |' t.txt; grep -q '^| 7500 | 18.38 | 1 of 8 |' t.txt; grep -q 'over the 2 rows: 17.75' t.txt; echo '{}' > bad.json; set +e; python3 \"$0\" bad.json 2>e.txt; test $? -eq 2 && grep -q bad.json e.txt"
-  ${PROJECT_SOURCE_DIR}/tools/trials8_table.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_trials8_table_tool PROPERTIES LABELS unit)
 # Bad flags are refused before any work with exit 2 and a message naming them: an --out that is a
 # file or cannot be created (nothing is left behind), region options of validate, evaluate's
 # --seed/--after/--warmup, a push direction out of range or a push after the end of the run.

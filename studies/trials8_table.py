@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A Markdown table of walker snapshots scored over several start phases.
 
-    tools/trials8_table.py SUMMARY.json [SUMMARY.json ...]
+    studies/trials8_table.py SUMMARY.json [SUMMARY.json ...]
 
 Each SUMMARY is the trials_summary.json that `exoguard validate --policy P --trials 8 --suite
 gait_cycle --suite joint_angles --suite hip_loop --suite foot_placement --no-figures --out DIR`

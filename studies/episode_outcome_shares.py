@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Outcome shares of a recovery run's gated episodes per block of iterations.
 
-    tools/episode_outcome_shares.py RUN/episode_stats.csv [...] [--block N]
+    studies/episode_outcome_shares.py RUN/episode_stats.csv [...] [--block N]
 
 Reads rank 0's `episode_stats.csv` (what `exoguard train recovery` writes) and prints, for each block
 of N iterations (30 by default), recovered / fell / time limit as % of the episodes that ended in it.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Largest difference between two `exoguard simulate --out` trajectories, up to a time.
 
-    tools/trajectory_error.py REF_DIR RUN_DIR [--until T ...]
+    studies/trajectory_error.py REF_DIR RUN_DIR [--until T ...]
 
 For each T (s; default 0.1 0.5 1.0): the largest pelvis position difference (m) and the largest
 joint angle difference (rad, the 23 actuated coordinates) over the rows with time <= T, and the

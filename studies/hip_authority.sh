@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # How much a held device torque moves a walking policy's hips (issue 8's device authority):
-#   tools/hip_authority.sh POLICY_DIR [EXOGUARD] [DEVICE] [TORQUE_NM]
+#   studies/hip_authority.sh POLICY_DIR [EXOGUARD] [DEVICE] [TORQUE_NM]
 # The walker walks 8 s twice wearing DEVICE's gate, predictor and delays (default
 # trained/recovery-imu+encoder-sagittal) with a policy that holds TORQUE_NM (default 30) at both
-# hips from the first switch-on, and with one that holds 0 N m (tools/constant_torque_device.py; the
+# hips from the first switch-on, and with one that holds 0 N m (studies/constant_torque_device.py; the
 # gate opens at once). Over the 0.3 s after the switch-on it prints, as JSON, per hip: the mean and
 # final extra hip flexion (deg), the mean change of the walker's own hip flexion torque (N m; about
 # -TORQUE_NM when its servos cancel the device) and the device's mean torque; and whether each walk fell.

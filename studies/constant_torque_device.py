@@ -2,7 +2,7 @@
 """A copy of a recovery device whose policy commands constant hip torques: a probe of what the
 device's actuators can do at all, whatever a learned policy does with them.
 
-    tools/constant_torque_device.py SRC_DEVICE_DIR DST_DIR TAU_0 TAU_1 [ON_PROBABILITY]
+    studies/constant_torque_device.py SRC_DEVICE_DIR DST_DIR TAU_0 TAU_1 [ON_PROBABILITY]
 
 SRC_DEVICE_DIR is a device (exoguard train recovery --out, or trained/recovery-*); DST_DIR gets its
 device.toml, predictor and train_config.toml, and a policy.exgp of the same layer sizes with every

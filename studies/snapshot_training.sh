@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Copies a training run's resumable state and its record into the repository (trained/NAME/) with
 # metadata, so that a run that outlives a session can be resumed from the committed files:
-#   tools/snapshot_training.sh RUN_DIR trained/NAME "the command that runs it"
+#   studies/snapshot_training.sh RUN_DIR trained/NAME "the command that runs it"
 set -euo pipefail
 run=$1; dest=$2; cmd=$3
 mkdir -p "$dest"

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """A Markdown table of a walking run's scored snapshots, one row per snapshot.
 
-    tools/snapshot_scores_table.py RUN/snapshots [--reference POLICY_DIR]...
+    studies/snapshot_scores_table.py RUN/snapshots [--reference POLICY_DIR]...
 
-Each SNAPSHOT directory (named by its iteration) holds what `tools/score_walking_policy.sh
-SNAPSHOT` wrote: metadata.json ("scores"), validate_trials4_summary.json; and, if present,
+Each SNAPSHOT directory (named by its iteration) holds what `exoguard policy score SNAPSHOT`
+wrote: metadata.json ("scores"), validate_trials4_summary.json; and, if present,
 authority_hold30.json (the hips' response to a held 30 N m device torque: "hip_l"/"hip_r" with
 "dq_mean_deg" and "own_torque_change_mean_Nm"). A --reference row (e.g. trained/walk) is scored the
 same way and comes first. The columns are issue 5's: the 60 s unpushed walk, the pushes survived
@@ -37,7 +37,7 @@ def row(label, d):
         return f"| {label} | not scored | | | | | | | | |"
     meta = load(meta_path)
     if "scores" not in meta:
-        sys.exit(f"snapshot_scores_table: {meta_path}: field 'scores' missing (run tools/score_walking_policy.sh)")
+        sys.exit(f"snapshot_scores_table: {meta_path}: field 'scores' missing (run exoguard policy score)")
     s = meta["scores"]
     checks = {c["name"]: c for c in load(val_path)["checks"]}
     sim = s["simulate_60s"]

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Issue 5's validation checks over every scored walker snapshot in the repository.
 
-    tools/walker_check_survey.py [TRAINED_DIR]      (default: trained)
+    studies/walker_check_survey.py [TRAINED_DIR]      (default: trained)
 
-Reads TRAINED_DIR/*/snapshots/*/validate_trials4_summary.json (what tools/score_walking_policy.sh
+Reads TRAINED_DIR/*/snapshots/*/validate_trials4_summary.json (what `exoguard policy score`
 writes: `exoguard validate --trials 4`, four start phases) and prints, per training run and over
 all of them: the snapshots, the median over snapshots of each leg's median hip range error
 (% of Winter's 32.8 deg range), the share of leg-trials inside the check's band, and the share of

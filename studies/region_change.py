@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Paired change of stability regions at several onsets: a device's against a reference's.
 
-    tools/region_change.py REFERENCE_DIR DEVICE_DIR [--json]
+    studies/region_change.py REFERENCE_DIR DEVICE_DIR [--json]
 
 Each directory is what `exoguard stability --onsets K --out DIR` writes (region.json, region.csv and
 region_onsetK.csv), e.g. the walker alone (`--device none`) and the walker with a device, with the

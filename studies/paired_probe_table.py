@@ -2,7 +2,7 @@
 """A Markdown table of several devices scored on the same paired pushes, and what the best of them
 chosen push by push after the fact would save.
 
-    tools/paired_probe_table.py EVALUATE_JSON...
+    studies/paired_probe_table.py EVALUATE_JSON...
 
 Each file is the output of `exoguard evaluate walk --device DEV --json` (its "with_device" part
 pairs each push alone and with the device). All files must hold the same pushes (same walker, seed,

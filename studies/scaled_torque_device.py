@@ -2,7 +2,7 @@
 """A copy of a recovery device whose policy's mean torques are scaled: a probe of whether a
 device's effect comes from the size of its torques or from their pattern.
 
-    tools/scaled_torque_device.py SRC_DEVICE_DIR DST_DIR SCALE
+    studies/scaled_torque_device.py SRC_DEVICE_DIR DST_DIR SCALE
 
 DST_DIR gets SRC's device.toml, predictor and train_config.toml, and a policy.exgp whose output
 layer (weights and bias) is multiplied by SCALE (in (0, 1]), so the mean action, the torques the

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Markdown table of the shipped fall predictors' scores, from their evaluate.json and metadata.json
-(written by tools/ship_predictors.sh): python3 tools/predictor_table.py [trained]"""
+(written by `exoguard predictor ship`): python3 studies/predictor_table.py [trained]"""
 import json
 import os
 import sys

@@ -2,14 +2,14 @@
 # Trains the recovery devices of the design suite (issue 9, experiment 4) other than the default one,
 # one after another on the shipped walker and each sensor set's shipped predictor, with the same
 # config and the same sample budget:
-#   tools/train_design_devices.sh [EXOGUARD] [TOTAL_SAMPLES] [RANKS] [CONFIG] [WALK] [PREDICTOR_PREFIX] [OUT_SUFFIX]
+#   studies/train_design_devices.sh [EXOGUARD] [TOTAL_SAMPLES] [RANKS] [CONFIG] [WALK] [PREDICTOR_PREFIX] [OUT_SUFFIX]
 # CONFIG defaults to configs/recovery.toml, WALK to trained/walk, PREDICTOR_PREFIX to
 # trained/predictor- (each set's predictor is PREFIX + SENSORS + the part of the prefix after "%",
 # so trained/walk-finetune-exo-hip025-training/predictor-%-5700 names predictor-imu-5700 and so on)
 # and OUT_SUFFIX to -training.
 # Each run goes to trained/recovery-SENSORS-ACTUATION-OUT_SUFFIX (stdout appended to its stdout.log);
 # a run that has a checkpoint is resumed, one that has finished its budget is skipped, so the script
-# can be killed and started again. Ship each with tools/ship_recovery_device.sh afterwards.
+# can be killed and started again. Ship each with `exoguard device ship` afterwards.
 set -euo pipefail
 exe=${1:-build/cli/exoguard}; budget=${2:-307200}; ranks=${3:-2}
 config=${4:-configs/recovery.toml}; walk=${5:-trained/walk}; predictor_prefix=${6:-trained/predictor-}

@@ -1,0 +1,127 @@
+// exoguard policy score / policy ship: a walking policy measured against issue 5's checks, and a
+// training snapshot shipped as trained/walk with those scores. Run from the repository's root: the
+// default destination is relative to the working directory.
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/artifact_dir.h"
+#include "cli/commands.h"
+#include "cli/policy_score.h"
+#include "cli/self_process.h"
+#include "cli/source_commit.h"
+#include "config/input_error.h"
+
+namespace exoguard::cli {
+
+namespace fs = std::filesystem;
+using ordered_json = nlohmann::ordered_json;
+
+namespace {
+
+struct ScoreFlags {
+    std::string dir;
+};
+
+struct ShipFlags {
+    std::string snapshot, run, command, dest = "trained/walk";
+    long long iteration = -1;
+};
+
+// The row of RUN/log.csv for `iteration` (the last one, if a resumed run logged it twice).
+std::map<std::string, std::string> logRow(const fs::path& log, long long iteration) {
+    const auto rows = readCsvRows(log);
+    const std::map<std::string, std::string>* found = nullptr;
+    for (const auto& r : rows) {
+        const auto it = r.find("iteration");
+        if (it == r.end())
+            throw InputError(fmt::format("--run: {}: no column 'iteration' (expected the log.csv of exoguard train walk)",
+                                         log.string()));
+        try {
+            if (std::stoll(it->second) == iteration) found = &r;
+        } catch (const std::exception&) {
+            throw InputError(fmt::format("--run: {}: iteration '{}': expected an integer", log.string(), it->second));
+        }
+    }
+    if (!found) throw InputError(fmt::format("--iteration {}: {} has no row for it", iteration, log.string()));
+    for (const char* c : {"samples", "wall_time_s"})
+        if (!found->count(c))
+            throw InputError(fmt::format("--run: {}: no column '{}' in the row of iteration {}", log.string(), c, iteration));
+    return *found;
+}
+
+int ship(const ShipFlags& f) {
+    const fs::path snap = f.snapshot, run = f.run, dest = f.dest;
+    // Everything that can be wrong with the input is found before minutes of scoring are spent.
+    requireFile(snap / "policy.exgp", "SNAPSHOT_DIR", "a snapshot of a walking run: policy.exgp, train_config.toml");
+    requireFile(snap / "train_config.toml", "SNAPSHOT_DIR", "a snapshot of a walking run: policy.exgp, train_config.toml");
+    if (f.iteration < 0) throw InputError(fmt::format("--iteration = {}: expected >= 0", f.iteration));
+    const auto row = logRow(run / "log.csv", f.iteration);
+    long long samples = 0;
+    double wall = 0;
+    try {
+        samples = std::stoll(row.at("samples"));
+        wall = std::stod(row.at("wall_time_s"));
+    } catch (const std::exception&) {
+        throw InputError(fmt::format("--run: {}: iteration {}: samples '{}', wall_time_s '{}': expected numbers",
+                                     (run / "log.csv").string(), f.iteration, row.at("samples"), row.at("wall_time_s")));
+    }
+    TempDir tmp(dest.parent_path(), dest.filename().string(), "--dest");
+    for (const char* name : {"policy.exgp", "train_config.toml"}) fs::copy_file(snap / name, tmp.path() / name);
+    scoreWalkingPolicy(tmp.path());
+    const ordered_json scored = readJsonFile(tmp.path() / "metadata.json");
+    ordered_json meta;
+    meta["what"] = "the shipped human walking policy (issue 5): MLP 2x128 on the 53-D state, PD target offsets on the "
+                   "23 actuated joints";
+    meta["training_command"] = f.command;
+    meta["iteration"] = f.iteration;
+    meta["samples"] = samples;
+    meta["training_wall_time_s"] = wall;
+    meta["training_wall_time_note"] = "summed over the whole lineage of resumed runs, from iteration 0";
+    meta["seed"] = 1;
+    meta["commit_at_shipping"] = sourceCommit();
+    meta["shipped_utc"] = utcNowIso();
+    meta["train_config"] = "train_config.toml ([env] exo: the exo it walks wearing)";
+    for (const auto& [k, v] : scored.items()) meta[k] = v;
+    writeJsonFile(tmp.path() / "metadata.json", meta);
+    std::cout << meta["scores"].dump(2) << "\n";
+    replaceDirectory(tmp, dest);
+    fmt::print("shipped {} as {}\n", f.snapshot, f.dest);
+    return 0;
+}
+
+}  // namespace
+
+Runner addPolicyCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("policy", "Score a walking policy against issue 5's checks; ship one as trained/walk");
+    cmd->require_subcommand(1);
+    auto* score = cmd->add_subcommand(
+        "score", "Run the 60 s simulate, the 200-push evaluate walk (seed 1) and validate --trials 4 (the four gait "
+                 "suites) on DIR; write their results and the scores into DIR and DIR/metadata.json");
+    auto sf = std::make_shared<ScoreFlags>();
+    score->add_option("DIR", sf->dir, "Walking policy directory (policy.exgp, train_config.toml)")->required();
+    auto* shipCmd = cmd->add_subcommand(
+        "ship", "Copy a training snapshot into a temporary directory beside --dest, score it (policy score), write "
+                "its metadata.json and rename it to --dest");
+    auto f = std::make_shared<ShipFlags>();
+    shipCmd->add_option("SNAPSHOT_DIR", f->snapshot, "Snapshot directory: policy.exgp and train_config.toml")->required();
+    shipCmd->add_option("--run", f->run, "The training run's directory (its log.csv has the iteration's row)")->required();
+    shipCmd->add_option("--iteration", f->iteration, "The iteration the snapshot was exported at")->required();
+    shipCmd->add_option("--command", f->command, "The training command, recorded in metadata.json")->required();
+    shipCmd->add_option("--dest", f->dest, "Where it is shipped (replaced whole)")->capture_default_str();
+    return [score, sf, f]() {
+        return exitCodeOfSteps(score->parsed() ? "policy score" : "policy ship", [&]() {
+            if (score->parsed()) {
+                const ordered_json scores = scoreWalkingPolicy(sf->dir);
+                std::cout << scores.dump(2) << "\n";
+                return 0;
+            }
+            return ship(*f);
+        });
+    };
+}
+
+}  // namespace exoguard::cli
