@@ -1,5 +1,7 @@
 #include "config/strict_toml.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "config/input_error.h"
@@ -67,7 +69,10 @@ double StrictTable::requireDouble(const std::string& key) {
     const toml::node& n = require(key);
     if (!n.is_number())
         throw InputError(fmt::format("{}: expected a number, got {}", where(key), typeName(n)));
-    return *n.value<double>();
+    const double v = *n.value<double>();
+    // TOML allows nan and inf; no quantity of a config is one (a NaN mass passed every range check).
+    if (!std::isfinite(v)) throw InputError(fmt::format("{} = {}: expected a finite number", where(key), v));
+    return v;
 }
 
 double StrictTable::getDouble(const std::string& key, double fallback) {
@@ -118,7 +123,9 @@ std::vector<double> StrictTable::getDoubleArray(const std::string& key) {
     for (const auto& e : *arr) {
         if (!e.is_number())
             throw InputError(fmt::format("{}: expected an array of numbers, found {}", where(key), typeName(e)));
-        out.push_back(*e.value<double>());
+        const double v = *e.value<double>();
+        if (!std::isfinite(v)) throw InputError(fmt::format("{}: {} in the array: expected finite numbers", where(key), v));
+        out.push_back(v);
     }
     return out;
 }

@@ -282,9 +282,11 @@ FallSample parseLine(const std::string& line, const std::string& path, long long
         const std::string& t = c[i];
         char* end = nullptr;
         const double v = std::strtod(t.c_str(), &end);
-        if (t.empty() || end != t.c_str() + t.size())
-            throw InputError(fmt::format("{}: line {}: column {} ('{}') = '{}': expected a number", path, lineNo, i + 1,
-                                         fallDatasetColumns()[i], t));
+        // The writer never writes a non-finite value; one here is a damaged file (a NaN feature once trained
+        // a predictor without a word).
+        if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+            throw InputError(fmt::format("{}: line {}: column {} ('{}') = '{}': expected a finite number", path, lineNo,
+                                         i + 1, fallDatasetColumns()[i], t));
         ++i;
         return v;
     };
