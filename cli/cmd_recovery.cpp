@@ -89,6 +89,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
             throw InputError(fmt::format("--actuation = '{}': expected sagittal or sagittal+frontal", f->actuation));
         if (!std::filesystem::exists(f->config))
             throw InputError(fmt::format("--config {}: no such file", f->config));
+        learning::requireTrainingConfigTables(f->config, {"env"});
         learning::PpoConfig ppo = learning::loadPpoConfig(f->config, {"env"});  // InputError on bad input
         if (f->totalSamples > 0) ppo.totalSamples = f->totalSamples;
         checkDeviceKey(f->config, "sensors", "--sensors", f->sensors);

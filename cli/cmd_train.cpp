@@ -44,6 +44,7 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
     const Runner recovery = withTrainPredictorCommand(*cmd, commandLine, addTrainRecoveryCommand(*cmd, commandLine));
     return [f, walk, recovery]() {
         if (!walk->parsed()) return recovery();
+        learning::requireTrainingConfigTables(f->config, {"env"});
         learning::PpoConfig ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});  // InputError on bad input
         const learning::WalkTaskConfig env = learning::loadWalkTaskConfig(f->config);
         const auto t0 = std::chrono::steady_clock::now();

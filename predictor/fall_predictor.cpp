@@ -1,6 +1,8 @@
 #include "predictor/fall_predictor.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -37,6 +39,26 @@ FallPredictor FallPredictor::load(const std::string& dir) {
     if (f.m_scaling.size() != f.m_dim)
         throw InputError(fmt::format("{}: {} features, but sensors {} have {}", scalePath, f.m_scaling.size(),
                                      model::toString(f.m_sensors), f.m_dim));
+    // libsvm reads as many support vectors as the header's total_sv says and does not notice a file
+    // cut short: count the lines after "SV" first.
+    long long svLines = -1, totalSv = -1;
+    {
+        std::ifstream in(svmPath);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (svLines >= 0) {
+                if (!line.empty()) ++svLines;
+            } else if (line == "SV") {
+                svLines = 0;
+            } else if (line.rfind("total_sv ", 0) == 0) {
+                totalSv = std::atoll(line.c_str() + 9);
+            }
+        }
+    }
+    if (svLines < 0 || totalSv < 1 || svLines != totalSv)
+        throw InputError(fmt::format("{}: {} support vector lines, the header's total_sv = {}: expected a whole libsvm "
+                                     "model file (truncated?)",
+                                     svmPath, std::max(svLines, 0LL), totalSv));
     quietLibsvm();
     SvmModelPtr m(svm_load_model(svmPath.c_str()));
     if (!m) throw InputError(fmt::format("{}: not a libsvm model file", svmPath));

@@ -195,6 +195,20 @@ void validatePpoConfig(const PpoConfig& c, const std::string& source) {
         source, c.keepPolicyEvery, c.checkpointEvery));
 }
 
+void requireTrainingConfigTables(const std::filesystem::path& path, const std::vector<std::string>& tables) {
+  const toml::table root = parseTomlFile(path.string());
+  const toml::table* training = root["training"].as_table();
+  if (!training || !training->contains("total_samples"))
+    throw InputError(fmt::format("{}: [training] total_samples is missing: expected the run's sample budget (an empty "
+                                 "or truncated config would train with defaults)",
+                                 path.string()));
+  for (const auto& t : tables)
+    if (!root[t].as_table())
+      throw InputError(fmt::format("{}: [{}] is missing: expected the task's table (an empty or truncated config "
+                                   "would train with defaults)",
+                                   path.string(), t));
+}
+
 PpoConfig loadPpoConfig(const std::filesystem::path& path,
                         const std::vector<std::string>& otherSections) {
   return parsePpoConfig(parseTomlFile(path.string()), path.string(), otherSections);

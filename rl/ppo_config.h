@@ -89,6 +89,11 @@ struct PpoConfig {
   }
 };
 
+/// Checks that the training config at `path` is a whole one: it has a [training] table with
+/// total_samples and each of `tables` (e.g. "env"). An empty or truncated file would otherwise
+/// train with defaults. @throws InputError naming the file and what is missing.
+void requireTrainingConfigTables(const std::filesystem::path& path, const std::vector<std::string>& tables);
+
 /// Reads and parses `path` (TOML) with the sections [training], [ppo], [optimizer], [network],
 /// [normalizer]; `otherSections` are top-level sections that belong to someone else and are
 /// skipped (see parsePpoConfig() in ppo_config_toml.h). Strict: an unknown key, a wrong type or

@@ -6,6 +6,7 @@
 
 #include "predictor/fall_predictor.h"
 #include "config/input_error.h"
+#include "config/strict_toml.h"
 
 namespace exoguard::learning {
 
@@ -24,6 +25,16 @@ RecoveryDevice loadRecoveryDevice(const std::string& dir) {
     const std::string cfg = recoveryDeviceConfigPath(dir);
     if (!std::filesystem::exists(cfg))
         throw InputError(fmt::format("--device {}: {} is missing (written by exoguard train recovery)", dir, cfg));
+    {
+        // A device.toml as train recovery writes it names what the device is; an empty or truncated
+        // one would otherwise read as the defaults and change the device without a word.
+        const toml::table t = parseTomlFile(cfg);
+        for (const char* key : {"sensors", "actuation", "torque_limit", "sensor_delay"})
+            if (!t["env"][key])
+                throw InputError(fmt::format("--device {}: {}: [env] {} is missing: expected the device.toml that "
+                                             "exoguard train recovery wrote (empty or truncated?)",
+                                             dir, cfg, key));
+    }
     d.config = loadRecoveryTaskConfig(cfg);
     try {
         d.policy = ExportedPolicy::load(dir + "/policy.exgp");
