@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/artifact_dir.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
@@ -138,12 +139,26 @@ Runner addSimulateCommand(CLI::App& app) {
         const controllers::RolloutResult r = controllers::runRollout(sim, *human, exo.get(), opt);
         const validation::GaitTrial gait = validation::makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate");
         if (!f->out.empty()) {
-            std::filesystem::create_directories(f->out);
-            controllers::writeMotFile(f->out + "/motion.mot", *sys, r.steps, "exoguard_simulate");
-            controllers::writeTrajectoryCsv(f->out + "/trajectory.csv", *sys, r.steps);
+            // All three files are written into a temporary folder beside --out and moved in only when
+            // every one is whole: a failure leaves --out as it was.
+            namespace fs = std::filesystem;
+            const fs::path dest = fs::absolute(f->out);
+            fs::create_directories(dest.parent_path());
+            TempDir tmp(dest.parent_path(), dest.filename().string(), "--out");
+            const std::string t = tmp.path().string();
+            controllers::writeMotFile(t + "/motion.mot", *sys, r.steps, "exoguard_simulate");
+            controllers::writeTrajectoryCsv(t + "/trajectory.csv", *sys, r.steps);
             // The same motion as validate's own trials record it, so that any simulated walk (a device, other
             // pushes, another model) can be checked against the literature with validate --motion.
-            validation::writeGaitTrialCsv(gait, f->out + "/gait_trial.csv");
+            try {
+                validation::writeGaitTrialCsv(gait, t + "/gait_trial.csv");
+            } catch (const InputError& e) {
+                throw InputError(fmt::format("--duration = {} s: too short a run for its gait trial ({})", f->duration,
+                                             e.what()));
+            }
+            fs::create_directories(dest);
+            for (const char* name : {"motion.mot", "trajectory.csv", "gait_trial.csv"})
+                fs::rename(tmp.path() / name, dest / name);
         }
         nlohmann::json j;
         j["fell"] = r.fell;

@@ -243,3 +243,9 @@ add_test(NAME cli_damaged_files_exit_2
   COMMAND sh -c "set -e; rm -rf df; mkdir df; cp -r \"$1\" df/dev; : > df/dev/device.toml; set +e; \"$0\" simulate --device df/dev --duration 0.1 > /dev/null 2> df/e1.txt; rc=$?; set -e; test $rc -eq 2; grep -q 'device.toml: \\[env\\] sensors is missing' df/e1.txt; cp -r \"$1\" df/dev2; head -n 200 \"$1/predictor/model.svm\" > df/dev2/predictor/model.svm; set +e; \"$0\" simulate --device df/dev2 --duration 0.1 > /dev/null 2> df/e2.txt; rc=$?; set -e; test $rc -eq 2; grep -q 'support vector lines' df/e2.txt; : > df/empty.toml; set +e; \"$0\" train walk --config df/empty.toml --out df/run 2> df/e3.txt; rc=$?; set -e; test $rc -eq 2; grep -q 'total_samples is missing' df/e3.txt; test ! -e df/run; head -n 3 \"$2\" > df/cut.toml; set +e; \"$0\" train walk --config df/cut.toml --out df/run 2> df/e4.txt; rc=$?; set -e; test $rc -eq 2; test ! -e df/run"
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/recovery-imu-sagittal ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_damaged_files_exit_2 PROPERTIES LABELS unit TIMEOUT 120)
+# simulate --out writes its three files into a temporary folder and moves them in only when all are
+# whole: a run too short for its gait trial exits 2 naming --duration and leaves no --out behind.
+add_test(NAME cli_simulate_out_whole_or_nothing
+  COMMAND sh -c "rm -rf sd; \"$0\" simulate --duration 0.002 --out sd 2> sd_e.txt; rc=$?; test $rc -eq 2 && grep -q -- '--duration = 0.002 s' sd_e.txt && test ! -e sd && test -z \"$(ls -a | grep '^\\.sd\\.')\" && \"$0\" simulate --duration 0.1 --out sd > /dev/null && test -s sd/motion.mot && test -s sd/trajectory.csv && test -s sd/gait_trial.csv"
+  ${EXO})
+set_tests_properties(cli_simulate_out_whole_or_nothing PROPERTIES LABELS unit TIMEOUT 60)
