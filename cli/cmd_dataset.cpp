@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/source_commit.h"
 #include "cli/policy_setup.h"
 #include "tasks/falls/fall_dataset.h"
@@ -51,7 +52,9 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
                  "observe the delayed device sensors and the full state, label fell/recovered within the horizon");
     auto f = std::make_shared<DatasetFlags>();
     falls->add_option("--samples", f->samples, "Number of samples in the file")->required();
-    falls->add_option("--seed", f->seed, "Dataset seed (sample i uses its own seed from it)")->capture_default_str();
+    falls->add_option("--seed", f->seed, "Dataset seed (sample i uses its own seed from it)")
+        ->check(nonNegativeInteger())
+        ->capture_default_str();
     falls->add_option("--policy", f->policy,
                       "Walking policy directory, or 'standing' (PD standing controller with ankle balance); default "
                       "trained/walk when it exists")

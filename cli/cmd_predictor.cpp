@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/policy_setup.h"
 #include "cli/source_commit.h"
 #include "tasks/falls/fall_dataset.h"
@@ -53,7 +54,9 @@ Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine
     sub->add_option("--max-train", f->max_train, "Final fit on a random subset of this many (0: all)")->capture_default_str();
     sub->add_option("--C", f->Cs, "C values of the grid")->capture_default_str();
     sub->add_option("--gamma", f->gammas, "gamma values of the grid (scaled features)")->capture_default_str();
-    sub->add_option("--seed", f->seed, "Seed of libsvm's rand() and of the subsets")->capture_default_str();
+    sub->add_option("--seed", f->seed, "Seed of libsvm's rand() and of the subsets")
+        ->check(nonNegativeInteger())
+        ->capture_default_str();
     Runner mine = [f, commandLine]() {
         learning::PredictorTrainOptions opt;
         opt.sensors = model::parseSensorSet(f->sensors, "--sensors");
@@ -98,7 +101,9 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
         ->capture_default_str();
     sub->add_option("--heldout-min-deg", f->heldout_min_deg, "Held out of training: push directions >= this [deg]")
         ->capture_default_str();
-    sub->add_option("--seed", f->seed, "Seed of the folds and of libsvm")->capture_default_str();
+    sub->add_option("--seed", f->seed, "Seed of the folds and of libsvm")
+        ->check(nonNegativeInteger())
+        ->capture_default_str();
     sub->add_flag("--json", f->json, "Machine-readable output on stdout");
     Runner mine = [f]() {
         const std::string metaPath = f->dir + "/metadata.json";
