@@ -70,7 +70,6 @@ RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoCont
             res.divergence = report.divergence;
             break;
         }
-        ++res.control_steps;
         const SimTK::State& after = sim.getState();
         if (opt.record) {
             res.steps.push_back(record(sys, after));
@@ -88,6 +87,7 @@ RolloutResult runRollout(model::Simulation& sim, HumanController& human, ExoCont
             break;
         }
     }
+    res.control_steps = step.getStepCount();
     res.sim_seconds = sim.getTime() - t0;
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return res;

@@ -5,6 +5,7 @@ exoguard_library(experiments
     stability_region.cpp
     stability_experiment.cpp
     experiment_suites.cpp
+    suite_support.cpp
     rollout_gait_trial.cpp
     clip_gait_trial.cpp
     stability_suite.cpp

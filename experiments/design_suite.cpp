@@ -7,8 +7,6 @@ namespace {
 
 using namespace suite_support;
 
-// ---- design ---------------------------------------------------------------------------------------
-
 class DesignSuite : public Suite {
  public:
   DesignSuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}

@@ -7,8 +7,6 @@ namespace {
 
 using namespace suite_support;
 
-// ---- stability ------------------------------------------------------------------------------------
-
 class StabilitySuite : public Suite {
  public:
   StabilitySuite(ExperimentSuiteOptions o, std::shared_ptr<RegionMemo> memo) : m_o(std::move(o)), m_memo(std::move(memo)) {}

@@ -7,8 +7,6 @@ namespace {
 
 using namespace suite_support;
 
-// ---- torques --------------------------------------------------------------------------------------
-
 struct TorqueTrials {
   int survived = 0, fell = 0;
   double max_device_torque = 0;  // [N m] over every trial, whole branch
