@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
 #include "controllers/clip_tracking_controller.h"
@@ -27,6 +28,7 @@ struct FloquetFlags {
     int max_iterations = 10, jacobian_update_interval = 1;
     double residual_tolerance = 1e-4, max_stride_time = 3.0;
     std::string model_file;  ///< empty: the kima port
+    HumanProfileFlag profile;
 };
 
 /// The human's stride map: Poincaré section at right heel strike (right vertical GRF rising through
@@ -170,6 +172,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
     auto* fl = cmd->add_subcommand("floquet", "Periodic gait (KINSOL fixed point of the stride map) and Floquet multipliers");
     auto f = std::make_shared<FloquetFlags>();
     fl->add_option("--policy", f->policy, "A trained walking policy directory; default: PD tracking of the clip");
+    f->profile.add(*fl);
     fl->add_option("--system", f->system, "human, or rimless_wheel (a Simbody passive walker with a closed-form answer)")
         ->capture_default_str();
     fl->add_option("--max-iterations", f->max_iterations, "Newton iterations")->capture_default_str();
@@ -204,11 +207,12 @@ Runner addAnalyzeCommand(CLI::App& app) {
         learning::WalkerSceneOptions so;
         so.human_file = humanDescriptionFile(f->model_file);
         if (!f->policy.empty()) {
-            walker = std::make_unique<learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
+            walker = std::make_unique<learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy, f->profile.get()));
             scene = std::make_unique<learning::WalkerScene>(*walker, so);
         } else {
-            clipSystem = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(so.human_file),
-                                                                 model::ModelConfig{});
+            model::ModelConfig clipConfig;
+            if (auto p = f->profile.get()) clipConfig.human.profile = *p;
+            clipSystem = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(so.human_file), clipConfig);
             clipReference = std::make_unique<model::ReferenceMotion>(
                 model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *clipSystem));
         }

@@ -1,6 +1,7 @@
 // exoguard bench: simulation speed, single thread, median of several runs.
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -32,8 +33,10 @@ Stats stats(std::vector<double> v) {
 // Steps per second of standing under PD hold with ankle balance (no recording, no fall checks
 // beyond the rollout's own), for one model variant.
 std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int runs,
-                                 const model::IntegratorConfig& integrator = {}) {
+                                 const model::IntegratorConfig& integrator = {},
+                                 model::HumanProfile profile = model::HumanProfile::Paper) {
     model::ModelConfig cfg;
+    cfg.human.profile = profile;
     cfg.exo.variant = variant;
     cfg.integrator = integrator;
     model::HumanExoSystem sys(model::loadHumanDescription(model::defaultHumanDescriptionPath()), cfg);
@@ -42,7 +45,7 @@ std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int 
     sys.getCoordinateValues(s0, pose.data());
     std::vector<double> rates;
     for (int r = 0; r < runs; ++r) {
-        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose);
+        controllers::PdHoldController ctrl(controllers::defaultPdGains(), pose, controllers::defaultBalanceGains(profile));
         model::Simulation sim(sys);
         sim.initialize(s0);
         controllers::RolloutOptions opt;
@@ -58,6 +61,7 @@ std::vector<double> benchVariant(model::ExoVariant variant, double seconds, int 
 // work included (zero actions: the cost does not depend on them).
 std::vector<double> benchWalkEnv(double seconds, int runs, const model::IntegratorConfig& integrator = {}) {
     learning::WalkTaskConfig cfg;
+    cfg.human_profile = model::HumanProfile::Paper;  // the rates every earlier bench reported
     cfg.episode_seconds = seconds;
     cfg.integrator = integrator.kind;
     cfg.substep = integrator.substep;
@@ -99,7 +103,7 @@ Runner addBenchCommand(CLI::App& app) {
         j["runs"] = *runs;
         j["sim_seconds_per_run"] = *seconds;
         j["control_interval_s"] = 0.002;
-        j["task"] = "standing, PD hold + ankle balance, SemiExplicitEuler 4 x 0.5 ms per 2 ms step";
+        j["task"] = "standing, PD hold + ankle balance, SemiExplicitEuler 4 x 0.5 ms per 2 ms step, the paper profile";
         const std::pair<const char*, model::ExoVariant> variants[] = {
             {"human", model::ExoVariant::None},
             {"human_sagittal", model::ExoVariant::Sagittal},
@@ -143,6 +147,37 @@ Runner addBenchCommand(CLI::App& app) {
                 fmt::print("{:<24} {:>8.0f} control steps/s (min {:.0f}, max {:.0f}), {:.2f}x the default\n", "walk_env_fast_path",
                            walk.median, walk.min, walk.max, j["fast_path_speedup_walk_env"].get<double>());
             }
+        }
+        {   // The human profiles (model/README.md): the human with the sagittal exo standing, each
+            // profile on both fixed-step integrators, runs interleaved so that the ratios to paper
+            // are measured under the same load.
+            model::IntegratorConfig fast;
+            fast.kind = model::IntegratorKind::ImplicitDampingEuler;
+            fast.substep = 0.002;
+            const std::pair<const char*, model::IntegratorConfig> integrators[] = {{"semi_explicit_euler", {}},
+                                                                                  {"fast_path", fast}};
+            const model::HumanProfile profiles[] = {model::HumanProfile::Paper, model::HumanProfile::Young,
+                                                    model::HumanProfile::Older};
+            nlohmann::json jp;
+            for (const auto& [ikey, ic] : integrators) {
+                std::map<model::HumanProfile, std::vector<double>> rates;
+                for (int r = 0; r < *runs; ++r)
+                    for (model::HumanProfile p : profiles) {
+                        const auto one = benchVariant(model::ExoVariant::Sagittal, *seconds, 1, ic, p);
+                        rates[p].push_back(one.front());
+                    }
+                const double paper = stats(rates[model::HumanProfile::Paper]).median;
+                for (model::HumanProfile p : profiles) {
+                    const Stats st = stats(rates[p]);
+                    const std::string key = fmt::format("human_sagittal_{}_{}", model::toString(p), ikey);
+                    jp[key + "_steps_per_s"] = st.median;
+                    jp[key + "_cost_vs_paper"] = paper / st.median;
+                    if (!*json)
+                        fmt::print("{:<44} {:>8.0f} steps/s (min {:.0f}, max {:.0f}), {:.2f}x the paper profile's cost\n",
+                                   key, st.median, st.min, st.max, paper / st.median);
+                }
+            }
+            j["human_profiles"] = jp;
         }
         for (const learning::BenchResult& b : {learning::benchMlpInference(), learning::benchPpoUpdate()}) {
             j[b.name] = b.value;

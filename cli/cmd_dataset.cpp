@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/source_commit.h"
 #include "cli/policy_setup.h"
@@ -18,12 +19,15 @@
 namespace exoguard::cli {
 
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
-                                                            learning::FallPushDistribution* pushes) {
+                                                            learning::FallPushDistribution* pushes,
+                                                            std::optional<model::HumanProfile> profile) {
     if (policy == "standing") {
         if (pushes) *pushes = learning::pushDistributionOf(learning::WalkTaskConfig{});
-        return learning::makeStandingWalker(model::ModelConfig{});
+        model::ModelConfig mc;
+        if (profile) mc.human.profile = *profile;
+        return learning::makeStandingWalker(mc);
     }
-    const learning::WalkerPolicy w = learning::loadWalkerPolicy(policy);
+    const learning::WalkerPolicy w = learning::loadWalkerPolicy(policy, profile);
     if (pushes) *pushes = learning::pushDistributionOf(w.task);
     return learning::makePolicyWalker(w.policy, w.task, policy);
 }
@@ -41,6 +45,7 @@ struct DatasetFlags {
     int per_push = 4;
     std::vector<double> onset;
     bool quiet = false;
+    HumanProfileFlag profile;
 };
 }  // namespace
 
@@ -75,6 +80,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         ->expected(2);
     falls->add_option("--chunk", f->chunk, "Rollouts per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
+    f->profile.add(*falls);
     return withDatasetPackCommand(*cmd, [f, commandLine]() {
         if (f->policy.empty())
             throw InputError("--policy: trained/walk does not exist yet: give a walking policy directory (e.g. "
@@ -93,7 +99,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         opt.command = commandLine;
         opt.commit = sourceCommit();
         model::delayInSteps(f->delay, 0.002, "--delay");
-        const auto walker = makeFallWalker(f->policy, &opt.pushes);
+        const auto walker = makeFallWalker(f->policy, &opt.pushes, f->profile.get());
         if (!f->onset.empty()) {
             if (!(f->onset[0] >= 0.05 && f->onset[1] >= f->onset[0] && f->onset[1] <= 60))
                 throw InputError(fmt::format("--push-onset {} {}: expected 0.05 <= MIN <= MAX <= 60 s", f->onset[0],

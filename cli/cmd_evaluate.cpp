@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
@@ -39,6 +40,7 @@ struct EvaluateFlags {
     std::string push_boundary;  ///< a region's JSON (exoguard stability --json or --out DIR/region.json)
     double boundary_scale_min = 0.8, boundary_scale_max = 1.3;
     bool json = false;
+    HumanProfileFlag profile;
 };
 }  // namespace
 
@@ -72,13 +74,14 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--boundary-scale-max", f->boundary_scale_max, "Largest multiple of the boundary (--push-boundary)")
         ->capture_default_str();
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
+    f->profile.add(*walk);
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
         if (!(f->warmup >= 0 && f->warmup <= 600))
             throw InputError(fmt::format("--warmup = {} s: expected a value in [0, 600] s", f->warmup));
         if (!(f->after > 0 && f->after <= 600))
             throw InputError(fmt::format("--after = {} s: expected a value in (0, 600] s", f->after));
-        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy, f->profile.get());
         const learning::WalkTaskConfig& task = walker.task;
         const bool nearBoundary = !f->push_boundary.empty();
         const double pushMin = f->push_min.value_or(0.0);

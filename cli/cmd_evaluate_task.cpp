@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/policy_setup.h"
 #include "tasks/walk/walk_curriculum.h"
@@ -22,6 +23,7 @@ struct EvaluateTaskFlags {
     int episodes = 10;
     unsigned long long seed = 1000;
     bool json = false;
+    HumanProfileFlag profile;
 };
 }  // namespace
 
@@ -41,13 +43,14 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         ->check(nonNegativeInteger())
         ->capture_default_str();
     sub->add_flag("--json", f->json, "Machine-readable output on stdout");
+    f->profile.add(*sub);
     Runner mine = [f]() {
         if (!(f->assist >= 0 && f->assist <= 1)) throw InputError(fmt::format("--assist = {}: expected 0..1", f->assist));
         if (!(f->push_scale >= 0 && f->push_scale <= 1))
             throw InputError(fmt::format("--push-scale = {}: expected 0..1", f->push_scale));
         if (f->episodes < 1 || f->episodes > 100000)
             throw InputError(fmt::format("--episodes = {}: expected 1..100000", f->episodes));
-        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy);
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy, f->profile.get());
         learning::WalkCurriculumConfig curriculum =
             learning::loadWalkCurriculumConfig(f->policy + "/train_config.toml");
         if (f->assist > 0 && !curriculum.enabled)

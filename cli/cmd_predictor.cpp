@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/policy_setup.h"
 #include "cli/source_commit.h"
@@ -20,7 +21,8 @@ namespace exoguard::cli {
 
 // Defined in cmd_dataset.cpp.
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
-                                                            learning::FallPushDistribution* pushes);
+                                                            learning::FallPushDistribution* pushes,
+                                                            std::optional<model::HumanProfile> profile);
 
 namespace {
 
@@ -38,6 +40,7 @@ struct EvaluatePredictorFlags {
     double walk_seconds = 60, heldout_min_deg = 45;
     unsigned seed = 1;
     bool json = false;
+    HumanProfileFlag profile;
 };
 
 }  // namespace
@@ -88,6 +91,7 @@ Runner withTrainPredictorCommand(CLI::App& train, const std::string& commandLine
 Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
     auto* sub = evaluate.add_subcommand("predictor", "A fall predictor: CV metrics, held-out pushes, false alarms, lead time");
     auto f = std::make_shared<EvaluatePredictorFlags>();
+    f->profile.add(*sub);
     sub->add_option("dir", f->dir, "Predictor directory (exoguard train predictor --out)")->required();
     sub->add_option("--data", f->data, "Fall dataset; default: the one it was trained on");
     sub->add_option("--policy", f->policy,
@@ -127,7 +131,7 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
             throw InputError(fmt::format("--trials = {}, --walk-seconds = {}: expected >= 0 and > 0", f->trials,
                                          f->walk_seconds));
         std::unique_ptr<learning::FallDatasetWalker> walker;
-        if (policy != "none") walker = makeFallWalker(policy, nullptr);
+        if (policy != "none") walker = makeFallWalker(policy, nullptr, f->profile.get());
         learning::PredictorEvaluationOptions opt;
         opt.folds = f->folds;
         opt.seed = f->seed;

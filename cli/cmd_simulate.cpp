@@ -127,7 +127,8 @@ Runner addSimulateCommand(CLI::App& app) {
         } else {
             std::array<double, controllers::kNumActuated> pose;
             sys->getCoordinateValues(s, pose.data());
-            human = std::make_unique<controllers::PdHoldController>(controllers::defaultPdGains(), pose);
+            human = std::make_unique<controllers::PdHoldController>(
+                controllers::defaultPdGains(), pose, controllers::defaultBalanceGains(sys->getHumanProfile()));
         }
         sim.initialize(s);
         opt.record = true;

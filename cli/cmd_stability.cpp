@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "rl/mpi_context.h"
 #include "tasks/recovery/recovery_device.h"
@@ -27,6 +28,7 @@ struct StabilityFlags {
     int onsets = 1;
     std::string out;
     bool json = false;
+    HumanProfileFlag profile;
 };
 }  // namespace
 
@@ -60,13 +62,14 @@ Runner addStabilityCommand(CLI::App& app) {
         ->check(CLI::Range(1, 20))
         ->capture_default_str();
     cmd->add_option("--out", f->out, "Write region.csv (region_onsetK.csv), region.json and the polar figure here");
+    f->profile.add(*cmd);
     cmd->add_flag("--json", f->json, "area_N2, max_survived_N_by_direction, cost and timing on stdout");
     return [f]() {
         checkOutputDirectory("--out", f->out);
         validation::RegionExperimentOptions o = f->region;
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks
-        auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy));
+        auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy, f->profile.get()));
         std::shared_ptr<const learning::RecoveryDevice> device;
         if (f->device != "none")
             device = std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));

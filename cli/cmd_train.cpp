@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/source_commit.h"
 #include "rl/mpi_context.h"
 #include "rl/ppo_config.h"
@@ -27,6 +28,7 @@ struct TrainFlags {
     std::string out;
     bool resume = false;
     std::string commandLine;
+    HumanProfileFlag profile;
 };
 
 }  // namespace
@@ -41,12 +43,14 @@ Runner addTrainCommand(CLI::App& app, const std::string& commandLine) {
         ->capture_default_str();
     walk->add_option("--out", f->out, "Output directory (checkpoint, log, learning curve, policy)")->required();
     walk->add_flag("--resume", f->resume, "Continue from DIR's checkpoint");
+    f->profile.add(*walk);
     const Runner recovery = withTrainPredictorCommand(*cmd, commandLine, addTrainRecoveryCommand(*cmd, commandLine));
     return [f, walk, recovery]() {
         if (!walk->parsed()) return recovery();
         learning::requireTrainingConfigTables(f->config, {"env"});
         learning::PpoConfig ppo = learning::loadPpoConfig(f->config, {"env", "curriculum"});  // InputError on bad input
-        const learning::WalkTaskConfig env = learning::loadWalkTaskConfig(f->config);
+        learning::WalkTaskConfig env = learning::loadWalkTaskConfig(f->config);
+        if (auto p = f->profile.get()) env.human_profile = *p;
         const auto t0 = std::chrono::steady_clock::now();
         learning::TrainerOptions opt;
         opt.outputDir = f->out;

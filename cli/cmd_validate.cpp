@@ -10,6 +10,7 @@
 
 #include "experiments/clip_gait_trial.h"
 #include "cli/commands.h"
+#include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
 #include "cli/policy_setup.h"
@@ -33,6 +34,7 @@ struct ValidateFlags {
     bool clip = false;  // the retargeted clip instead of the shipped walker
     int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
+    HumanProfileFlag profile;
 };
 
 // 20 s of the policy walking from `start_phase` (fraction of the clip's cycle), with four sagittal
@@ -192,6 +194,7 @@ Runner addValidateCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
     auto f = std::make_shared<ValidateFlags>();
     auto* motion = cmd->add_option("--motion", f->motion, "A GaitTrial CSV (validation/gait_trial.h) to validate");
+    f->profile.add(*cmd);
     auto* policy = cmd->add_option("--policy", f->policy,
                                    "A trained walking policy directory; default: the shipped trained/walk when it "
                                    "exists, else the clip (--clip)")
@@ -264,6 +267,7 @@ Runner addValidateCommand(CLI::App& app) {
         opt.make_figures = !f->no_figures;
         validation::ExperimentSuiteOptions ex = f->experiments;
         if (!f->policy.empty()) ex.walk_policy = f->policy;
+        ex.human_profile = f->profile.get();
         if (f->trials < 1 || f->trials > 20)
             throw InputError(fmt::format("--trials = {}: expected 1..20", f->trials));
         if (ex.torque_trials < 1 || ex.torque_trials > 10000)
@@ -287,7 +291,7 @@ Runner addValidateCommand(CLI::App& app) {
             return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
         }
         if (!f->policy.empty()) {
-            const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f->policy);
+            const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f->policy, f->profile.get());
             if (f->trials == 1) {
                 int clipRc = 0;
                 opt.baseline = validateClipBaseline(humanFile, *f, opt, selectGaitSuites(f->suites, experiments), clipRc);

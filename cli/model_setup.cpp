@@ -25,6 +25,7 @@ void ModelFlags::add(CLI::App& cmd) {
                    "or the walking policy's [env] integrator");
     cmd.add_option("--substep", substep, "Fixed sub-step [s], a divisor of the 2 ms control interval; default: the "
                                          "model's 0.5 ms, or the walking policy's [env] substep");
+    profile.add(cmd);
 }
 
 std::unique_ptr<model::HumanExoSystem> ModelFlags::build(model::ModelConfig cfg) const {
@@ -37,6 +38,7 @@ std::unique_ptr<model::HumanExoSystem> ModelFlags::build(model::ModelConfig cfg)
     // file's variant; an --exo the user typed does not.
     const bool exoGiven = m_exoOption && m_exoOption->count() > 0;
     if (exoGiven || !fileSetsExo) cfg.exo.variant = model::parseExoVariant(exo, "--exo");
+    if (auto p = profile.get()) cfg.human.profile = *p;
     if (!integrator.empty()) cfg.integrator.kind = model::parseIntegratorKind(integrator, "--integrator");
     if (substep != 0) {
         if (!(substep >= 1e-5 && substep <= cfg.integrator.control_interval))

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/human_profile_flag.h"
 #include "model/human_exo_system.h"
 
 namespace exoguard::cli {
@@ -20,6 +21,7 @@ struct ModelFlags {
     std::string exo = "none";
     std::string integrator;       ///< empty: base's (the model's, or a walker's [env] integrator)
     double substep = 0;           ///< [s]; 0: base's
+    HumanProfileFlag profile;     ///< --human-profile; not given: base's (the model's, or the walker's)
     void add(CLI::App& cmd);
     /// `base`, then --model-config's [model] table over it, then the flags given: --exo unless
     /// it was left to its default and the file sets the variant, --integrator and --substep when

@@ -19,6 +19,12 @@ void PdHoldController::compute(const model::HumanExoSystem& system, const SimTK:
     addAnkleBalance(system, state, m_balance, m_pitch0, m_roll0, commands);
 }
 
+BalanceGains defaultBalanceGains(model::HumanProfile profile) {
+    BalanceGains g;
+    if (profile != model::HumanProfile::Paper) g.c_tilt = 400;
+    return g;
+}
+
 PelvisTilt calcPelvisTilt(const model::HumanExoSystem& system, const SimTK::State& state) {
     const SimTK::Rotation& R_GP = system.getPelvis().getBodyRotation(state);
     const SimTK::Vec3 up = R_GP.y();  // the pelvis's up axis in G

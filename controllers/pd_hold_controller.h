@@ -16,6 +16,13 @@ struct BalanceGains {
     double c_tilt = 150;   ///< [N m s/rad]; 10 s standing drifts 1.8 mm with these
 };
 
+/// The balance gains for a person: the defaults for `paper`; for young and older c_tilt = 400,
+/// because their reflex delay and activation (about 45 ms before a command is torque) cost the
+/// balance loop its damping: with 150 the young person sways with a growing amplitude and falls
+/// after 9 s; with 400 both physiological profiles stand 20 s (exoguard simulate --controller stand
+/// --duration 20 --human-profile young|older).
+BalanceGains defaultBalanceGains(model::HumanProfile profile);
+
 class PdHoldController : public HumanController {
 public:
     PdHoldController(PdGains gains, std::array<double, kNumActuated> pose, BalanceGains balance = {});

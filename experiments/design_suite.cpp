@@ -37,7 +37,7 @@ class DesignSuite : public Suite {
           "boundaries; the figures show the first onset.",
           K));
     std::string walk_err, onset_error;
-    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
     const std::vector<double> warmups =
         walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error) : std::vector<double>{ro.warmup};

@@ -12,6 +12,7 @@
 /// The simulations run in Suite::run(), so unselected suites cost nothing.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ namespace exoguard::validation {
 
 struct ExperimentSuiteOptions {
   std::string walk_policy;  ///< walking policy directory; "" = dataPath("trained/walk")
+  /// The person the walker runs on; unset: the one it was trained on (loadWalkerPolicy).
+  std::optional<model::HumanProfile> human_profile;
   std::string device;       ///< the default device; "" = getDeviceDir(device_root, "imu+encoder", "sagittal")
   std::string device_root;  ///< parent of the design suite's six devices; "" = dataPath("trained")
   /// Every region's search (directions, resolution, max, settle, warm-up, threads). Its timing and

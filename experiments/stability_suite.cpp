@@ -31,7 +31,7 @@ class StabilitySuite : public Suite {
         "strike), {}",
         ro.phase_pct, regionSettings(ro)));
     std::string walk_err, dev_err;
-    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     const auto device = tryDevice(p.device, &dev_err);
     s.checks.push_back(inputCheck(th, "stability.walking_policy", "walking policy " + p.walk, walk_err));
     s.checks.push_back(inputCheck(th, "stability.device", "recovery device " + p.device, dev_err));

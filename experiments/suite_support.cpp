@@ -5,14 +5,16 @@ namespace exoguard::validation::suite_support {
 Paths resolvePaths(const ExperimentSuiteOptions& o) {
   Paths p;
   p.walk = o.walk_policy.empty() ? dataPath("trained/walk") : o.walk_policy;
+  p.human_profile = o.human_profile;
   p.root = o.device_root.empty() ? dataPath("trained") : o.device_root;
   p.device = o.device.empty() ? getDeviceDir(p.root, "imu+encoder", "sagittal") : o.device;
   return p;
 }
 
-std::shared_ptr<const learning::WalkerPolicy> tryWalker(const std::string& dir, std::string* error) {
+std::shared_ptr<const learning::WalkerPolicy> tryWalker(const std::string& dir, std::string* error,
+                                                       std::optional<model::HumanProfile> profile) {
   try {
-    return std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(dir));
+    return std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(dir, profile));
   } catch (const InputError& e) {
     *error = e.what();
     return nullptr;

@@ -32,11 +32,13 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Paths {
   std::string walk, device, root;
+  std::optional<model::HumanProfile> human_profile;  ///< the options' (the walker runs on it)
 };
 
 Paths resolvePaths(const ExperimentSuiteOptions& o);
 
-std::shared_ptr<const learning::WalkerPolicy> tryWalker(const std::string& dir, std::string* error);
+std::shared_ptr<const learning::WalkerPolicy> tryWalker(const std::string& dir, std::string* error,
+                                                       std::optional<model::HumanProfile> profile = std::nullopt);
 
 std::shared_ptr<const learning::RecoveryDevice> tryDevice(const std::string& dir, std::string* error);
 

@@ -29,7 +29,7 @@ class TimingSuite : public Suite {
         "steady walking after a late-swing push. Swing here is from the walk's own left toe-off to left heel strike "
         "(vertical ground force), not the clip's phase. " + regionSettings(ro));
     std::string walk_err, dev_err;
-    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     const auto device = tryDevice(p.device, &dev_err);
     s.checks.push_back(inputCheck(th, "timing.walking_policy", "walking policy " + p.walk, walk_err));
     s.checks.push_back(inputCheck(th, "timing.device", "recovery device " + p.device, dev_err));

@@ -101,7 +101,7 @@ class TorquesSuite : public Suite {
         m_o.torque_trials, m_o.torque_min_N, m_o.torque_max_N, m_o.torque_direction_max_deg,
         m_o.torque_direction_max_deg, m_o.torque_push_duration * 1000, m_o.torque_phase_pct, m_o.seed));
     std::string walk_err, dev_err;
-    const auto walker = tryWalker(p.walk, &walk_err);
+    const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     const auto device = tryDevice(p.device, &dev_err);
     s.checks.push_back(inputCheck(th, "torques.walking_policy", "walking policy " + p.walk, walk_err));
     s.checks.push_back(inputCheck(th, "torques.device", "recovery device " + p.device, dev_err));

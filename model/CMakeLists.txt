@@ -3,6 +3,8 @@ exoguard_library(model
   SOURCES
     model_description.cpp
     model_config.cpp
+    human_profile.cpp
+    physiological_actuation.cpp
     human_exo_system.cpp
     push.cpp
     semi_explicit_euler_stepper.cpp

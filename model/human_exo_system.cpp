@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "config/input_error.h"
+#include "model/physiological_actuation.h"
 
 using SimTK::AbstractValue; using SimTK::Body; using SimTK::CPodes; using SimTK::CPodesIntegrator;
 using SimTK::ConstrainedBodyIndex; using SimTK::Constraint; using SimTK::DiscreteVariableIndex;
@@ -69,14 +70,42 @@ constexpr const char* kHumanHipAxes[4] = {"hip_flexion_l", "hip_flexion_r", "hip
 class HumanExoSystem::JointForcesImpl : public Force::Custom::Implementation {
 public:
     using Passive = HumanExoSystem::JointPassive;
+    // `physiological`: the actuation of a young or older person (not owned; null: the paper's
+    // ideal servo).
     JointForcesImpl(const GeneralForceSubsystem& forces, const SimbodyMatterSubsystem& matter,
-                    std::vector<CoordinateHandle> coords, std::vector<Passive> passive)
-        : m_forces(forces), m_matter(matter), m_coords(std::move(coords)), m_passive(std::move(passive)) {}
+                    std::vector<CoordinateHandle> coords, std::vector<Passive> passive,
+                    const PhysiologicalActuation* physiological)
+        : m_forces(forces), m_matter(matter), m_coords(std::move(coords)), m_passive(std::move(passive)),
+          m_phys(physiological) {}
 
     void realizeTopology(State& state) const override {
         Vector init(kCommandFields * static_cast<int>(m_coords.size()), 0.0);
         for (std::size_t i = 0; i < m_coords.size(); ++i) init[kCommandFields * i + 5] = 1e4;
         m_index = m_forces.allocateDiscreteVariable(state, Stage::Dynamics, new Value<Vector>(init));
+        if (m_phys)
+            m_physIndex = m_forces.allocateDiscreteVariable(state, Stage::Dynamics,
+                                                            new Value<Vector>(m_phys->makeInitialState()));
+    }
+    const PhysiologicalActuation* physiological() const { return m_phys; }
+    const Vector& getPhysState(const State& s) const {
+        return Value<Vector>::downcast(m_forces.getDiscreteVariable(s, m_physIndex)).get();
+    }
+    Vector& updPhysState(State& s) const {
+        return Value<Vector>::updDowncast(m_forces.updDiscreteVariable(s, m_physIndex)).upd();
+    }
+    // At a control instant: the physiological person's record and excitations (no-op for paper).
+    void updatePhysiological(State& s) const {
+        if (!m_phys) return;
+        double q[kNumCoords], u[kNumCoords];
+        for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
+            q[i] = s.getQ()[m_qIndex[i]];
+            u[i] = s.getU()[m_uIndex[i]];
+        }
+        const Vector c = getCommands(s);  // a copy: updPhysState may move the State's storage
+        m_phys->update(s.getTime(), q, u, &c[0], updPhysState(s));
+    }
+    void restartPhysiological(State& s) const {
+        if (m_phys) PhysiologicalActuation::restart(updPhysState(s));
     }
     // The coordinates' slots in q and u are fixed once the model is: look them up once.
     void realizeInstance(const State& state) const override {
@@ -112,7 +141,13 @@ public:
             const double qi = q[m_qIndex[i]], ui = u[m_uIndex[i]];
             const int k = kCommandFields * i;
             double d = std::max(0.0, p.damping);
-            if (std::abs(servoUnclamped(c, i, qi, ui)) < c[k + 5]) d += std::max(0.0, c[k + 3]);
+            if (m_phys) {
+                double dtau_du = 0;
+                m_phys->torque(getPhysState(s), i, s.getTime(), qi, ui, &dtau_du);
+                d += std::max(0.0, -dtau_du);
+            } else if (std::abs(servoUnclamped(c, i, qi, ui)) < c[k + 5]) {
+                d += std::max(0.0, c[k + 3]);
+            }
             if (p.stop_k > 0 && p.stop_d > 0) {  // -k x (1 +- d qdot), never pulling
                 const double x = qi > p.high ? qi - p.high : qi < p.low ? qi - p.low : 0.0;
                 const double qd = qdot[m_qIndex[i]];
@@ -123,6 +158,7 @@ public:
         }
     }
     double torque(const State& s, int i) const {  // the servo's alone
+        if (m_phys) return m_phys->torque(getPhysState(s), i, s.getTime(), s.getQ()[m_qIndex[i]], s.getU()[m_uIndex[i]]);
         return servo(getCommands(s), i, s.getQ()[m_qIndex[i]], s.getU()[m_uIndex[i]]);
     }
     // The damper and the limit stop (velocity-dependent), and the spring (position only).
@@ -147,11 +183,13 @@ public:
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
         const Vector& c = getCommands(s);
         const Vector &q = s.getQ(), &u = s.getU(), &qdot = s.getQDot();
+        const Vector* phys = m_phys ? &getPhysState(s) : nullptr;
+        const PhysiologicalActuation::Decay decay = phys ? m_phys->decayAt(*phys, s.getTime()) : PhysiologicalActuation::Decay{};
         for (int i = 0; i < static_cast<int>(m_coords.size()); ++i) {
             const Passive& p = m_passive[i];
             const double qi = q[m_qIndex[i]], ui = u[m_uIndex[i]];
             double f = dampingAndStop(p, qi, ui, qdot[m_qIndex[i]]);
-            f += servo(c, i, qi, ui);
+            f += phys ? m_phys->torque(*phys, i, decay, qi, ui) : servo(c, i, qi, ui);
             // Last: Simbody computed the (position-only) springs into a cache it added after the
             // velocity-dependent forces (this order keeps every trajectory bit for bit).
             if (p.stiffness > 0) f += spring(p, qi);
@@ -177,7 +215,10 @@ private:
     const SimbodyMatterSubsystem& m_matter;
     std::vector<CoordinateHandle> m_coords;
     std::vector<Passive> m_passive;
+    const PhysiologicalActuation* m_phys = nullptr;
+    static constexpr int kNumCoords = HumanExoSystem::kNumActuated;
     mutable DiscreteVariableIndex m_index;
+    mutable DiscreteVariableIndex m_physIndex;
     mutable std::vector<int> m_qIndex;  // slots in the State's q and u
     mutable std::vector<int> m_uIndex;
 };
@@ -190,7 +231,16 @@ HumanExoSystem::HumanExoSystem(HumanDescription human, ModelConfig config)
     m_discrete = Force::DiscreteForces(m_forces, m_matter);
     buildHuman();
     buildExo();
-    m_servo = new JointForcesImpl(m_forces, m_matter, m_coords, m_passive);
+    if (m_config.human.profile != HumanProfile::Paper) {
+        std::vector<std::string> names;
+        for (const auto& c : m_coords) names.push_back(c.name);
+        m_stature = calcStatureAtZeroPose();
+        const double height = m_config.human.height > 0 ? m_config.human.height : m_stature;
+        m_physiological = std::make_unique<PhysiologicalActuation>(
+            loadNeuromuscularProfile(m_config.human.profile, m_config.human.sex, m_humanMass, height, names),
+            m_config.integrator.control_interval);
+    }
+    m_servo = new JointForcesImpl(m_forces, m_matter, m_coords, m_passive, m_physiological.get());
     m_servoForce = Force::Custom(m_forces, m_servo);
     m_system.realizeTopology();
     m_defaultState = m_system.getDefaultState();
@@ -388,6 +438,7 @@ void HumanExoSystem::setHumanState(State& s, const Transform& X_GP, const Spatia
         m_matter.getMobilizedBody(h.mobod).setOneQ(s, h.which, q[i]);
         m_matter.getMobilizedBody(h.mobod).setOneU(s, h.which, u[i]);
     }
+    m_servo->restartPhysiological(s);  // the reflex history is of another motion
     assembleExo(s);
 }
 
@@ -472,6 +523,26 @@ double HumanExoSystem::calcStandingPelvisHeight(const State& s) const {
     return getPelvis().getBodyOriginLocation(s)[1] - lowest;
 }
 
+double HumanExoSystem::calcStatureAtZeroPose() const {
+    // Every body frame is parallel to G at the zero pose (docs/notation.md): heights add up.
+    std::vector<double> y(m_human.bodies.size(), 0.0);
+    double top = -Infinity, bottom = Infinity;
+    for (std::size_t i = 0; i < m_human.bodies.size(); ++i) {
+        const auto& b = m_human.bodies[i];
+        if (b.parent != "ground") y[i] = y[m_human.findBody(b.parent)] + b.p_PJ[1];
+        top = std::max(top, y[i] + b.p_BCom[1] + 0.5 * b.inertia_box[1]);
+    }
+    for (const auto& sd : m_human.contact_spheres)
+        bottom = std::min(bottom, y[m_human.findBody(sd.body)] + sd.p_BS[1] - m_config.contact.sphere_radius);
+    return top - bottom;
+}
+
+double HumanExoSystem::getStature() const { return m_stature > 0 ? m_stature : calcStatureAtZeroPose(); }
+
+const PhysiologicalActuation* HumanExoSystem::getPhysiologicalActuation() const { return m_physiological.get(); }
+
+void HumanExoSystem::restartPhysiology(State& s) const { m_servo->restartPhysiological(s); }
+
 void HumanExoSystem::setJointCommands(State& s, const std::vector<JointCommand>& commands) const {
     if (static_cast<int>(commands.size()) != kNumActuated)
         throw std::invalid_argument(fmt::format("setJointCommands: {} commands, expected {}", commands.size(), kNumActuated));
@@ -486,6 +557,7 @@ void HumanExoSystem::setJointCommands(State& s, const std::vector<JointCommand>&
         c[k + 4] = j.tau_ff;
         c[k + 5] = j.tau_max;
     }
+    m_servo->updatePhysiological(s);
 }
 
 std::vector<JointCommand> HumanExoSystem::getJointCommands(const State& s) const {

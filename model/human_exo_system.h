@@ -14,8 +14,12 @@
 
 namespace exoguard::model {
 
+class PhysiologicalActuation;
+
 /// Per-coordinate servo command, held over a control interval and evaluated at every integrator
-/// stage: tau = clamp(kp (q_target - q) + kd (u_target - u) + tau_ff, +-tau_max).
+/// stage. The paper profile: tau = clamp(kp (q_target - q) + kd (u_target - u) + tau_ff, +-tau_max).
+/// The young and older profiles: the same command through a reflex delay, activation dynamics and
+/// the joint's strength bound (model/physiological_actuation.h); tau_max is not used.
 struct JointCommand {
     double q_target = 0;   ///< [rad]
     double u_target = 0;   ///< [rad/s]
@@ -82,10 +86,24 @@ public:
     void assembleExo(SimTK::State& s) const;
     void getCoordinateValues(const SimTK::State& s, double* q23) const;
     void getCoordinateSpeeds(const SimTK::State& s, double* u23) const;
+    /// The person's profile, and its actuation for young and older (null for paper).
+    HumanProfile getHumanProfile() const { return m_config.human.profile; }
+    const PhysiologicalActuation* getPhysiologicalActuation() const;
+    /// Forgets the physiological person's reflex history and activations in `s`: the next
+    /// setJointCommands starts them afresh from the state it sees (setHumanState does this, as a
+    /// new pose has another past). No-op for paper.
+    void restartPhysiology(SimTK::State& s) const;
+    /// Standing height at the zero pose [m]: top of the highest body's inertia box to the bottom
+    /// of the lowest contact sphere (kima: 1.70 m). The strength scale's height unless
+    /// [model.human] height is given.
+    double getStature() const;
     /// Height that puts the lowest contact sphere exactly on the ground at the current pose.
     double calcStandingPelvisHeight(const SimTK::State& s) const;
 
     // ---- Actuation (discrete variables in the State: held until changed) ------------------
+    /// Sets the servo commands at a control instant. For a physiological profile this is also the
+    /// instant its reflex history records the state and its excitations change: call it once per
+    /// control interval (the control step does).
     void setJointCommands(SimTK::State& s, const std::vector<JointCommand>& commands) const;
     std::vector<JointCommand> getJointCommands(const SimTK::State& s) const;
     /// Servo torques the commands produce in state s (Stage::Velocity) [N m], 23 values.
@@ -155,6 +173,7 @@ private:
     };
     void buildHuman();
     void buildExo();
+    double calcStatureAtZeroPose() const;
 
     HumanDescription m_human;
     ModelConfig m_config;
@@ -181,7 +200,8 @@ private:
     std::array<SimTK::MobilizedBody, 2> m_exoLinks;
     std::vector<SimTK::Constraint> m_exoConstraints;
     std::array<SimTK::MobilizedBody, 2> m_thighs;
-    double m_humanMass = 0, m_exoMass = 0;
+    double m_humanMass = 0, m_exoMass = 0, m_stature = 0;
+    std::unique_ptr<PhysiologicalActuation> m_physiological;  // young and older; null for paper
     int m_numConstraintEquations = 0;
     mutable SimTK::State m_defaultState;
 };

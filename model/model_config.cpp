@@ -63,6 +63,8 @@ struct Param {
 // Every tunable numeric parameter, by path: one table for reading, setting and validating.
 const std::map<std::string, Param>& parameterTable() {
     static const std::map<std::string, Param> table = {
+        // 0: the model's own stature (HumanExoSystem::getStature).
+        {"human.height", {[](ModelConfig& c) -> double& { return c.human.height; }, 0, 2.5, "m"}},
         {"exo.frame_mass", {[](ModelConfig& c) -> double& { return c.exo.frame_mass; }, 1e-3, 20, "kg"}},
         {"exo.link_mass", {[](ModelConfig& c) -> double& { return c.exo.link_mass; }, 1e-3, 5, "kg"}},
         {"exo.cuff_distance", {[](ModelConfig& c) -> double& { return c.exo.cuff_distance; }, 0.05, 0.4, "m"}},
@@ -146,6 +148,17 @@ void readModelConfig(StrictTable& t, ModelConfig& c) {
         extra(*sub);
         sub->finish();
     };
+    readSection("human", [&](StrictTable& s) {
+        if (s.has("profile")) c.human.profile = parseHumanProfile(s.requireString("profile"), s.where("profile"));
+        if (s.has("sex")) {
+            c.human.sex = s.requireString("sex");
+            if (c.human.sex != "male" && c.human.sex != "female")
+                throw InputError(fmt::format("{} = '{}': expected male or female", s.where("sex"), c.human.sex));
+        }
+        if (c.human.height != 0 && c.human.height < 0.5)
+            throw InputError(fmt::format("{} = {}: expected 0 (the model's own stature) or a height in [0.5, 2.5] m",
+                                         s.where("height"), c.human.height));
+    });
     readSection("exo", [&](StrictTable& s) {
         if (s.has("variant")) c.exo.variant = parseExoVariant(s.requireString("variant"), s.where("variant"));
         if (s.has("anchor")) c.exo.anchor = parsePelvisAnchor(s.requireString("anchor"), s.where("anchor"));
@@ -168,7 +181,7 @@ void readModelConfigFile(const std::string& path, ModelConfig& c) {
     StrictTable top(root, path, "");
     auto model = top.getTable("model");
     if (!model)
-        throw InputError(fmt::format("{}: no [model] table: expected one with any of human_file, [model.exo], "
+        throw InputError(fmt::format("{}: no [model] table: expected one with any of human_file, [model.human], [model.exo], "
                                      "[model.contact], [model.limits], [model.integrator], [model.fall]", path));
     const std::string before = c.human_file;
     readModelConfig(*model, c);

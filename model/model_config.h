@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include "model/human_profile.h"
+
 namespace exoguard {
 class StrictTable;
 }
@@ -99,6 +101,7 @@ struct FallConfig {
 
 struct ModelConfig {
     std::string human_file;           ///< empty: the shipped kima port
+    HumanProfileConfig human;         ///< [model.human]: the person's profile (model/human_profile.h)
     ExoConfig exo;
     ContactConfig contact;
     JointLimitConfig limits;
@@ -106,7 +109,7 @@ struct ModelConfig {
     FallConfig fall;
 };
 
-/// Reads the [model] section of a config (keys: human_file, [exo], [contact], [limits],
+/// Reads the [model] section of a config (keys: human_file, [human], [exo], [contact], [limits],
 /// [integrator], [fall]) over `config`; unknown keys and out-of-range values are InputErrors
 /// naming the file, line and key. human_file is taken as written.
 void readModelConfig(StrictTable& table, ModelConfig& config);

@@ -37,7 +37,11 @@ CASES = [
      "args": ["dataset", "falls", "--samples", "1000", "--seed", "1", "--out", "{out}/falls.csv"],
      "keep": "csv:falls.csv", "rows": 1000},
     {"name": "train_walk_tiny",
-     "args": ["train", "walk", "--config", "tests/cli/data/walk_tiny.toml", "--out", "{out}/run"],
+     # The goldens predate the human profiles and ran on the paper's ideal servos; a new training
+     # run's person is `young`, so this case names the profile (a trained walker's config without
+     # one is read as paper, so the other cases need nothing).
+     "args": ["train", "walk", "--config", "tests/cli/data/walk_tiny.toml", "--out", "{out}/run",
+              "--human-profile", "paper"],
      "keep": "csv:run/log.csv"},
     {"name": "train_recovery_tiny",
      "args": ["train", "recovery", "--sensors", "imu+encoder", "--actuation", "sagittal",

@@ -66,12 +66,14 @@ public:
         state = m_s0;
         state.setTime(0.0);
         phase = 0.0;
-        return std::make_unique<controllers::PdHoldController>(controllers::defaultPdGains(), m_pose);
+        return std::make_unique<controllers::PdHoldController>(controllers::defaultPdGains(), m_pose,
+                                                              controllers::defaultBalanceGains(m_sys.getHumanProfile()));
     }
     nlohmann::json describe() const override {
         return {{"kind", "standing"},
                 {"controller", "PdHoldController (default PD gains, ankle balance) holding the default pose"},
-                {"exo", model::toString(m_sys.getConfig().exo.variant)}};
+                {"exo", model::toString(m_sys.getConfig().exo.variant)},
+                {"human_profile", model::toString(m_sys.getHumanProfile())}};
     }
 
 private:

@@ -35,6 +35,8 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.push_interval_min = t.getDoubleIn("push_interval_min", c.push_interval_min, 0.1, 3600, "s");
     c.push_interval_max = t.getDoubleIn("push_interval_max", c.push_interval_max, c.push_interval_min, 3600, "s");
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
+    if (t.has("human_profile"))
+        c.human_profile = model::parseHumanProfile(t.requireString("human_profile"), t.where("human_profile"));
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
     const std::string sync = t.getString("phase_sync", c.phase_sync == WalkTaskConfig::PhaseSync::kClock ? "clock" : "touchdown");
@@ -70,6 +72,7 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
 
 model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task) {
     model::ModelConfig mc;
+    mc.human.profile = task.human_profile;
     mc.exo.variant = model::parseExoVariant(task.exo, "[env] exo");
     mc.integrator.kind = task.integrator;
     mc.integrator.substep = task.substep;
@@ -84,6 +87,13 @@ WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
         StrictTable t(*env, path, "[env]");
         readWalkTaskConfig(t, c);
     }
+    return c;
+}
+
+WalkTaskConfig loadTrainedWalkTaskConfig(const std::string& path) {
+    WalkTaskConfig c = loadWalkTaskConfig(path);
+    const toml::table root = parseTomlFile(path);
+    if (!root["env"]["human_profile"]) c.human_profile = model::HumanProfile::Paper;
     return c;
 }
 

@@ -54,6 +54,10 @@ struct WalkTaskConfig {
     double push_interval_min = 2.0, push_interval_max = 4.0;  ///< between pushes [s]
     double max_com_deviation = 1.0;   ///< horizontal COM distance from the reference ending the episode [m]
     std::string exo = "none";         ///< the walking policy learns without a device
+    /// The person ([env] human_profile, model/human_profile.h): young for every new run. A trained
+    /// walker's config without the key predates the profiles and was trained on `paper`
+    /// (loadWalkerPolicy reads it so).
+    model::HumanProfile human_profile = model::HumanProfile::Young;
     /// Factors on the default PD gains (controllers::defaultPdGains) of named coordinates, kp and kd
     /// alike so that each joint's damping ratio stays: TOML `pd_gain_scale = { hip_flexion_l = 0.5 }`,
     /// each in [0.01, 10]. A name that is not an actuated coordinate is an error when the task is built.
@@ -77,7 +81,8 @@ struct WalkTaskConfig {
     double substep = model::IntegratorConfig{}.substep;
 };
 
-/// The model configuration a walker of this task runs on: its exo ([env] exo) and integrator.
+/// The model configuration a walker of this task runs on: its person ([env] human_profile), exo
+/// ([env] exo) and integrator.
 /// Callers that dress the person differently (a device's actuation) change exo afterwards.
 model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task);
 
@@ -85,6 +90,9 @@ model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task);
 void readWalkTaskConfig(StrictTable& table, WalkTaskConfig& config);
 /// Reads [env] from a config file; a file without it gives the defaults.
 WalkTaskConfig loadWalkTaskConfig(const std::string& path);
+/// Reads a trained walker's [env] (loadWalkTaskConfig), where a missing human_profile means the
+/// walker was trained before the profiles existed, on `paper`.
+WalkTaskConfig loadTrainedWalkTaskConfig(const std::string& path);
 
 constexpr int kWalkObservationSize = 53;
 constexpr int kWalkActionSize = 23;

@@ -8,7 +8,7 @@
 
 namespace exoguard::learning {
 
-WalkerPolicy loadWalkerPolicy(const std::string& dir) {
+WalkerPolicy loadWalkerPolicy(const std::string& dir, std::optional<model::HumanProfile> profile) {
     WalkerPolicy w;
     w.dir = dir;
     try {
@@ -16,7 +16,8 @@ WalkerPolicy loadWalkerPolicy(const std::string& dir) {
     } catch (const std::runtime_error& e) {
         throw InputError(fmt::format("--policy {}: {}", dir, e.what()));
     }
-    w.task = loadWalkTaskConfig(dir + "/train_config.toml");
+    w.task = loadTrainedWalkTaskConfig(dir + "/train_config.toml");
+    if (profile) w.task.human_profile = *profile;
     return w;
 }
 

@@ -2,6 +2,7 @@
 // every command, experiment and data set uses.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "rl/exported_policy.h"
@@ -15,7 +16,9 @@ struct WalkerPolicy {
     WalkTaskConfig task;
 };
 
+/// @param profile  the person to run the walker on instead of the one it was trained on (its
+///                 [env] human_profile), e.g. a young walker on the older person.
 /// @throws InputError naming @p dir and the file that is missing or wrong.
-WalkerPolicy loadWalkerPolicy(const std::string& dir);
+WalkerPolicy loadWalkerPolicy(const std::string& dir, std::optional<model::HumanProfile> profile = std::nullopt);
 
 }  // namespace exoguard::learning

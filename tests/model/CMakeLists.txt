@@ -4,3 +4,4 @@ exoguard_add_test(reference_motion SOURCES test_reference_motion.cpp LABELS unit
 exoguard_add_test(model_behaviour SOURCES test_behaviour.cpp LABELS regression DEPS exoguard::controllers)
 exoguard_add_test(inverse_dynamics SOURCES test_inverse_dynamics.cpp LABELS unit DEPS exoguard::model)
 exoguard_add_test(implicit_damping SOURCES test_implicit_damping.cpp LABELS unit DEPS exoguard::controllers)
+exoguard_add_test(human_profile SOURCES test_human_profile.cpp LABELS unit DEPS exoguard::controllers)
