@@ -202,6 +202,7 @@ Runner addEvaluateCommand(CLI::App& app) {
         }
         nlohmann::json j;
         j["policy"] = f->policy;
+        j["human_profile"] = model::toString(walker.task.human_profile);
         j["pushes"] = f->pushes;
         j["seed"] = f->seed;
         j["push_distribution"] = {{"min_N", pushMin}, {"max_N", pushMax}, {"direction_max_deg", directionMax},

@@ -96,6 +96,7 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         for (double s : seconds) mean += s / seconds.size();
         nlohmann::json j;
         j["policy"] = f->policy;
+        j["human_profile"] = model::toString(walker.task.human_profile);
         j["assist"] = f->assist;
         j["push_scale"] = f->push_scale;
         j["episodes"] = f->episodes;

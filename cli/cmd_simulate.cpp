@@ -174,6 +174,7 @@ Runner addSimulateCommand(CLI::App& app) {
         j["wall_seconds"] = r.wall_seconds;
         j["exo"] = exoName;
         j["integrator"] = model::toString(sys->getConfig().integrator.kind);
+        j["human_profile"] = model::toString(sys->getHumanProfile());
         j["substep_s"] = sys->getConfig().integrator.substep;
         j["controller"] = f->policy.empty() ? f->controller : "policy:" + f->policy;
         if (exo) {

@@ -87,6 +87,7 @@ Runner addStabilityCommand(CLI::App& app) {
         if (!root) return 0;
         nlohmann::ordered_json j = res.toJson();
         j["policy"] = f->policy;
+        j["human_profile"] = model::toString(walker->task.human_profile);
         j["device"] = f->device;
         j["phase_pct"] = o.phase_pct;
         j["phase_of"] = f->phase_of;

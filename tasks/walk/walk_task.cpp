@@ -37,6 +37,7 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.max_com_deviation = t.getDoubleIn("max_com_deviation", c.max_com_deviation, 0.01, 100, "m");
     if (t.has("human_profile"))
         c.human_profile = model::parseHumanProfile(t.requireString("human_profile"), t.where("human_profile"));
+    c.target_lead = t.getDoubleIn("target_lead", c.target_lead, 0, 0.2, "s");
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
     const std::string sync = t.getString("phase_sync", c.phase_sync == WalkTaskConfig::PhaseSync::kClock ? "clock" : "touchdown");
@@ -240,7 +241,7 @@ Eigen::VectorXd WalkTask::observe(const SimTK::State& s) const {
 }
 
 void WalkTask::commands(const SimTK::State& s, const Eigen::VectorXd& a, std::vector<model::JointCommand>& out) const {
-    const model::ReferencePose ref = m_reference.sample(clipTime(s));
+    const model::ReferencePose ref = m_reference.sample(clipTime(s) + m_config.target_lead);
     out.resize(kWalkActionSize);
     const double lim = m_config.action_limit;
     for (int i = 0; i < kWalkActionSize; ++i) {

@@ -35,6 +35,10 @@ struct WalkTaskConfig {
     double episode_seconds = 10.0;    ///< time limit (truncation) [s]
     double observation_delay = 0.040; ///< the human's sensing latency [s] (the paper's 40 ms)
     double action_limit = 1.0;        ///< |PD target offset| clip [rad]
+    /// [s], [0, 0.2]: the servo targets are the reference's pose this long ahead of the reward's,
+    /// so that a person whose joints answer a reflex delay and an activation late (the young and
+    /// older profiles, about 45 ms) is sent the pose when it must be on its way. 0: the paper's.
+    double target_lead = 0.0;
     // Reward r = w_q exp(-k_q sum (q-q^)^2) + w_c exp(-k_c |c-c^|^2) + w_e exp(-k_e sum |e-e^|^2)
     //          - w_tau sum (tau / torque_scale)^2      (the paper's 5, 2, 0.5, 0.005)
     double w_q = 5.0, w_c = 2.0, w_e = 0.5, w_tau = 0.005;

@@ -8,7 +8,11 @@ add_test(NAME cli_simulate_writes_motion
 # simulate --out's gait_trial.csv is a motion validate --motion reads: its push is found and the step after it judged.
 add_test(NAME cli_simulate_motion_validates
   COMMAND sh -c "rm -rf cli_simv_out cli_simv_report; \"$0\" simulate --duration 4 --push magnitude=100,direction=0,start=2,duration=0.05 --out cli_simv_out > /dev/null || exit 1; grep -q '^# body_mass = ' cli_simv_out/gait_trial.csv || exit 1; \"$0\" validate --motion cli_simv_out/gait_trial.csv --suite foot_placement --no-figures --out cli_simv_report > v.txt 2>&1; rc=$?; if test $rc -gt 1; then cat v.txt; exit 1; fi; grep -q 'foot_placement.wang_max_error' v.txt || { cat v.txt; exit 1; }; grep -A1 '\"foot_placement.pushes\"' cli_simv_report/metrics.json | grep -q '\"value\": 1.0' || { grep -A1 '\"foot_placement.pushes\"' cli_simv_report/metrics.json; exit 1; }" ${EXO})
-set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates PROPERTIES LABELS unit)
+# The person: model --json lists the profile's strength, time constants and delay; a profile that
+# does not exist is bad input; a walker trained before the profiles runs on paper unless told.
+add_test(NAME cli_human_profile
+  COMMAND sh -c "\"$0\" model --json --human-profile older > older.json || exit 1; grep -q '\"age_group\": \"over65\"' older.json && grep -q '\"reflex_delay_applied_s\": 0.04' older.json && grep -q 'Anderson et al. 2007 Table 3, knee,extension male over65' older.json || { head -c 3000 older.json; exit 1; }; \"$0\" model --json | grep -q '\"profile\": \"young\"' || exit 1; \"$0\" model --human-profile elderly 2>e.txt; test $? -eq 2 || exit 1; \"$0\" simulate --duration 0.1 --json > p.json && grep -q '\"human_profile\": \"paper\"' p.json || { cat p.json; exit 1; }; \"$0\" simulate --duration 0.1 --json --human-profile young | grep -q '\"human_profile\": \"young\"'" ${EXO})
+set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates cli_human_profile PROPERTIES LABELS unit)
 add_test(NAME cli_evaluate_missing_policy_exits_2
   COMMAND sh -c "\"$0\" evaluate walk --policy /nonexistent/policy --pushes 3 2>err2.txt; rc=$?; grep -q '/nonexistent/policy' err2.txt && test $rc -eq 2" ${EXO})
 set_tests_properties(cli_evaluate_missing_policy_exits_2 PROPERTIES LABELS unit)

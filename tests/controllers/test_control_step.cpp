@@ -19,6 +19,7 @@ namespace {
 
 std::unique_ptr<model::HumanExoSystem> makeSystem(model::ExoVariant exo = model::ExoVariant::None) {
     model::ModelConfig cfg;
+    cfg.human.profile = model::HumanProfile::Paper;  // the ideal servo: the hand loop below sets its commands
     cfg.exo.variant = exo;
     return std::make_unique<model::HumanExoSystem>(
         model::loadHumanDescription(std::string(EXOGUARD_SOURCE_DIR) + "/model/data/kima_human.toml"), cfg);

@@ -8,13 +8,21 @@
 
 namespace exoguard::test {
 
-inline std::unique_ptr<model::HumanExoSystem> makeSystem(model::ModelConfig cfg = {}) {
+/// The paper profile's model configuration: the model tests check the ideal servo's law (the
+/// physiological profiles have their own, test_human_profile.cpp).
+inline model::ModelConfig paperConfig() {
+    model::ModelConfig c;
+    c.human.profile = model::HumanProfile::Paper;
+    return c;
+}
+
+inline std::unique_ptr<model::HumanExoSystem> makeSystem(model::ModelConfig cfg = paperConfig()) {
     return std::make_unique<model::HumanExoSystem>(
         model::loadHumanDescription(std::string(EXOGUARD_SOURCE_DIR) + "/model/data/kima_human.toml"), cfg);
 }
 
 inline model::ModelConfig withExo(model::ExoVariant v) {
-    model::ModelConfig c;
+    model::ModelConfig c = paperConfig();
     c.exo.variant = v;
     return c;
 }

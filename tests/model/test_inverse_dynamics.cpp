@@ -17,7 +17,7 @@ using namespace exoguard;
 using namespace exoguard::model;
 
 BOOST_AUTO_TEST_CASE(simulated_motion_gives_back_its_torques) {
-    ModelConfig c;
+    ModelConfig c = test::paperConfig();  // the servo law it inverts
     c.integrator.control_interval = 0.0005;  // one integrator step per control step
     c.integrator.substep = 0.0005;
     auto sys = test::makeSystem(c);

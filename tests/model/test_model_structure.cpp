@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(model_config_file_sets_named_fields_over_the_base) {
     BOOST_CHECK_EQUAL(c.integrator.substep, 0.002);
     BOOST_CHECK_EQUAL(c.human_file, (dir / "human_tuned.toml").lexically_normal().string());
     BOOST_CHECK_EQUAL(getModelParameters(c).at("contact.stiffness"), 2.5e6);
-    BOOST_CHECK_EQUAL(getModelParameters(c).size(), 19u);  // every path setModelParameter takes
+    BOOST_CHECK_EQUAL(getModelParameters(c).size(), 20u);  // every path setModelParameter takes
 
     // An absolute human_file is kept; a file without human_file keeps the base's.
     ModelConfig d;

@@ -47,9 +47,13 @@ WalkCurriculumConfig enabledConfig() {
 }
 
 // Mean episode length of a zero-action policy over a few seeds [control steps].
-double zeroActionEpisodeSteps(double assist) {
+double zeroActionEpisodeSteps(double assist, model::HumanProfile profile = model::HumanProfile::Paper,
+                              std::vector<std::pair<std::string, double>> gainScale = {}, double lead = 0) {
     WalkTaskConfig env;
+    env.target_lead = lead;
     env.episode_seconds = 4.0;
+    env.human_profile = profile;
+    env.pd_gain_scale = gainScale;
     auto level = std::make_shared<WalkCurriculumLevel>(WalkCurriculumLevel{assist, 0.0});
     WalkEnv e(env, enabledConfig(), level);
     double total = 0;
@@ -206,4 +210,10 @@ BOOST_AUTO_TEST_CASE(full_assistant_keeps_a_zero_action_policy_walking) {
     BOOST_TEST_MESSAGE("zero-action episode: " << without << " steps without, " << with << " with the assistant");
     BOOST_CHECK_LT(without, 60.0);
     BOOST_CHECK_GE(with, 4.0 / 0.032 - 1);  // the full 4 s
+    // The young person answers about 45 ms late (reflex delay and activation): sent the pose 60 ms
+    // ahead ([env] target_lead), the assistant keeps its zero-action walk going the full 4 s too;
+    // sent the current pose it falls within 1.8 s (measured: 55.7 steps).
+    const double young = zeroActionEpisodeSteps(1.0, model::HumanProfile::Young, {}, 0.06);
+    BOOST_TEST_MESSAGE("young, 60 ms target lead: " << young << " steps with the assistant");
+    BOOST_CHECK_GE(young, 4.0 / 0.032 - 1);
 }
