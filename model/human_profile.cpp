@@ -59,7 +59,7 @@ double strengthVelocityFactor(const TorqueGenerator& g, double w) {
     // the floor is what is left.
     if (!std::isfinite(v) || (w >= 0 ? k + w * (2 * g.c5 - 4 * g.c4) : k - w * (2 * g.c5 - 4 * g.c4)) <= 0)
         return kStrengthFloor;
-    return smoothFloor(v, kStrengthFloor);
+    return std::min(smoothFloor(v, kStrengthFloor), kEccentricCap);
 }
 
 double strengthBound(const TorqueGenerator& g, double theta, double omega_c) {

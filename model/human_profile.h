@@ -30,7 +30,8 @@ struct HumanProfileConfig {
 ///   V = (2 c4 c5 + w (c5 - 3 c4)) / (2 c4 c5 + w (2 c5 - 4 c4)) for w = omega_c >= 0 (concentric),
 ///   V = (2 c4 c5 - w (c5 - 3 c4)) / (2 c4 c5 - w (2 c5 - 4 c4)) (1 - c6 w) for w < 0 (eccentric),
 /// with omega_c the joint's angular velocity in the generator's direction. A and V are each kept
-/// at or above kStrengthFloor (smoothly), so that no reachable state leaves a joint without torque.
+/// at or above kStrengthFloor (smoothly), so that no reachable state leaves a joint without torque,
+/// and V at or below kEccentricCap.
 struct TorqueGenerator {
     double peak = 0;            ///< [N m], c1 m g h
     double c2 = 0, c3 = 0;      ///< angle curve [-], [rad]; c2 = 0: angle-independent
@@ -39,6 +40,10 @@ struct TorqueGenerator {
 };
 /// Smallest share of the peak the angle and velocity factors give (each).
 constexpr double kStrengthFloor = 0.05;
+/// Largest velocity factor: the eccentric curve, linear in speed without end, stops at 1.5 times
+/// isometric (Hill-type muscle models put the eccentric plateau at 1.4-1.8; OpenSim's
+/// DeGrooteFregly2016Muscle at 1.8). In vivo voluntary eccentric torque is rarely above isometric.
+constexpr double kEccentricCap = 1.5;
 
 double strengthAngleFactor(const TorqueGenerator& g, double theta);
 double strengthVelocityFactor(const TorqueGenerator& g, double omega_c);

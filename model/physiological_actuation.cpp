@@ -125,13 +125,22 @@ double PhysiologicalActuation::torque(const SimTK::Vector& st, int i, const Deca
     }
     const int b = jointBase(i);
     const auto [ap, an] = activations(st, i, decay);
-    const auto [Tp, Tn] = bounds(i, q, u);
     const double ak = m_profile.intrinsic_stiffness_fraction, ad = m_profile.intrinsic_damping_fraction;
-    const double intrinsic = ak * st[b + 8] * (st[b + 6] - q) + ad * st[b + 9] * (st[b + 7] - u);
-    double slope = 1;
-    const double tau = saturateTorque(intrinsic + ap * Tp - an * Tn, Tn, Tp, &slope);
-    if (dtau_du) *dtau_du = -slope * ad * st[b + 9];
-    return tau;
+    auto at = [&, ap = ap, an = an](double uu) {
+        const auto [Tp, Tn] = bounds(i, q, uu);
+        const double intrinsic = ak * st[b + 8] * (st[b + 6] - q) + ad * st[b + 9] * (st[b + 7] - uu);
+        return saturateTorque(intrinsic + ap * Tp - an * Tn, Tn, Tp);
+    };
+    if (dtau_du) {
+        // Everything the torque does with u: the intrinsic damping, the force-velocity curves
+        // (strength falls with concentric speed: they damp) and, saturated, the bound's own slope.
+        // Taken implicitly they keep a strongly activated light segment (a swinging foot,
+        // I ~ 0.01 kg m^2) stable at 2 ms steps. Central differences: exact to O(h^2) for this
+        // C1 law, and one place that cannot drift from the law itself.
+        constexpr double h = 1e-6;
+        *dtau_du = (at(u + h) - at(u - h)) / (2 * h);
+    }
+    return at(u);
 }
 
 }  // namespace exoguard::model

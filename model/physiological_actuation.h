@@ -70,7 +70,8 @@ public:
     std::pair<double, double> activations(const SimTK::Vector& state, int i, const Decay& decay) const;
     /// The joint torque of coordinate i at angle q, speed u [N m], its activations decayed by
     /// `decay` (decayAt the evaluation time); `dtau_du` (if given) gets the torque's derivative
-    /// in u of its intrinsic damping (for implicit integration).
+    /// in u through its intrinsic damping and the strength's force-velocity curves (for implicit
+    /// integration).
     double torque(const SimTK::Vector& state, int i, const Decay& decay, double q, double u,
                   double* dtau_du = nullptr) const;
     double torque(const SimTK::Vector& state, int i, double t, double q, double u, double* dtau_du = nullptr) const {

@@ -3,6 +3,7 @@
 exoguard_library(tasks_walk
   SOURCES
     walk_task.cpp
+    walk_schedule.cpp
     walk_curriculum.cpp
     walking_policy.cpp
     walker_scene.cpp

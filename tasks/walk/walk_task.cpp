@@ -1,4 +1,5 @@
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walk_schedule.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -295,6 +296,7 @@ double WalkTask::comDeviation(const SimTK::State& s) const {
 }
 
 WalkEnv::WalkEnv(const WalkTaskConfig& config) : m_config(config) {
+    m_baseConfig = config;
     const model::ModelConfig mc = makeWalkerModelConfig(config);
     m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
     m_reference = std::make_unique<model::ReferenceMotion>(
@@ -330,7 +332,19 @@ void WalkEnv::schedulePushes() {
     m_sim->setPushes(std::move(pushes));
 }
 
+void WalkEnv::setSchedule(std::shared_ptr<const WalkSchedule> schedule, std::shared_ptr<const ScheduleClock> clock) {
+    m_schedule = std::move(schedule);
+    m_clock = std::move(clock);
+}
+
 Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
+    if (m_schedule && m_clock && !m_schedule->empty()) {
+        WalkTaskConfig next = m_schedule->apply(m_baseConfig, m_clock->iteration);
+        if (next.k_q != m_config.k_q || next.target_lead != m_config.target_lead || next.pd_gain_scale != m_config.pd_gain_scale) {
+            m_config = std::move(next);
+            m_task = std::make_unique<WalkTask>(*m_system, *m_reference, m_config);
+        }
+    }
     m_rng.seed(seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     // Start at a random phase of the clip, in its pose and velocity (Reference State Init).

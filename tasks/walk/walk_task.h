@@ -29,6 +29,9 @@ class StrictTable;
 
 namespace exoguard::learning {
 
+struct WalkSchedule;   // tasks/walk/walk_schedule.h
+struct ScheduleClock;
+
 /// Everything that defines the walking task. TOML section [env]; units in names.
 struct WalkTaskConfig {
     int policy_interval_steps = 16;   ///< control steps (2 ms) per action: 32 ms, ~31 Hz as DeepMimic's 30 Hz
@@ -209,9 +212,17 @@ public:
     const model::HumanExoSystem& getSystem() const { return *m_system; }
     /// The reward terms of the last step() (zeros after reset or a diverged step).
     const WalkRewardTerms& getLastRewardTerms() const { return m_lastTerms; }
+    /// Training stages (tasks/walk/walk_schedule.h): at every reset the task is rebuilt on the
+    /// config the schedule gives at `clock`'s iteration, when that differs from the current one.
+    void setSchedule(std::shared_ptr<const WalkSchedule> schedule, std::shared_ptr<const ScheduleClock> clock);
+    /// The task configuration the current episode runs on.
+    const WalkTaskConfig& getConfig() const { return m_config; }
 
 private:
     void schedulePushes();
+    WalkTaskConfig m_baseConfig;
+    std::shared_ptr<const WalkSchedule> m_schedule;
+    std::shared_ptr<const ScheduleClock> m_clock;
     WalkRewardTerms m_lastTerms;
     WalkTaskConfig m_config;
     std::unique_ptr<model::HumanExoSystem> m_system;

@@ -80,6 +80,7 @@ std::pair<VelocityDamping, double> checkLinearization(const HumanExoSystem& sys,
     const Eigen::MatrixXd Kfd = numericalDamping(sys, s, 1e-6);
     const double err = (K - Kfd).cwiseAbs().maxCoeff(), scale = Kfd.cwiseAbs().maxCoeff();
     BOOST_TEST_INFO("max |K - K_fd| " << err << " of max |K_fd| " << scale);
+
     BOOST_CHECK_LT(err, tolerance * scale);
     return {lin, scale};
 }
@@ -121,6 +122,22 @@ BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_simbodys_forces_with_the_
     BOOST_CHECK_EQUAL(lin.stations.size(), 8u);  // every sphere carries weight
     BOOST_CHECK_EQUAL(lin.mobilities.size(), 23u);
     BOOST_CHECK_GT(scale, 1e3);  // the friction and the servos are in it
+}
+
+// The young person's joints (model/physiological_actuation.h): the linearization takes the whole
+// torque's slope in u (intrinsic damping, force-velocity curves, the saturated bound), so standing
+// with the commands of setPdCommands (several joints saturated) it matches Simbody's forces too.
+// Where Anderson's eccentric curve makes strength fall with speed the slope is negative damping,
+// which the linearization leaves explicit (as the friction's Stribeck slope), so a moving state
+// is not compared entry by entry.
+BOOST_AUTO_TEST_CASE(the_damping_linearization_matches_the_young_persons_forces) {
+    ModelConfig c = test::withExo(ExoVariant::Sagittal);
+    c.human.profile = HumanProfile::Young;
+    auto sys = test::makeSystem(c);
+    SimTK::State s = sys->makeDefaultState();
+    const auto [lin, scale] = checkLinearization(*sys, s, 1e-5);
+    BOOST_CHECK_EQUAL(lin.mobilities.size(), 23u);
+    BOOST_CHECK_GT(scale, 1e3);
 }
 
 // Sliding at 0.5 m/s, past the transition velocity, without contact dissipation (so the friction
