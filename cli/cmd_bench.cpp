@@ -67,7 +67,7 @@ std::vector<double> benchWalkEnv(double seconds, int runs, const model::Integrat
     cfg.substep = integrator.substep;
     learning::WalkEnv env(cfg);
     std::vector<double> rates;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(learning::kWalkActionSize);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(env.getActionSize());
     for (int r = 0; r < runs; ++r) {
         env.reset(1234 + r);
         long long steps = 0;

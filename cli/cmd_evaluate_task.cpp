@@ -68,8 +68,9 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
         long steps = 0;
         int truncated = 0;
         double asymmetrySq = 0;  // Σ ‖μ(o) − M_a μ(M_o o)‖² over the control steps
-        Eigen::VectorXf obs(learning::kWalkObservationSize), act(learning::kWalkActionSize);
-        Eigen::VectorXf obsMirrored(learning::kWalkObservationSize), actMirrored(learning::kWalkActionSize);
+        const int actionSize = learning::walkActionSize(walker.task);
+        Eigen::VectorXf obs(learning::kWalkObservationSize), act(actionSize);
+        Eigen::VectorXf obsMirrored(learning::kWalkObservationSize), actMirrored(actionSize);
         for (int e = 0; e < f->episodes; ++e) {
             Eigen::VectorXd o = env.reset(f->seed + e);
             learning::StepResult r;
@@ -79,7 +80,7 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
                 walker.policy.calcAction(obs.data(), act.data());
                 obsMirrored = learning::mirrorWalkObservation(o).cast<float>();
                 walker.policy.calcAction(obsMirrored.data(), actMirrored.data());
-                asymmetrySq += (act.cast<double>() - learning::mirrorWalkAction(actMirrored.cast<double>())).squaredNorm();
+                asymmetrySq += (act.cast<double>() - learning::mirrorWalkAction(actMirrored.cast<double>())).head(learning::kWalkActionSize).squaredNorm();
                 r = env.step(act.cast<double>());
                 const learning::WalkRewardTerms& t = env.getLastRewardTerms();
                 sum.pose += t.pose, sum.com += t.com, sum.end_effector += t.end_effector;

@@ -39,6 +39,9 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     if (t.has("human_profile"))
         c.human_profile = model::parseHumanProfile(t.requireString("human_profile"), t.where("human_profile"));
     c.target_lead = t.getDoubleIn("target_lead", c.target_lead, 0, 0.2, "s");
+    c.phase_rate_action = t.getBool("phase_rate_action", c.phase_rate_action);
+    c.phase_rate_min = t.getDoubleIn("phase_rate_min", c.phase_rate_min, 0.1, 1.0, "");
+    c.phase_rate_max = t.getDoubleIn("phase_rate_max", c.phase_rate_max, 1.0, 3.0, "");
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
     const std::string sync = t.getString("phase_sync", c.phase_sync == WalkTaskConfig::PhaseSync::kClock ? "clock" : "touchdown");
@@ -132,10 +135,12 @@ Eigen::VectorXd mirrorWalkObservation(const Eigen::VectorXd& o) {
 }
 
 Eigen::VectorXd mirrorWalkAction(const Eigen::VectorXd& a) {
-    if (a.size() != kWalkActionSize)
-        throw std::invalid_argument(fmt::format("mirrorWalkAction: {} entries, expected {}", a.size(), kWalkActionSize));
-    Eigen::VectorXd m(kWalkActionSize);
+    if (a.size() != kWalkActionSize && a.size() != kWalkActionSize + 1)
+        throw std::invalid_argument(fmt::format("mirrorWalkAction: {} entries, expected {} or {} (with the phase rate)",
+                                                a.size(), kWalkActionSize, kWalkActionSize + 1));
+    Eigen::VectorXd m(a.size());
     mirrorCoordinates(a.data(), m.data());
+    if (a.size() > kWalkActionSize) m[kWalkActionSize] = a[kWalkActionSize];  // a clock's speed has no side
     return m;
 }
 
@@ -183,6 +188,8 @@ WalkTask::Targets WalkTask::targetsOf(const SimTK::State& s) const {
 
 void WalkTask::reset(const SimTK::State& s, double offset) {
     m_offset = offset;
+    m_rate = 1;
+    m_lastRecord = s.getTime();
     m_shift = 0;
     m_delay.reset(model::calcHumanObservation(m_system, s));
     m_phaseResets = m_phaseResetsSkipped = 0;
@@ -190,7 +197,15 @@ void WalkTask::reset(const SimTK::State& s, double offset) {
         for (int foot = 0; foot < 2; ++foot) m_clearSince[foot] = m_system.calcFootSphereDepth(s, foot) > 0 ? -1 : s.getTime();
 }
 
+void WalkTask::setPhaseRate(const Eigen::VectorXd& a) {
+    if (!m_config.phase_rate_action || a.size() <= kWalkActionSize) return;
+    const double r = 1.0 + a[kWalkActionSize];
+    m_rate = std::isfinite(r) ? std::clamp(r, m_config.phase_rate_min, m_config.phase_rate_max) : 1.0;
+}
+
 void WalkTask::record(const SimTK::State& s) {
+    if (m_rate != 1.0) m_offset += (m_rate - 1.0) * (s.getTime() - m_lastRecord);
+    m_lastRecord = s.getTime();
     m_delay.push(model::calcHumanObservation(m_system, s));
     if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown) syncPhaseToTouchdowns(s);
 }
@@ -380,6 +395,7 @@ private:
 StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     StepResult r;
     const double assist = m_level && m_curriculum.enabled ? m_level->assist : 0.0;
+    m_task->setPhaseRate(action);
     HeldActionController person(*m_task, action);
     controllers::ControlStep controlStep(*m_sim, person);
     for (int k = 0; k < m_config.policy_interval_steps; ++k) {
@@ -426,11 +442,12 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
 WalkPolicyController::WalkPolicyController(const model::HumanExoSystem& system, const model::ReferenceMotion& reference,
                                            const ExportedPolicy& policy, WalkTaskConfig config, double offset)
     : m_task(system, reference, std::move(config)), m_policy(policy), m_offset(offset),
-      m_action(Eigen::VectorXd::Zero(kWalkActionSize)) {
-    if (policy.getObservationSize() != kWalkObservationSize || policy.getActionSize() != kWalkActionSize)
-        throw InputError(fmt::format("walking policy has {} inputs and {} outputs: expected {} and {}",
+      m_action(Eigen::VectorXd::Zero(walkActionSize(m_task.getConfig()))) {
+    if (policy.getObservationSize() != kWalkObservationSize || policy.getActionSize() != walkActionSize(m_task.getConfig()))
+        throw InputError(fmt::format("walking policy has {} inputs and {} outputs: expected {} and {} ([env] "
+                                     "phase_rate_action = {})",
                                      policy.getObservationSize(), policy.getActionSize(), kWalkObservationSize,
-                                     kWalkActionSize));
+                                     walkActionSize(m_task.getConfig()), m_task.getConfig().phase_rate_action));
 }
 
 void WalkPolicyController::reset(const model::HumanExoSystem&, const SimTK::State& state) {
@@ -443,9 +460,10 @@ void WalkPolicyController::compute(const model::HumanExoSystem&, const SimTK::St
     if (m_step > 0) m_task.record(state);
     if (m_step % m_task.getConfig().policy_interval_steps == 0) {
         const Eigen::VectorXf o = m_task.observe(state).cast<float>();
-        Eigen::VectorXf a(kWalkActionSize);
+        Eigen::VectorXf a(m_action.size());
         m_policy.calcAction(o.data(), a.data());
         m_action = a.cast<double>();
+        m_task.setPhaseRate(m_action);
     }
     m_task.commands(state, m_action, commands);
     ++m_step;

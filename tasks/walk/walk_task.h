@@ -42,6 +42,13 @@ struct WalkTaskConfig {
     /// so that a person whose joints answer a reflex delay and an activation late (the young and
     /// older profiles, about 45 ms) is sent the pose when it must be on its way. 0: the paper's.
     double target_lead = 0.0;
+    /// The walker's own step timing (the walker issue's foot placement): with it the action has a
+    /// 24th entry, the speed of the reference's clock, rate = clamp(1 + a[23], phase_rate_min,
+    /// phase_rate_max), held over the policy interval; the reference's phase advances at that
+    /// rate, so a step can come sooner or later than the clip's. Without it (the paper's) the
+    /// clock runs at 1.
+    bool phase_rate_action = false;
+    double phase_rate_min = 0.7, phase_rate_max = 1.4;  ///< [-], 0 < min <= 1 <= max <= 3
     // Reward r = w_q exp(-k_q sum (q-q^)^2) + w_c exp(-k_c |c-c^|^2) + w_e exp(-k_e sum |e-e^|^2)
     //          - w_tau sum (tau / torque_scale)^2      (the paper's 5, 2, 0.5, 0.005)
     double w_q = 5.0, w_c = 2.0, w_e = 0.5, w_tau = 0.005;
@@ -102,7 +109,10 @@ WalkTaskConfig loadWalkTaskConfig(const std::string& path);
 WalkTaskConfig loadTrainedWalkTaskConfig(const std::string& path);
 
 constexpr int kWalkObservationSize = 53;
+/// The servo target offsets, one per actuated coordinate: the whole action of the paper's walker.
 constexpr int kWalkActionSize = 23;
+/// The action's size under `config`: 23, or 24 with [env] phase_rate_action.
+inline int walkActionSize(const WalkTaskConfig& config) { return kWalkActionSize + (config.phase_rate_action ? 1 : 0); }
 
 /// Left/right mirror images through the sagittal plane (x forward, y up, z right; coordinate
 /// order and anatomical signs of docs/notation.md). Joint values swap sides unchanged (left and
@@ -146,6 +156,9 @@ public:
     /// kinematics. Kept until a different clip time is asked for: the reward, the COM deviation
     /// and the recovery task's reward and critic all ask for the same one in a control step.
     const SimTK::State& referenceStateAt(double clip_time) const;
+    /// The phase rate of an action (phase_rate_action), held until the next: 1 without one.
+    void setPhaseRate(const Eigen::VectorXd& action);
+    double getPhaseRate() const { return m_rate; }
     double clipTime(const SimTK::State& state) const {
         const double t = state.getTime();
         return m_shift == 0 ? t + m_offset : t + m_offset + m_shift * std::min(1.0, (t - m_shiftStart) / m_shiftDuration);
@@ -154,6 +167,8 @@ public:
     /// phase reset still being blended in.
     void followPhaseOf(const WalkTask& other) {
         m_offset = other.m_offset;
+        m_rate = other.m_rate;
+        m_lastRecord = other.m_lastRecord;
         m_shift = other.m_shift;
         m_shiftStart = other.m_shiftStart;
         m_shiftDuration = other.m_shiftDuration;
@@ -170,6 +185,9 @@ private:
     controllers::PdGains m_gains;
     model::DelayLine<std::array<double, 52>> m_delay;
     double m_offset = 0;
+    // phase_rate_action: the clock's rate since m_lastRecord [s of state time]; record() folds the
+    // clip time it gained or lost into m_offset, so clipTime stays t + m_offset (+ a blend).
+    double m_rate = 1, m_lastRecord = 0;
     // A phase reset being blended in (phase_sync_blend > 0): m_shift [s of clip time] is added in
     // full at m_shiftStart + phase_sync_blend [s], and is folded into m_offset at the next record().
     double m_shift = 0, m_shiftStart = 0, m_shiftDuration = 1;
@@ -206,7 +224,7 @@ public:
     WalkEnv(const WalkTaskConfig& config, WalkCurriculumConfig curriculum,
             std::shared_ptr<const WalkCurriculumLevel> level);
     int getObservationSize() const override { return kWalkObservationSize; }
-    int getActionSize() const override { return kWalkActionSize; }
+    int getActionSize() const override { return walkActionSize(m_config); }
     Eigen::VectorXd reset(std::uint64_t seed) override;
     StepResult step(const Eigen::VectorXd& action) override;
     const model::HumanExoSystem& getSystem() const { return *m_system; }

@@ -377,3 +377,38 @@ BOOST_AUTO_TEST_CASE(the_walkers_integrator_is_read_strictly_and_reaches_its_mod
                           names("divisor"));
     BOOST_CHECK_EXCEPTION(loadWalkTaskConfig(write("range.toml", "[env]\nsubstep = 0.004\n")), InputError, names("substep"));
 }
+
+// [env] phase_rate_action: a 24th action entry sets the speed of the reference's clock, clamped
+// to [phase_rate_min, phase_rate_max] and held over the policy interval; without the key the
+// action is the paper's 23 offsets and the clock runs at 1. The mirror keeps the rate.
+BOOST_AUTO_TEST_CASE(the_phase_rate_action_moves_the_reference_clock) {
+    WalkTaskConfig c;
+    c.human_profile = model::HumanProfile::Paper;
+    BOOST_TEST(walkActionSize(c) == 23);
+    c.phase_rate_action = true;
+    BOOST_TEST(walkActionSize(c) == 24);
+    WalkEnv env(c);
+    BOOST_TEST(env.getActionSize() == 24);
+    const Eigen::VectorXd o0 = env.reset(5);
+    const double interval = c.policy_interval_steps * 0.002;
+    auto phaseAfter = [&](double rateEntry) {
+        Eigen::VectorXd a = Eigen::VectorXd::Zero(24);
+        a[23] = rateEntry;
+        const StepResult r = env.step(a);
+        BOOST_REQUIRE(r.end == StepEnd::kContinue);
+        return r.observation[52];
+    };
+    const double period = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), env.getSystem()).getPeriod();
+    auto advance = [&](double from, double to) { return std::fmod(to - from + 1.0, 1.0) * period; };
+    const double p1 = phaseAfter(0.0);
+    BOOST_TEST(advance(o0[52], p1) == interval, boost::test_tools::tolerance(1e-9));
+    const double p2 = phaseAfter(0.3);
+    BOOST_TEST(advance(p1, p2) == 1.3 * interval, boost::test_tools::tolerance(1e-9));
+    const double p3 = phaseAfter(5.0);  // clamped to phase_rate_max
+    BOOST_TEST(advance(p2, p3) == c.phase_rate_max * interval, boost::test_tools::tolerance(1e-9));
+    Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(24, -0.2, 0.3);
+    const Eigen::VectorXd m = mirrorWalkAction(a);
+    BOOST_TEST(m[23] == a[23]);
+    BOOST_TEST((mirrorWalkAction(m) - a).norm() == 0.0);
+    BOOST_CHECK_THROW(mirrorWalkAction(Eigen::VectorXd::Zero(25)), std::invalid_argument);
+}
