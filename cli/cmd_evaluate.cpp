@@ -1,6 +1,7 @@
 // exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
 // pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
 #include <iostream>
+#include <map>
 #include <optional>
 #include <random>
 
@@ -36,6 +37,8 @@ struct EvaluateFlags {
     double warmup = 2.0, after = 3.0;
     // The pushes; unset = the walking policy's training distribution ([env] of its train_config.toml).
     std::optional<double> push_min, push_max, direction_max, push_duration;
+    // Pushes by the velocity change they give the person and device (impulse / mass) [m/s].
+    std::optional<double> push_dv_min, push_dv_max;
     // Pushes near a stability region's boundary: scale x the boundary's magnitude in the drawn direction.
     std::string push_boundary;  ///< a region's JSON (exoguard stability --json or --out DIR/region.json)
     double boundary_scale_min = 0.8, boundary_scale_max = 1.3;
@@ -61,6 +64,10 @@ Runner addEvaluateCommand(CLI::App& app) {
                      "A trained recovery device directory: every push is also run with the device on the exo "
                      "(paired trials; with_device in the output)");
     walk->add_option("--push-min", f->push_min, "Smallest push [N] (default 0)");
+    walk->add_option("--push-dv-min", f->push_dv_min,
+                     "Pushes by velocity change instead of force: the smallest impulse / mass [m/s] (with --push-dv-max; "
+                     "the mass is the person's and the device's); results by 0.1 m/s bins");
+    walk->add_option("--push-dv-max", f->push_dv_max, "The largest velocity change [m/s] (with --push-dv-min)");
     walk->add_option("--push-max", f->push_max, "Largest push [N] (default: the policy's training push_max)");
     walk->add_option("--direction-max", f->direction_max,
                      "Directions uniform in +-this [deg] (default: the policy's training push_direction_max)");
@@ -84,6 +91,16 @@ Runner addEvaluateCommand(CLI::App& app) {
         const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy, f->profile.get());
         const learning::WalkTaskConfig& task = walker.task;
         const bool nearBoundary = !f->push_boundary.empty();
+        const bool byDv = f->push_dv_min || f->push_dv_max;
+        if (byDv) {
+            if (!f->push_dv_min || !f->push_dv_max)
+                throw InputError("--push-dv-min and --push-dv-max: give both (pushes drawn by velocity change)");
+            if (!(*f->push_dv_min >= 0 && *f->push_dv_min < *f->push_dv_max && *f->push_dv_max <= 10))
+                throw InputError(fmt::format("--push-dv-min = {} m/s, --push-dv-max = {} m/s: expected 0 <= min < max <= 10",
+                                             *f->push_dv_min, *f->push_dv_max));
+            if (nearBoundary || f->push_min || f->push_max)
+                throw InputError("--push-dv-min/--push-dv-max: not with --push-min, --push-max or --push-boundary");
+        }
         const double pushMin = f->push_min.value_or(0.0);
         // Near a boundary only an explicit --push-max caps the magnitudes.
         const double pushMax = f->push_max.value_or(nearBoundary ? 1e5 : task.push_max);
@@ -117,15 +134,20 @@ Runner addEvaluateCommand(CLI::App& app) {
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         // Four equal bins of the magnitude over [min, max] (0-200 ... 600-800 N for the training
         // distribution), or near a boundary of its scale.
-        const double lo = nearBoundary ? f->boundary_scale_min : pushMin;
-        const double hi = nearBoundary ? f->boundary_scale_max : pushMax;
+        const double lo = nearBoundary ? f->boundary_scale_min : byDv ? *f->push_dv_min : pushMin;
+        const double hi = nearBoundary ? f->boundary_scale_max : byDv ? *f->push_dv_max : pushMax;
+        const double pushedMass = sys.getHumanMass() + sys.getExoMass();
+        // By velocity change also the survival curve in 0.1 m/s bins.
+        std::map<int, std::pair<int, int>> dvCurve;  // bin (tenths of m/s) -> (pushes, survived)
         const double w = (hi - lo) / 4;
         const double bins[5] = {lo, lo + w, lo + 2 * w, lo + 3 * w, hi + 1e-7};
-        const char* binKey = nearBoundary ? "survival_rate_by_boundary_scale" : "survival_rate_by_magnitude";
+        const char* binKey = nearBoundary ? "survival_rate_by_boundary_scale"
+                             : byDv     ? "survival_rate_by_dv_mps"
+                                        : "survival_rate_by_magnitude";
         std::array<std::string, 4> binLabel;
         for (int b = 0; b < 4; ++b)
-            binLabel[b] = nearBoundary ? fmt::format("{:.3g}-{:.3g}", bins[b], bins[b + 1] - 1e-7)
-                                       : fmt::format("{:.0f}-{:.0f}", bins[b], std::floor(bins[b + 1]));
+            binLabel[b] = nearBoundary || byDv ? fmt::format("{:.3g}-{:.3g}", bins[b], bins[b + 1] - 1e-7)
+                                               : fmt::format("{:.0f}-{:.0f}", bins[b], std::floor(bins[b + 1]));
         struct Tally {
             std::array<int, 4> n{}, ok{};
             int survived = 0, fellBefore = 0;
@@ -157,11 +179,13 @@ Runner addEvaluateCommand(CLI::App& app) {
             const double uMagnitude = u01(rng);
             p.direction = (2 * u01(rng) - 1) * directionMax * SimTK::Pi / 180.0;
             const double scale = f->boundary_scale_min + (f->boundary_scale_max - f->boundary_scale_min) * uMagnitude;
+            const double dv = byDv ? *f->push_dv_min + (*f->push_dv_max - *f->push_dv_min) * uMagnitude : 0.0;
             p.magnitude = nearBoundary ? boundary.scaledMagnitude(scale, p.direction, pushMin, pushMax)
+                          : byDv       ? dv * pushedMass / pushDuration
                                        : pushMin + (pushMax - pushMin) * uMagnitude;
             p.start = f->warmup + u01(rng) * ref.getPeriod();
             p.duration = pushDuration;
-            const double binned = nearBoundary ? scale : p.magnitude;
+            const double binned = nearBoundary ? scale : byDv ? dv : p.magnitude;
             int b = 0;
             while (b < 3 && binned >= bins[b + 1]) ++b;
             auto trial = [&](learning::RecoveryController* exo) {
@@ -178,6 +202,11 @@ Runner addEvaluateCommand(CLI::App& app) {
             const auto r = trial(nullptr);
             const bool alive = !r.fell && !r.diverged;
             alone.add(b, alive, r.fell && r.fall_time < p.start);
+            if (byDv) {
+                auto& cell = dvCurve[static_cast<int>(std::floor(dv * 10 + 1e-9))];
+                ++cell.first;
+                cell.second += alive;
+            }
             if (!device) continue;
             learning::RecoveryController exo(device->policy, device->config, device->predictor, controlInterval);
             const auto rd = trial(&exo);
@@ -207,6 +236,20 @@ Runner addEvaluateCommand(CLI::App& app) {
         j["seed"] = f->seed;
         j["push_distribution"] = {{"min_N", pushMin}, {"max_N", pushMax}, {"direction_max_deg", directionMax},
                                   {"duration_s", pushDuration}};
+        if (byDv) {
+            j["push_distribution"]["dv_min_mps"] = *f->push_dv_min;
+            j["push_distribution"]["dv_max_mps"] = *f->push_dv_max;
+            j["push_distribution"]["pushed_mass_kg"] = pushedMass;
+            j["push_distribution"]["min_N"] = *f->push_dv_min * pushedMass / pushDuration;
+            j["push_distribution"]["max_N"] = *f->push_dv_max * pushedMass / pushDuration;
+            nlohmann::json curve = nlohmann::json::array();
+            for (const auto& [bin, cell] : dvCurve)
+                curve.push_back({{"dv_mps", fmt::format("{:.1f}-{:.1f}", bin / 10.0, (bin + 1) / 10.0)},
+                                 {"pushes", cell.first},
+                                 {"survived", cell.second},
+                                 {"survival_rate", static_cast<double>(cell.second) / cell.first}});
+            j["survival_curve_by_dv"] = curve;
+        }
         if (nearBoundary)
             j["push_distribution"]["boundary"] = {{"file", f->push_boundary},
                                                   {"scale_min", f->boundary_scale_min},

@@ -80,6 +80,66 @@ Figure makeCycleFigure(const GaitContext& ctx, const std::string& stem, const st
   return f;
 }
 
+// Largest value of a cycle curve over [from, to] % of the cycle (101 points, 1 % apart).
+double peakIn(const Eigen::VectorXd& curve, int from, int to) {
+  double m = -INFINITY;
+  for (int k = from; k <= to && k < curve.size(); ++k) m = std::max(m, curve[k]);
+  return m;
+}
+
+// Ground reaction forces as a person's: each leg's mean vertical and fore-aft GRF against Winter's
+// by shape (Pearson r), and the vertical curve's two peaks (loading response, 0-30 % of the cycle;
+// push-off, 30-62 %) by size.
+void addGroundForceChecks(const GaitContext& ctx, const Thresholds& th, Section& s) {
+  const CycleCurve& refY = ctx.refs->winter.getCurve("grf_y");
+  const CycleCurve& refX = ctx.refs->winter.getCurve("grf_x");
+  const double ref1 = peakIn(refY.mean, 0, 30), ref2 = peakIn(refY.mean, 30, 62);
+  for (Side side : kSides) {
+    const LegCycles& leg = ctx.analysis.getLeg(side);
+    const std::string p = std::string("gait_cycle.") + getSideName(side) + ".grf";
+    if (const CycleCurve* y = findCurve(leg, "grf_y")) {
+      s.checks.push_back(th.makeCheck(p + "_vertical_pearson_r", "grf_vertical_pearson_r",
+                                      calcPearsonR(y->mean, refY.mean), "shape of the mean vertical GRF against Winter's"));
+      const double e1 = 100.0 * (peakIn(y->mean, 0, 30) / ref1 - 1), e2 = 100.0 * (peakIn(y->mean, 30, 62) / ref2 - 1);
+      s.checks.push_back(th.makeCheck(p + "_vertical_first_peak_error", "grf_vertical_peak_error", e1,
+                                      fmt::format("first vertical GRF peak (0-30 % of the cycle) against Winter's {:.2f} N/kg", ref1)));
+      s.checks.push_back(th.makeCheck(p + "_vertical_second_peak_error", "grf_vertical_peak_error", e2,
+                                      fmt::format("second vertical GRF peak (30-62 %) against Winter's {:.2f} N/kg", ref2)));
+    }
+    if (const CycleCurve* x = findCurve(leg, "grf_x"))
+      s.checks.push_back(th.makeCheck(p + "_fore_aft_pearson_r", "grf_fore_aft_pearson_r",
+                                      calcPearsonR(x->mean, refX.mean), "shape of the mean fore-aft GRF against Winter's"));
+  }
+}
+
+// Step times: a leg's step is from the other foot's heel strike to its own. Their mean difference
+// between the legs, against the mean step time.
+void addStepTimeSymmetry(const GaitContext& ctx, const Thresholds& th, Section& s) {
+  const auto& hsL = ctx.analysis.getLeg(Side::Left).events.heel_strike;
+  const auto& hsR = ctx.analysis.getLeg(Side::Right).events.heel_strike;
+  auto meanStep = [](const std::vector<double>& own, const std::vector<double>& other) {
+    double sum = 0;
+    int n = 0;
+    for (double t : own) {
+      double prev = -INFINITY;
+      for (double o : other)
+        if (o < t) prev = std::max(prev, o);
+      if (std::isfinite(prev)) {
+        sum += t - prev;
+        ++n;
+      }
+    }
+    return n ? sum / n : NAN;
+  };
+  const double right = meanStep(hsR, hsL), left = meanStep(hsL, hsR);
+  if (!std::isfinite(right) || !std::isfinite(left)) return;
+  s.metrics.push_back({"gait_cycle.right.step_time", right, "s", "mean time from a left heel strike to the next right one"});
+  s.metrics.push_back({"gait_cycle.left.step_time", left, "s", "mean time from a right heel strike to the next left one"});
+  s.checks.push_back(th.makeCheck("gait_cycle.step_time_asymmetry", "step_time_asymmetry",
+                                  100.0 * std::abs(right - left) / (0.5 * (right + left)),
+                                  "difference of the legs' mean step times, of their mean"));
+}
+
 // ---------------------------------------------------------------------------------------------------
 class GaitCycleSuite : public Suite {
  public:
@@ -126,6 +186,8 @@ class GaitCycleSuite : public Suite {
     if (findCurve(ctx.analysis.getLeg(Side::Right), "grf_x") || findCurve(ctx.analysis.getLeg(Side::Left), "grf_x"))
       s.figures.push_back(makeCycleFigure(ctx, "grf_fore_aft", "Fore-aft ground reaction force", "grf_x", 1.0,
                                           "fore-aft GRF, + forward (N/kg)", "Winter 1991"));
+    addGroundForceChecks(ctx, th, s);
+    addStepTimeSymmetry(ctx, th, s);
     const Side csv_side = ctx.analysis.getLeg(Side::Right).strides.empty() &&
                                   !ctx.analysis.getLeg(Side::Left).strides.empty()
                               ? Side::Left

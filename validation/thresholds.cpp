@@ -23,6 +23,8 @@ const std::vector<ThresholdSpec>& getThresholdSpecs() {
       {"ankle_angle_pearson_r", "1", false},       {"hip_moment_range_error", "%", false},
       {"hip_loop_direction_matches", "1", true},   {"foot_placement_error_wang", "cm", false},
       {"foot_placement_error_hof", "cm", false},
+      {"grf_vertical_pearson_r", "1", false},      {"grf_vertical_peak_error", "%", false},
+      {"grf_fore_aft_pearson_r", "1", false},      {"step_time_asymmetry", "%", false},
       {"experiment_inputs_available", "1", true},  {"paper_finding_reproduced", "1", true},
       {"device_region_area_gain", "%", false},     {"push_timing_area_difference", "%", false},
       {"device_hip_torque_peak", "N*m", false},    {"hip_torque_profile_change", "%", false},

@@ -12,7 +12,11 @@ add_test(NAME cli_simulate_motion_validates
 # does not exist is bad input; a walker trained before the profiles runs on paper unless told.
 add_test(NAME cli_human_profile
   COMMAND sh -c "\"$0\" model --json --human-profile older > older.json || exit 1; grep -q '\"age_group\": \"over65\"' older.json && grep -q '\"reflex_delay_applied_s\": 0.04' older.json && grep -q 'Anderson et al. 2007 Table 3, knee,extension male over65' older.json || { head -c 3000 older.json; exit 1; }; \"$0\" model --json | grep -q '\"profile\": \"young\"' || exit 1; \"$0\" model --human-profile elderly 2>e.txt; test $? -eq 2 || exit 1; \"$0\" simulate --duration 0.1 --json > p.json && grep -q '\"human_profile\": \"paper\"' p.json || { cat p.json; exit 1; }; \"$0\" simulate --duration 0.1 --json --human-profile young | grep -q '\"human_profile\": \"young\"'" ${EXO})
-set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates cli_human_profile PROPERTIES LABELS unit)
+# Pushes by velocity change: the force is dv x mass / duration, the survival curve comes in 0.1 m/s
+# bins; one bound alone, or dv with --push-max, is bad input.
+add_test(NAME cli_evaluate_pushes_by_dv
+  COMMAND sh -c "\"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 --push-dv-max 0.3 --after 1 --json > dv.json || exit 1; python3 -c \"import json; j=json.load(open('dv.json')); d=j['push_distribution']; m=d['pushed_mass_kg']; assert abs(d['max_N'] - 0.3*m/d['duration_s']) < 1e-6, d; c=j['survival_curve_by_dv']; assert sum(x['pushes'] for x in c) == 3 and all(x['dv_mps'] in ('0.2-0.3', '0.3-0.4') for x in c), c\" || exit 1; \"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 2>/dev/null; test $? -eq 2 || exit 1; \"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 --push-dv-max 0.3 --push-max 500 2>/dev/null; test $? -eq 2" ${EXO})
+set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates cli_human_profile cli_evaluate_pushes_by_dv PROPERTIES LABELS unit)
 add_test(NAME cli_evaluate_missing_policy_exits_2
   COMMAND sh -c "\"$0\" evaluate walk --policy /nonexistent/policy --pushes 3 2>err2.txt; rc=$?; grep -q '/nonexistent/policy' err2.txt && test $rc -eq 2" ${EXO})
 set_tests_properties(cli_evaluate_missing_policy_exits_2 PROPERTIES LABELS unit)

@@ -16,6 +16,7 @@
 #include "rl/ppo_config.h"
 #include "tasks/recovery/recovery_task.h"
 #include "tasks/walk/walk_curriculum.h"
+#include "tasks/walk/walk_schedule.h"
 #include "tasks/walk/walk_task.h"
 #include "model/model_description.h"
 #include "model/human_exo_system.h"
@@ -60,12 +61,15 @@ private:
 // Reads a config as the command that takes it does; throws what that command would report.
 void readLikeTheCli(const ShippedConfig& c, Systems& systems) {
     if (c.kind == Kind::Walk) {
-        (void)loadPpoConfig(c.path, {"env", "curriculum"});
+        (void)loadPpoConfig(c.path, {"env", "curriculum", "schedule"});
         const WalkTaskConfig env = loadWalkTaskConfig(c.path.string());
         (void)loadWalkCurriculumConfig(c.path.string());
+        const WalkSchedule schedule = loadWalkSchedule(c.path.string());
         const model::HumanExoSystem& sys = systems.get(env.exo);
         const auto ref = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
         const WalkTask task(sys, ref, env);
+        // Every stage of the schedule builds a task too (its coordinate names are checked there).
+        for (const long long it : {0LL, 1000LL, 100000LL}) const WalkTask staged(sys, ref, schedule.apply(env, it));
     } else {
         (void)loadPpoConfig(c.path, {"env"});
         (void)loadRecoveryTaskConfig(c.path.string());

@@ -92,10 +92,11 @@ const ev::WinterReference& winter() {
 BOOST_AUTO_TEST_CASE(synthetic_winter_stride_passes_every_check_with_zero_error) {
   const Run r = runSuites(ev::test::makeSyntheticWinterTrial(winter()), "winter", {}, true);
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
-  const std::set<std::string> expected = bothLegs(
+  std::set<std::string> expected = bothLegs(
       {"gait_cycle.{}.strides", "joint_angles.{}.hip_pearson_r", "joint_angles.{}.hip_rmse_offset_removed",
        "joint_angles.{}.hip_range_error", "joint_angles.{}.knee_pearson_r", "joint_angles.{}.knee_rmse",
        "joint_angles.{}.ankle_pearson_r", "hip_loop.{}.moment_range_error", "hip_loop.{}.direction_matches"});
+  expected.insert("gait_cycle.step_time_asymmetry");  // the synthetic trial has no ground forces
   std::set<std::string> names;
   for (const auto& [n, p] : r.pass) names.insert(n);
   BOOST_TEST(names == expected);
@@ -122,7 +123,8 @@ BOOST_AUTO_TEST_CASE(synthetic_winter_stride_passes_every_check_with_zero_error)
                         "figures/angle_hip.svg", "figures/angle_knee.svg", "figures/angle_ankle.png",
                         "figures/hip_loop.png", "figures/hip_loop.svg", "figures/moment_ankle.svg"})
     BOOST_TEST(std::filesystem::exists(r.dir / f), f);
-  BOOST_TEST(r.out.find("PASS: 18 of 18 checks passed") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("PASS: 19 of 19 checks passed") != std::string::npos, r.out);
+  BOOST_TEST(r.value.at("gait_cycle.step_time_asymmetry") < 1e-9);
   std::ifstream html(r.dir / "index.html");
   std::stringstream hs;
   hs << html.rdbuf();
@@ -150,7 +152,7 @@ BOOST_AUTO_TEST_CASE(gait_cycle_csv_has_winter_signs_and_named_columns) {
   // The 94 % ankle moment is the interpolated one: (0.001 + 0.011) / 2 = 0.006 plantarflexor.
   BOOST_TEST(t.getColumn("ankle_moment_Nm_per_kg")[94] == 0.006, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(t.getColumn("hip_flexion_deg_sd")[10] < 1e-9);  // identical strides
-  BOOST_TEST(r.pass.size() == 2u);  // only the gait_cycle suite ran
+  BOOST_TEST(r.pass.size() == 3u);  // only the gait_cycle suite ran: strides of each leg, step times
 }
 
 BOOST_AUTO_TEST_CASE(curves_shifted_by_ten_percent_fail_the_shape_checks) {
