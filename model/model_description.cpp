@@ -89,6 +89,18 @@ void checkAxes(const BodyDescription& b, const StrictTable& t) {
     }
 }
 
+// A position in a body frame: finite (StrictTable's) and within a human body's size, so that a
+// typo such as 1e300 is an error here, not a diverging simulation later.
+constexpr double kMaxOffset = 2.0;  // [m]
+Vec3d requirePosition(StrictTable& t, const std::string& key, const std::string& body) {
+    const Vec3d p = t.requireVec3(key);
+    for (double v : p)
+        if (!(std::abs(v) <= kMaxOffset))
+            throw InputError(fmt::format("{} = [{}, {}, {}] (body '{}'): expected each component within +-{} m",
+                                         t.where(key), p[0], p[1], p[2], body, kMaxOffset));
+    return p;
+}
+
 }  // namespace
 
 HumanDescription loadHumanDescription(const std::string& path) {
@@ -114,17 +126,17 @@ HumanDescription loadHumanDescription(const std::string& path) {
         if ((b.parent == "ground") != (b.joint == JointType::Free))
             throw InputError(fmt::format("{} (body '{}'): only the root body has a free joint, and it is "
                                          "the only child of ground", bt.where("joint"), b.name));
-        b.p_PJ = bt.requireVec3("location_in_parent_m");
+        b.p_PJ = requirePosition(bt, "location_in_parent_m", b.name);
         b.mass = bt.requireDouble("mass_kg");
-        if (!(b.mass > 0) || !std::isfinite(b.mass))
-            throw InputError(fmt::format("{} = {} (body '{}'): expected a mass > 0 kg", bt.where("mass_kg"),
+        if (!(b.mass > 0 && b.mass <= 300))
+            throw InputError(fmt::format("{} = {} (body '{}'): expected a mass in (0, 300] kg", bt.where("mass_kg"),
                                          b.mass, b.name));
-        b.p_BCom = bt.requireVec3("com_m");
+        b.p_BCom = requirePosition(bt, "com_m", b.name);
         b.inertia_box = bt.requireVec3("inertia_box_m");
         for (double s : b.inertia_box)
-            if (!(s > 0))
-                throw InputError(fmt::format("{} (body '{}'): box sides must be > 0 m, got {}",
-                                             bt.where("inertia_box_m"), b.name, s));
+            if (!(s > 0 && s <= kMaxOffset))
+                throw InputError(fmt::format("{} (body '{}'): box sides must be in (0, {}] m, got {}",
+                                             bt.where("inertia_box_m"), b.name, kMaxOffset, s));
         for (auto& ct : bt.getTableArray("coordinates")) {
             CoordinateDescription c;
             c.name = ct.requireString("name");
@@ -132,8 +144,8 @@ HumanDescription loadHumanDescription(const std::string& path) {
             auto r = ct.requireVec2("range_rad");
             c.range_low = r[0];
             c.range_high = r[1];
-            if (!(c.range_low <= c.range_high))
-                throw InputError(fmt::format("{}: coordinate '{}' range [{}, {}]: expected low <= high",
+            if (!(c.range_low <= c.range_high && c.range_low >= -2 * M_PI && c.range_high <= 2 * M_PI))
+                throw InputError(fmt::format("{}: coordinate '{}' range [{}, {}]: expected -2 pi <= low <= high <= 2 pi rad",
                                              ct.where("range_rad"), c.name, r[0], r[1]));
             c.damping = ct.getDoubleIn("damping_Nms_per_rad", 0.0, 0.0, 1e4, "N m s/rad");
             c.stiffness = ct.getDoubleIn("stiffness_Nm_per_rad", 0.0, 0.0, 1e5, "N m/rad");
@@ -160,7 +172,7 @@ HumanDescription loadHumanDescription(const std::string& path) {
         s.body = st.requireString("body");
         if (d.findBody(s.body) < 0)
             throw InputError(fmt::format("{} = '{}': no such body", st.where("body"), s.body));
-        s.p_BS = st.requireVec3("location_m");
+        s.p_BS = requirePosition(st, "location_m", s.body);
         st.finish();
         d.contact_spheres.push_back(s);
     }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <array>
 #include <regex>
 
 #include "config/input_error.h"
@@ -71,7 +72,18 @@ BOOST_AUTO_TEST_CASE(bad_model_files_name_field_and_value) {
     const std::string e1 = loadError(neg);
     BOOST_TEST_INFO(e1);
     BOOST_CHECK(e1.find("mass_kg") != std::string::npos && e1.find("-1") != std::string::npos &&
-                e1.find("thigh_l") != std::string::npos && e1.find("> 0 kg") != std::string::npos);
+                e1.find("thigh_l") != std::string::npos && e1.find("(0, 300] kg") != std::string::npos);
+    // Finite but not a body: a typo's 1e300 is refused where it is written, not in the simulation.
+    for (const auto& [from, to, field] : std::vector<std::array<std::string, 3>>{
+             {"mass_kg = 7.6", "mass_kg = 1e300", "mass_kg"},
+             {"com_m = \\[0.0, -0.24310125, 0.0\\]", "com_m = [0.0, -1e300, 0.0]", "com_m"},
+             {"location_in_parent_m = \\[[^,]*,", "location_in_parent_m = [1e300,", "location_in_parent_m"},
+             {"range_rad = \\[0.0, 3.0\\]", "range_rad = [0.0, 1e300]", "range_rad"},
+             {"location_m = \\[[^,]*,", "location_m = [1e300,", "location_m"}}) {
+        const std::string e = loadError(std::regex_replace(good, std::regex(from), to, std::regex_constants::format_first_only));
+        BOOST_TEST_INFO(field << ": " << e);
+        BOOST_CHECK(e.find(field) != std::string::npos && e.find("1e+300") != std::string::npos);
+    }
     std::string missing = std::regex_replace(good, std::regex("com_m = \\[0.0, -0.24310125, 0.0\\]\n"), "",
                                              std::regex_constants::format_first_only);
     const std::string e2 = loadError(missing);
