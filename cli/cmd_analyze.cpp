@@ -1,5 +1,7 @@
 // exoguard analyze floquet: orbital stability of a walking controller — the fixed point of the
 // stride-to-stride (Poincaré) map by KINSOL and its Floquet multipliers (validation/floquet.h).
+#include <array>
+#include <random>
 #include <cmath>
 #include <iostream>
 
@@ -17,6 +19,7 @@
 #include "model/reference_motion.h"
 #include "model/simulation.h"
 #include "numerics/floquet.h"
+#include "numerics/poincare_fit.h"
 
 namespace exoguard::cli {
 
@@ -29,7 +32,105 @@ struct FloquetFlags {
     double residual_tolerance = 1e-4, max_stride_time = 3.0;
     std::string model_file;  ///< empty: the kima port
     HumanProfileFlag profile;
+    std::string method = "fixed_point";  ///< fixed_point (KINSOL) or fit (a Poincaré map fitted to strides)
+    int strides = 120;                   ///< fit: strides fitted
+    double push_N = 20;                  ///< fit: the small random push of each stride [N]
+    unsigned long long seed = 1;
 };
+
+/// The data-driven estimate (numerics/poincare_fit.h): the walker walks on, nudged once a stride by
+/// a small push of random direction (20 N for 0.1 s by default: a 0.03 m/s velocity change, a
+/// tenth of what it recovers from), and the sagittal state of both legs (hip, knee and ankle angles
+/// and speeds, 12 values) is kept at every right heel strike (as HumanStrideMap detects it). The
+/// first 5 strides are left out (the start's transient).
+nlohmann::json fitWalkerPoincareMap(const model::HumanExoSystem& sys, controllers::HumanController& walker,
+                                    const SimTK::State& start, double period, int strides, double pushN,
+                                    unsigned long long seed) {
+    constexpr int kWarmup = 5;
+    const char* names[3] = {"hip_flexion", "knee_flexion", "ankle_dorsiflexion"};
+    std::vector<int> idx;
+    std::vector<std::string> stateNames;
+    for (const char* side : {"_l", "_r"})
+        for (int j = 0; j < 3; ++j) {
+            idx.push_back(sys.findCoordinate(std::string(names[j]) + side));
+            stateNames.push_back(std::string(names[j]) + side);
+        }
+    for (int i = 0; i < 6; ++i) stateNames.push_back(stateNames[i] + "_speed");
+    auto sagittal = [&](const SimTK::State& s) {
+        std::array<double, 23> q{}, u{};
+        sys.getCoordinateValues(s, q.data());
+        sys.getCoordinateSpeeds(s, u.data());
+        std::vector<double> x;
+        for (int i : idx) x.push_back(q[i]);
+        for (int i : idx) x.push_back(u[i]);
+        return x;
+    };
+    model::Simulation sim(sys);
+    sim.initialize(start);
+    controllers::RolloutOptions ro;
+    ro.duration = (strides + kWarmup + 5) * period * 1.5;
+    ro.record = false;
+    ro.read_sensors = false;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    for (double t = 1.0; t < ro.duration; t += period) {
+        model::Push p;
+        p.magnitude = pushN;
+        p.direction = (2 * u01(rng) - 1) * SimTK::Pi;
+        p.start = t + 0.5 * period * u01(rng);
+        p.duration = 0.1;
+        ro.pushes.push_back(p);
+    }
+    const double weight = sys.getHumanMass() * 9.81;
+    bool swung = false;
+    double fPrev = sys.calcFootGroundForces(sim.getState())[1][1];
+    std::vector<double> prev = sagittal(sim.getState());
+    std::vector<std::vector<double>> sections;
+    int seen = 0;
+    const auto onStep = [&](const controllers::ControlStep&, const controllers::StepReport& report) {
+        if (report.fall.fell) return controllers::MonitorVerdict::kStop;
+        const SimTK::State& s = sim.getState();
+        const double f = sys.calcFootGroundForces(s)[1][1];
+        std::vector<double> cur = sagittal(s);
+        if (f < 0.03 * weight) swung = true;
+        if (swung && fPrev < 0.05 * weight && f >= 0.05 * weight) {
+            const double a = (0.05 * weight - fPrev) / (f - fPrev);
+            std::vector<double> x(cur.size());
+            for (std::size_t i = 0; i < x.size(); ++i) x[i] = prev[i] + a * (cur[i] - prev[i]);
+            if (seen++ >= kWarmup) sections.push_back(std::move(x));
+            swung = false;
+        }
+        prev = std::move(cur);
+        fPrev = f;
+        return static_cast<int>(sections.size()) > strides ? controllers::MonitorVerdict::kStop
+                                                           : controllers::MonitorVerdict::kContinue;
+    };
+    const controllers::RolloutResult r = controllers::runRollout(sim, walker, nullptr, ro, onStep);
+    nlohmann::json j;
+    j["method"] = "a linear Poincare map fitted to strides (Hurmuzlu & Basdogan 1994; Dingwell & Kang 2007)";
+    j["section"] = "right heel strike (right vertical GRF rising through 5 % of body weight after a swing below 3 %)";
+    j["state"] = stateNames;
+    j["push_each_stride_N"] = pushN;
+    j["push_duration_s"] = 0.1;
+    j["seed"] = seed;
+    j["strides_requested"] = strides;
+    j["crossings"] = sections.size();
+    if (r.fell || r.diverged || static_cast<int>(sections.size()) < static_cast<int>(stateNames.size()) + 2) {
+        j["periodic_orbit_found"] = false;
+        j["message"] = r.fell ? fmt::format("the walker fell at t = {:.2f} s ({}) after {} crossings", r.fall_time,
+                                            r.fall_reason, sections.size())
+                       : r.diverged ? "the simulation diverged: " + r.divergence
+                                    : fmt::format("only {} crossings: too few to fit {} states", sections.size(),
+                                                  stateNames.size());
+        j["max_floquet_multiplier"] = nullptr;
+        return j;
+    }
+    const validation::PoincareFit fit = validation::fitPoincareMap(sections);
+    j.update(validation::toJson(fit));
+    j["periodic_orbit_found"] = true;
+    j["message"] = fmt::format("fitted on {} stride pairs", fit.pairs);
+    return j;
+}
 
 /// The human's stride map: Poincaré section at right heel strike (right vertical GRF rising through
 /// 5 % of body weight after a swing below 3 %). State (58): pelvis body-fixed X-Y-Z angles (3),
@@ -182,6 +283,16 @@ Runner addAnalyzeCommand(CLI::App& app) {
     fl->add_option("--max-stride-time", f->max_stride_time, "Longest stride allowed [s]")->capture_default_str();
     fl->add_option("--model", f->model_file, "Human model description (TOML, e.g. from exoguard scale); default: the kima port");
     fl->add_flag("--json", f->json, "JSON output");
+    fl->add_option("--method", f->method,
+                   "fixed_point: KINSOL's fixed point of the stride map and its Jacobian's eigenvalues; fit: a linear "
+                   "Poincare map fitted to many strides of the walker nudged by small pushes, as on people")
+        ->check(CLI::IsMember({"fixed_point", "fit"}))
+        ->capture_default_str();
+    fl->add_option("--strides", f->strides, "fit: strides to fit (>= 14)")->check(CLI::Range(14, 100000))->capture_default_str();
+    fl->add_option("--push", f->push_N, "fit: the small push each stride [N], 0.1 s, random direction")
+        ->check(CLI::Range(0.0, 200.0))
+        ->capture_default_str();
+    fl->add_option("--seed", f->seed, "fit: seed of the pushes' directions and times")->capture_default_str();
     return [f]() {
         validation::FixedPointOptions opt;
         opt.max_iterations = f->max_iterations;
@@ -226,6 +337,19 @@ Runner addAnalyzeCommand(CLI::App& app) {
                 return std::make_unique<controllers::ClipTrackingController>(ref, controllers::defaultPdGains());
             };
         const std::string what = walker ? "walking policy " + f->policy : "PD tracking of the reference clip";
+        if (f->method == "fit") {
+            auto controller = make();
+            nlohmann::json j = fitWalkerPoincareMap(sys, *controller, model::makeReferenceStartState(sys, ref, 0.0),
+                                                    ref.getPeriod(), f->strides, f->push_N, f->seed);
+            j["system"] = what;
+            if (f->json) std::cout << j.dump(2) << "\n";
+            else fmt::print("{}: {}\n{}\n", what, j["message"].get<std::string>(),
+                            j["periodic_orbit_found"].get<bool>()
+                                ? fmt::format("max |Floquet multiplier| = {:.4g} (fit R^2 {:.3f})",
+                                              j["max_floquet_multiplier"].get<double>(), j["r_squared"].get<double>())
+                                : std::string());
+            return j["periodic_orbit_found"].get<bool>() ? 0 : 1;
+        }
         HumanStrideMap map(sys, ref, make, f->max_stride_time);
         // The first section crossing from the clip's first frame is the start of the search.
         SimTK::State s = model::makeReferenceStartState(sys, ref, 0.0);

@@ -5,6 +5,7 @@ exoguard_library(numerics
     bounded_optimizer.cpp
     fixed_point.cpp
     floquet.cpp
+    poincare_fit.cpp
   DEPS
     exoguard::config
     Eigen3::Eigen

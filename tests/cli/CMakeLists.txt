@@ -16,6 +16,11 @@ add_test(NAME cli_human_profile
 # bins; one bound alone, or dv with --push-max, is bad input.
 add_test(NAME cli_evaluate_pushes_by_dv
   COMMAND sh -c "\"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 --push-dv-max 0.3 --after 1 --json > dv.json || exit 1; python3 -c \"import json; j=json.load(open('dv.json')); d=j['push_distribution']; m=d['pushed_mass_kg']; assert abs(d['max_N'] - 0.3*m/d['duration_s']) < 1e-6, d; c=j['survival_curve_by_dv']; assert sum(x['pushes'] for x in c) == 3 and all(x['dv_mps'] in ('0.2-0.3', '0.3-0.4') for x in c), c\" || exit 1; \"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 2>/dev/null; test $? -eq 2 || exit 1; \"$0\" evaluate walk --pushes 3 --push-dv-min 0.2 --push-dv-max 0.3 --push-max 500 2>/dev/null; test $? -eq 2" ${EXO})
+# The data-driven Floquet estimate on the shipped walker: 20 strides nudged by small pushes fit a
+# 12-state Poincare map whose largest multiplier is inside the unit circle.
+add_test(NAME cli_analyze_floquet_fit
+  COMMAND sh -c "\"$0\" analyze floquet --policy \"$1\" --method fit --strides 20 --json > ff.json || { cat ff.json; exit 1; }; python3 -c \"import json; j=json.load(open('ff.json')); assert j['periodic_orbit_found'] and j['pairs'] == 20 and len(j['state']) == 12 and 0 < j['max_floquet_multiplier'] < 1, j\"" ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk)
+set_tests_properties(cli_analyze_floquet_fit PROPERTIES LABELS unit)
 set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates cli_human_profile cli_evaluate_pushes_by_dv PROPERTIES LABELS unit)
 add_test(NAME cli_evaluate_missing_policy_exits_2
   COMMAND sh -c "\"$0\" evaluate walk --policy /nonexistent/policy --pushes 3 2>err2.txt; rc=$?; grep -q '/nonexistent/policy' err2.txt && test $rc -eq 2" ${EXO})
