@@ -53,7 +53,9 @@ Runner addStabilityCommand(CLI::App& app) {
                     "on [0, --max] (assumes survival is monotone in magnitude)")
         ->capture_default_str();
     cmd->add_option("--duration", r.push_duration, "Push duration [s]")->capture_default_str();
-    cmd->add_option("--threads", r.threads, "Simulations in parallel on each rank")->capture_default_str();
+    r.threads = 0;  // not given: defaultThreadsPerRank at run time
+    cmd->add_option("--threads", r.threads, "Simulations in parallel on each rank (default: the machine's cores shared "
+                                            "among the ranks)");
     cmd->add_option("--warmup", r.warmup, "Walking before the interval of the push may start [s]")->capture_default_str();
     cmd->add_option("--settle", r.settle, "Walking after the push that counts as survived [s]")->capture_default_str();
     cmd->add_option("--onsets", f->onsets,
@@ -67,6 +69,8 @@ Runner addStabilityCommand(CLI::App& app) {
     return [f]() {
         checkOutputDirectory("--out", f->out);
         validation::RegionExperimentOptions o = f->region;
+        if (o.threads == 0)
+            o.threads = defaultThreadsPerRank(validation::isLaunchedWithSeveralRanks() ? learning::MpiContext::get().getSize() : 1);
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks
         auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy, f->profile.get()));

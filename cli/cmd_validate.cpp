@@ -217,7 +217,7 @@ Runner addValidateCommand(CLI::App& app) {
                     "the kima port");
     // The paper's experiments (validation/experiment_suites.h); --policy is their walking policy too.
     auto& ex = f->experiments;
-    ex.region.threads = 2;
+    ex.region.threads = defaultThreadsPerRank(1);  // validate runs on one process
     cmd->add_option("--device", ex.device,
                     "Recovery device of the stability, timing and torques suites (default: trained/recovery-imu+encoder-sagittal)");
     cmd->add_option("--device-root", ex.device_root,
@@ -234,7 +234,8 @@ Runner addValidateCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--stability-settle", ex.region.settle, "Walking after a push that counts as survived [s]")
         ->capture_default_str();
-    cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel")->capture_default_str();
+    cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel (default: the machine's cores)")
+        ->capture_default_str();
     cmd->add_option("--stability-onsets", ex.stability_onsets,
                     "The stability suite's with/without pair at this many successive left swings; its paper check on "
                     "the mean area change (each region costs about as much as one)")

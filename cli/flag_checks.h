@@ -1,7 +1,9 @@
 // Checks of flag values shared by the commands, beyond what CLI11's types give.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 #include <string>
 #include <system_error>
 
@@ -11,6 +13,13 @@
 #include "config/input_error.h"
 
 namespace exoguard::cli {
+
+/// Threads a parallel command uses on each of `ranks` processes when not told: the machine's cores
+/// shared among the ranks on it (at least 1, at most 64).
+inline int defaultThreadsPerRank(int ranks) {
+    const unsigned hw = std::thread::hardware_concurrency();
+    return std::clamp(static_cast<int>(hw ? hw : 1) / std::max(ranks, 1), 1, 64);
+}
 
 /// A seed or count given as a non-negative integer: CLI11 would wrap "-1" into an unsigned
 /// 2^64 - 1 without a word; this refuses it (bad input, exit 2) with the flag's value.
