@@ -31,6 +31,7 @@ struct ValidateFlags {
     std::string motion, policy, model_file, out = "validation_report";
     std::vector<std::string> suites;
     bool no_figures = false;
+    bool quiet = false;
     bool clip = false;  // the retargeted clip instead of the shipped walker
     int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
@@ -121,6 +122,7 @@ std::optional<validation::Baseline> validateClipBaseline(const std::string& huma
     rc = 0;
     if (!f.model_file.empty() || !gait.any) return std::nullopt;
     validation::ValidateOptions o = opt;
+    o.progress = false;  // the clip's baseline beside the policy: the policy's run reports progress
     o.out_dir = std::filesystem::path(opt.out_dir) / "reference_clip";
     o.suites = gait.names;
     o.baseline.reset();
@@ -210,6 +212,7 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--suite", f->suites, "Run only this suite (repeatable); default: all");
     cmd->add_option("--out", f->out, "Report directory")->capture_default_str();
     cmd->add_flag("--no-figures", f->no_figures, "Skip gnuplot figures");
+    cmd->add_flag("--quiet", f->quiet, "No progress lines on stderr (suite k of N, its time, the time elapsed)");
     // Only with --policy: the clip's table is retargeted to the default model's dimensions, so its
     // pelvis path floats or sinks on another model and its gait events (hence every curve) shift.
     cmd->add_option("--model", f->model_file,
@@ -266,6 +269,7 @@ Runner addValidateCommand(CLI::App& app) {
         opt.out_dir = f->out;
         opt.suites = f->suites;
         opt.make_figures = !f->no_figures;
+        opt.progress = !f->quiet;
         validation::ExperimentSuiteOptions ex = f->experiments;
         if (!f->policy.empty()) ex.walk_policy = f->policy;
         ex.human_profile = f->profile.get();

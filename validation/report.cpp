@@ -1,5 +1,6 @@
 #include "validation/report.h"
 
+#include <chrono>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -150,7 +151,20 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
     }
     const Thresholds thresholds = Thresholds::load(o.thresholds_file);
     std::vector<std::pair<const Suite*, SuiteResult>> results;
-    for (const auto& s : selected) results.emplace_back(s.get(), s->run(thresholds));
+    std::vector<double> suiteSeconds;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < selected.size(); ++k) {
+      const auto& s = selected[k];
+      if (o.progress) err << fmt::format("validate: suite {} of {}: {} ...", k + 1, selected.size(), s->getName()) << std::endl;
+      const auto ts = std::chrono::steady_clock::now();
+      results.emplace_back(s.get(), s->run(thresholds));
+      const auto te = std::chrono::steady_clock::now();
+      suiteSeconds.push_back(std::chrono::duration<double>(te - ts).count());
+      if (o.progress)
+        err << fmt::format("validate: suite {} of {}: {} done in {:.1f} s ({:.1f} s elapsed)", k + 1, selected.size(),
+                           s->getName(), suiteSeconds.back(), std::chrono::duration<double>(te - t0).count())
+            << std::endl;
+    }
 
     std::filesystem::create_directories(o.out_dir);
     const std::filesystem::path fig_dir = o.out_dir / "figures";
@@ -285,7 +299,11 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
                        "<code>{}</code>. Numbers: <a href=\"metrics.json\">metrics.json</a>.</p>\n",
                        passed ? "pass" : "fail", passed ? "PASS" : "FAIL", n_checks - n_failed, n_checks,
                        escapeHtml(o.thresholds_file.string()));
-      f << "<ul>\n" << toc.str() << "</ul>\n" << body.str() << "</body>\n</html>\n";
+      f << "<ul>\n" << toc.str() << "</ul>\n";
+      f << "<p>Time per suite (wall clock of this run):";
+      for (std::size_t k = 0; k < results.size(); ++k)
+        f << fmt::format("{} {} {:.1f} s", k ? "," : "", escapeHtml(results[k].first->getName()), suiteSeconds[k]);
+      f << ".</p>\n" << body.str() << "</body>\n</html>\n";
     }
     // Summary table.
     std::size_t w = 5;

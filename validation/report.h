@@ -112,6 +112,7 @@ struct ValidateOptions {
   bool make_figures = true;                             ///< run gnuplot
   std::string gnuplot = "";                             ///< executable; empty = the one CMake found, else "gnuplot"
   std::optional<Baseline> baseline;                     ///< a column beside the checks (Baseline)
+  bool progress = true;  ///< a line on `err` as each suite starts and ends (suite k of N, its time, the elapsed)
 };
 
 /// Runs the selected suites and writes the report. Prints the summary table to @p out and errors to
