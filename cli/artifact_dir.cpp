@@ -44,6 +44,11 @@ void replaceDirectory(TempDir& tmp, const fs::path& dest) {
     fs::remove_all(old);
 }
 
+void moveFilesInto(const TempDir& tmp, const fs::path& dest) {
+    fs::create_directories(dest);
+    for (const auto& e : fs::directory_iterator(tmp.path())) fs::rename(e.path(), dest / e.path().filename());
+}
+
 nlohmann::ordered_json readJsonFile(const fs::path& path) {
     std::ifstream in(path);
     if (!in) throw InputError(fmt::format("{}: no such file", path.string()));

@@ -38,6 +38,11 @@ private:
 /// removed after, so `dest` is whole at every instant but one rename's. Releases `tmp`.
 void replaceDirectory(TempDir& tmp, const std::filesystem::path& dest);
 
+/// Moves every file `tmp` holds into `dest` (created if missing), replacing files of the same
+/// names and leaving the others in `dest` alone: a command's --out gets its outputs only once all
+/// are whole. Releases nothing: `tmp` (then empty) is removed as it goes out of scope.
+void moveFilesInto(const TempDir& tmp, const std::filesystem::path& dest);
+
 /// A JSON file in its own key order. @throws InputError naming the file if it is missing or malformed.
 nlohmann::ordered_json readJsonFile(const std::filesystem::path& path);
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/artifact_dir.h"
 #include "cli/commands.h"
 #include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
@@ -116,18 +117,23 @@ Runner addStabilityCommand(CLI::App& app) {
             j["wall_seconds_all_onsets"] = wall;
         }
         if (!f->out.empty()) {
-            std::filesystem::create_directories(f->out);
+            // Written into a temporary folder beside --out and moved in when all are whole.
+            const std::filesystem::path dest = std::filesystem::absolute(f->out);
+            std::filesystem::create_directories(dest.parent_path());
+            TempDir tmp(dest.parent_path(), dest.filename().string(), "--out");
+            const std::string out = tmp.path().string();
             std::vector<validation::NamedRegion> drawn;
             const std::string name = device ? "with device " + f->device : std::string("walking policy, no device");
             for (std::size_t k = 0; k < results.size(); ++k) {
                 const std::string csv = k == 0 ? "region.csv" : fmt::format("region_onset{}.csv", k + 1);
-                validation::writeRegionCsv(std::filesystem::path(f->out) / csv, results[k].region);
+                validation::writeRegionCsv(std::filesystem::path(out) / csv, results[k].region);
                 drawn.push_back({results.size() == 1 ? name : fmt::format("{}, push at {:.3f} s", name, results[k].onset.time),
                                  results[k].region});
             }
-            std::ofstream(std::filesystem::path(f->out) / "region.json") << j.dump(2) << "\n";
-            const std::string err = validation::writeStabilityRegionFigure(drawn, f->out, "stability_region", "Stability region");
+            std::ofstream(std::filesystem::path(out) / "region.json") << j.dump(2) << "\n";
+            const std::string err = validation::writeStabilityRegionFigure(drawn, out, "stability_region", "Stability region");
             if (!err.empty()) std::cerr << "figure: " << err << "\n";
+            moveFilesInto(tmp, dest);
         }
         if (f->json) {
             std::cout << j.dump(2) << "\n";

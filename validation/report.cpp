@@ -101,9 +101,11 @@ std::string renderFigure(const Figure& f, const std::filesystem::path& dir, cons
   }
   const std::string common = "set title " + gnuplotString(f.title) + " noenhanced\nset key outside right top\n" +
                              "set grid\n" + f.gnuplot + "\n";
-  s << "set terminal pngcairo size 960,600 font 'Sans,11'\nset output " << gnuplotString(png.string()) << "\n"
+  // Outputs by name, and gnuplot run in the figure's folder: the script redraws where it lies, and
+  // a report written into a temporary folder and moved into place keeps working scripts.
+  s << "set terminal pngcairo size 960,600 font 'Sans,11'\nset output " << gnuplotString(png.filename().string()) << "\n"
     << common << "unset output\n";
-  s << "set terminal svg size 960,600 dynamic font 'Sans,11'\nset output " << gnuplotString(svg.string()) << "\n"
+  s << "set terminal svg size 960,600 dynamic font 'Sans,11'\nset output " << gnuplotString(svg.filename().string()) << "\n"
     << common << "unset output\n";
   {
     std::ofstream o(gp);
@@ -112,7 +114,10 @@ std::string renderFigure(const Figure& f, const std::filesystem::path& dir, cons
   }
   std::filesystem::remove(png);
   std::filesystem::remove(svg);
-  const std::string cmd = shellQuote(gnuplot) + " " + shellQuote(gp.string()) + " > " + shellQuote(log.string()) + " 2>&1";
+  const std::string exe = gnuplot.find('/') != std::string::npos ? std::filesystem::absolute(gnuplot).string() : gnuplot;
+  const std::string cmd = "cd " + shellQuote(std::filesystem::absolute(dir).string()) + " && " + shellQuote(exe) + " " +
+                          shellQuote(gp.filename().string()) + " > " + shellQuote(std::filesystem::absolute(log).string()) +
+                          " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::string err;
   if (rc != 0 || !std::filesystem::exists(png) || !std::filesystem::exists(svg)) {
