@@ -24,7 +24,7 @@ set_tests_properties(cli_analyze_floquet_fit PROPERTIES LABELS unit)
 # stability --out: the region's files arrive together from a temporary folder beside --out, which
 # is gone after; a file already in --out stays; the figure's script names its outputs relatively.
 add_test(NAME cli_stability_out_whole
-  COMMAND sh -c "rm -rf so .so.*; mkdir so; touch so/keep; \"$0\" stability --directions 3 --resolution 400 --out so > /dev/null || exit 1; for f in keep region.csv region.json; do test -e so/$f || { echo missing $f; exit 1; }; done; if ls -d .so.* 2>/dev/null; then echo 'temporary folder left'; exit 1; fi; if test -e so/stability_region.gp && grep -q \"set output '/\" so/stability_region.gp; then echo 'absolute output path'; exit 1; fi" ${EXO})
+  COMMAND sh -c "rm -rf so .so.*; mkdir so; touch so/keep; \"$0\" stability --directions 3 --resolution 200 --out so > /dev/null || exit 1; for f in keep region.csv region.json; do test -e so/$f || { echo missing $f; exit 1; }; done; if ls -d .so.* 2>/dev/null; then echo 'temporary folder left'; exit 1; fi; if test -e so/stability_region.gp && grep -q \"set output '/\" so/stability_region.gp; then echo 'absolute output path'; exit 1; fi" ${EXO})
 set_tests_properties(cli_stability_out_whole PROPERTIES LABELS unit)
 set_tests_properties(cli_bad_input_exits_2 cli_model_json cli_simulate_writes_motion cli_simulate_motion_validates cli_human_profile cli_evaluate_pushes_by_dv PROPERTIES LABELS unit)
 add_test(NAME cli_evaluate_missing_policy_exits_2
