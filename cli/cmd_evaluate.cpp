@@ -1,5 +1,6 @@
 // exoguard evaluate walk: push robustness of a trained walking policy, and with --device the same
 // pushes again with a trained recovery device on the exo (paired trials: which pushes it saves).
+#include <chrono>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -43,6 +44,7 @@ struct EvaluateFlags {
     std::string push_boundary;  ///< a region's JSON (exoguard stability --json or --out DIR/region.json)
     double boundary_scale_min = 0.8, boundary_scale_max = 1.3;
     bool json = false;
+    bool quiet = false;
     HumanProfileFlag profile;
 };
 }  // namespace
@@ -81,6 +83,7 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--boundary-scale-max", f->boundary_scale_max, "Largest multiple of the boundary (--push-boundary)")
         ->capture_default_str();
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
+    walk->add_flag("--quiet", f->quiet, "No progress lines on stderr (pushes done, time elapsed and left)");
     f->profile.add(*walk);
     return withEvaluatePredictorCommand(*cmd, withEvaluateTaskCommand(*cmd, [f]() {
         if (f->pushes < 1 || f->pushes > 100000) throw InputError(fmt::format("--pushes = {}: expected 1..100000", f->pushes));
@@ -170,7 +173,16 @@ Runner addEvaluateCommand(CLI::App& app) {
         long long switchOns = 0;
         int trialsOn = 0, chattering = 0;
         const double controlInterval = sys.getConfig().integrator.control_interval;
+        const auto started = std::chrono::steady_clock::now();
+        int nextReport = 1;  // progress at every tenth of the pushes
         for (int k = 0; k < f->pushes; ++k) {
+            if (!f->quiet && k > 0 && k * 10 >= nextReport * f->pushes) {
+                const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+                std::cerr << fmt::format("evaluate walk: {} of {} pushes, {:.0f} s elapsed, about {:.0f} s left", k,
+                                         f->pushes, t, t * (f->pushes - k) / k)
+                          << std::endl;
+                while (k * 10 >= nextReport * f->pushes) ++nextReport;
+            }
             // By default the training distribution: uniform magnitude and direction, 50 ms, at a random
             // time (a random start phase and a random instant within one gait cycle after the warm-up).
             const double phase = u01(rng) * ref.getPeriod();
