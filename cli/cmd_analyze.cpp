@@ -38,6 +38,32 @@ struct FloquetFlags {
     unsigned long long seed = 1;
 };
 
+/// The stride maps' Poincaré section, right heel strike: the right vertical GRF rising through 5 %
+/// of body weight after a swing below 3 %. Fed the state after every control step.
+class RightHeelStrike {
+public:
+    RightHeelStrike(const model::HumanExoSystem& sys, const SimTK::State& start)
+        : m_sys(sys), m_weight(sys.getHumanMass() * 9.81), m_force(rightVerticalForce(start)) {}
+    /// Where in the last control step the section was crossed, as the share a in (0, 1] of the step
+    /// (linear in the force), or a negative number when it was not; a crossing ends the swing.
+    double update(const SimTK::State& s) {
+        const double previous = m_force;
+        m_force = rightVerticalForce(s);
+        if (m_force < 0.03 * m_weight) m_swung = true;
+        if (!(m_swung && previous < 0.05 * m_weight && m_force >= 0.05 * m_weight)) return -1;
+        m_swung = false;
+        return (0.05 * m_weight - previous) / (m_force - previous);
+    }
+    double getForceInBodyWeights() const { return m_force / m_weight; }  ///< after the last update
+    bool hasSwung() const { return m_swung; }
+
+private:
+    double rightVerticalForce(const SimTK::State& s) const { return m_sys.calcFootGroundForces(s)[1][1]; }
+    const model::HumanExoSystem& m_sys;
+    double m_weight, m_force;
+    bool m_swung = false;
+};
+
 /// The data-driven estimate (numerics/poincare_fit.h): the walker walks on, nudged once a stride by
 /// a small push of random direction (20 N for 0.1 s by default: a 0.03 m/s velocity change, a
 /// tenth of what it recovers from), and the sagittal state of both legs (hip, knee and ankle angles
@@ -81,27 +107,21 @@ nlohmann::json fitWalkerPoincareMap(const model::HumanExoSystem& sys, controller
         p.duration = 0.1;
         ro.pushes.push_back(p);
     }
-    const double weight = sys.getHumanMass() * 9.81;
-    bool swung = false;
-    double fPrev = sys.calcFootGroundForces(sim.getState())[1][1];
+    RightHeelStrike section(sys, sim.getState());
     std::vector<double> prev = sagittal(sim.getState());
     std::vector<std::vector<double>> sections;
     int seen = 0;
     const auto onStep = [&](const controllers::ControlStep&, const controllers::StepReport& report) {
         if (report.fall.fell) return controllers::MonitorVerdict::kStop;
         const SimTK::State& s = sim.getState();
-        const double f = sys.calcFootGroundForces(s)[1][1];
         std::vector<double> cur = sagittal(s);
-        if (f < 0.03 * weight) swung = true;
-        if (swung && fPrev < 0.05 * weight && f >= 0.05 * weight) {
-            const double a = (0.05 * weight - fPrev) / (f - fPrev);
+        const double a = section.update(s);
+        if (a >= 0) {
             std::vector<double> x(cur.size());
             for (std::size_t i = 0; i < x.size(); ++i) x[i] = prev[i] + a * (cur[i] - prev[i]);
             if (seen++ >= kWarmup) sections.push_back(std::move(x));
-            swung = false;
         }
         prev = std::move(cur);
-        fPrev = f;
         return static_cast<int>(sections.size()) > strides ? controllers::MonitorVerdict::kStop
                                                            : controllers::MonitorVerdict::kContinue;
     };
@@ -181,15 +201,14 @@ public:
         auto human = m_make();
         model::Simulation sim(m_sys);
         sim.initialize(start);
-        const double weight = m_sys.getHumanMass() * 9.81;
-        bool swung = false, crossed = false;
+        bool crossed = false;
         std::vector<double> prev = encode(sim.getState());
-        double fPrev = m_sys.calcFootGroundForces(sim.getState())[1][1];
+        RightHeelStrike section(m_sys, sim.getState());
         const double t0 = start.getTime();
-        double fMin = fPrev / weight, fMax = fPrev / weight;
+        double fMin = section.getForceInBodyWeights(), fMax = fMin;
         auto forces = [&]() {
             return fmt::format("right vertical GRF {:.2f}..{:.2f} body weights so far, {}", fMin, fMax,
-                               swung ? "a swing seen" : "no swing yet");
+                               section.hasSwung() ? "a swing seen" : "no swing yet");
         };
         controllers::RolloutOptions ro;
         ro.duration = m_maxTime;
@@ -198,13 +217,11 @@ public:
         const auto onStep = [&](const controllers::ControlStep&, const controllers::StepReport& report) {
             if (report.fall.fell) return controllers::MonitorVerdict::kStop;
             const SimTK::State& s = sim.getState();
-            const double f = m_sys.calcFootGroundForces(s)[1][1];
-            fMin = std::min(fMin, f / weight);
-            fMax = std::max(fMax, f / weight);
+            const double a = section.update(s);
+            fMin = std::min(fMin, section.getForceInBodyWeights());
+            fMax = std::max(fMax, section.getForceInBodyWeights());
             std::vector<double> cur = encode(s);
-            if (f < 0.03 * weight) swung = true;
-            if (swung && fPrev < 0.05 * weight && f >= 0.05 * weight) {
-                const double a = (0.05 * weight - fPrev) / (f - fPrev);
+            if (a >= 0) {
                 y.resize(kN);
                 for (int i = 0; i < kN - 1; ++i) y[i] = prev[i] + a * (cur[i] - prev[i]);
                 const double tc = s.getTime() - (1 - a) * sim.getControlInterval();
@@ -215,7 +232,6 @@ public:
                 return controllers::MonitorVerdict::kStop;
             }
             prev = std::move(cur);
-            fPrev = f;
             return controllers::MonitorVerdict::kContinue;
         };
         const controllers::RolloutResult r = controllers::runRollout(sim, *human, nullptr, ro, onStep);

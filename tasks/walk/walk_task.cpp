@@ -84,8 +84,10 @@ model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task) {
     return mc;
 }
 
-WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
-    WalkTaskConfig c;
+namespace {
+
+// [env] of a config file over `c` (a file without it leaves `c`).
+WalkTaskConfig readWalkTaskConfigFile(const std::string& path, WalkTaskConfig c) {
     if (path.empty()) return c;
     toml::table root = parseTomlFile(path);
     if (const toml::table* env = root["env"].as_table()) {
@@ -95,11 +97,14 @@ WalkTaskConfig loadWalkTaskConfig(const std::string& path) {
     return c;
 }
 
+}  // namespace
+
+WalkTaskConfig loadWalkTaskConfig(const std::string& path) { return readWalkTaskConfigFile(path, {}); }
+
 WalkTaskConfig loadTrainedWalkTaskConfig(const std::string& path) {
-    WalkTaskConfig c = loadWalkTaskConfig(path);
-    const toml::table root = parseTomlFile(path);
-    if (!root["env"]["human_profile"]) c.human_profile = model::HumanProfile::Paper;
-    return c;
+    WalkTaskConfig c;
+    c.human_profile = model::HumanProfile::Paper;  // what a config without the key was trained on
+    return readWalkTaskConfigFile(path, c);
 }
 
 namespace {

@@ -10,6 +10,7 @@
 
 #include "config/input_error.h"
 #include "config/strict_toml.h"
+#include "controllers/control_step.h"
 #include "controllers/pd_gains.h"
 #include "model/physiological_actuation.h"
 #include "model/simulation.h"
@@ -234,11 +235,20 @@ BOOST_AUTO_TEST_CASE(snapshots_branch_with_the_reflex_history) {
     sys->getCoordinateValues(s0, q0.data());
     const auto gains = controllers::defaultPdGains();
     for (int i = 0; i < model::HumanExoSystem::kNumActuated; ++i) cmd[i] = {q0[i], 0, gains.kp[i], gains.kd[i], 0, 1e4};
+    // The commands through the one control step, as every rollout sets them.
+    struct HeldCommands : controllers::HumanController {
+        const std::vector<model::JointCommand>& held;
+        explicit HeldCommands(const std::vector<model::JointCommand>& c) : held(c) {}
+        void reset(const model::HumanExoSystem&, const SimTK::State&) override {}
+        void compute(const model::HumanExoSystem&, const SimTK::State&, std::vector<model::JointCommand>& out) override {
+            out = held;
+        }
+    } person(cmd);
+    controllers::ControlStep step(sim, person);
     auto run = [&](int steps, int varyAt) {
         for (int k = 0; k < steps; ++k) {
             if (k == varyAt) cmd[0].q_target += 0.2;
-            sys->setJointCommands(sim.updCommandState(), cmd);
-            BOOST_REQUIRE(sim.step() == model::StepStatus::Ok);
+            BOOST_REQUIRE(!step.advance().diverged);
         }
     };
     run(30, -1);
