@@ -69,14 +69,19 @@ ExportedPolicy ExportedPolicy::parse(const std::string& bytes, const std::string
   Cursor c(bytes, end, source);
   c.skip(8);
   const auto version = c.read<std::uint32_t>("version");
-  if (version != 1)
+  if (version != 1 && version != 2)
     throw c.error("version", "version " + std::to_string(version) +
-                                 " is not supported (this build reads version 1)");
+                                 " is not supported (this build reads versions 1 and 2)");
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + end, 8);
   if (fnv1a64(bytes.data(), end) != stored)
     throw c.error("checksum", "checksum mismatch: the file is corrupt or truncated");
   ExportedPolicy p;
+  if (version >= 2) {
+    p.m_trainingIteration = c.read<std::int64_t>("training_iteration");
+    if (p.m_trainingIteration < -1)
+      throw c.error("training_iteration", std::to_string(p.m_trainingIteration) + " (expected -1 or >= 0)");
+  }
   const auto n = c.read<std::uint32_t>("observation_size");
   const auto k = c.read<std::uint32_t>("action_size");
   const auto layers = c.read<std::uint32_t>("layer_count");

@@ -14,7 +14,8 @@ namespace exoguard::learning {
 
 /// Deterministic policy a = μ(õ), õ = clip((o − mean) ⊙ invStd, ±clip), μ a tanh MLP, all float32.
 ///
-/// File format, version 1 (little-endian): magic "EXGPOLCY", u32 version, u32 n (observation
+/// File format, version 2 (little-endian): magic "EXGPOLCY", u32 version, i64 training iteration
+/// (PPO iterations done when it was written, -1 if none; version 1 lacks this field), u32 n (observation
 /// size), u32 k (action size), u32 L (linear layers), u32 sizes[L+1] (n, hidden…, k),
 /// f32 mean[n], f32 invStd[n], f32 clip, f32 θ (per layer: W column-major, then b),
 /// f32 logStd[k] (σ of training, for information), u64 FNV-1a checksum of all preceding bytes.
@@ -34,6 +35,9 @@ class ExportedPolicy {
   int getActionSize() const { return m_sizes.back(); }
   const std::vector<int>& getLayerSizes() const { return m_sizes; }
   const Eigen::VectorXf& getLogStd() const { return m_logStd; }
+  /// PPO iterations done when the policy was written: what a training schedule (a walker's servo
+  /// gains) is read at. -1: unknown (a version 1 file) or no training history.
+  std::int64_t getTrainingIteration() const { return m_trainingIteration; }
 
   /// a = μ(õ(o)). `observation` (n) and `action` (k) are caller buffers; no heap allocation.
   /// Not thread-safe (uses internal work buffers).
@@ -45,6 +49,7 @@ class ExportedPolicy {
   std::vector<int> m_sizes;
   Eigen::VectorXf m_mean, m_invStd;
   float m_clip = 0;
+  std::int64_t m_trainingIteration = -1;
   Eigen::VectorXf m_theta;
   std::vector<Eigen::Index> m_offsets;
   Eigen::VectorXf m_logStd;

@@ -5,6 +5,8 @@
 
 #include <cfloat>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace exoguard::learning {
 namespace {
@@ -19,11 +21,16 @@ void putFloats(std::string& s, const Eigen::VectorXf& v) {
 
 template <class Scalar>
 std::string encodeExportedPolicy(const GaussianPolicy<Scalar>& policy,
-                                 const RunningNormalizer* normalizer) {
+                                 const RunningNormalizer* normalizer,
+                                 std::int64_t trainingIteration) {
+  if (trainingIteration < -1)
+    throw std::invalid_argument("encodeExportedPolicy: training iteration " +
+                                std::to_string(trainingIteration) + " (expected -1 or >= 0)");
   const int n = policy.getObservationSize(), k = policy.getActionSize();
   const auto& sizes = policy.getMeanNetwork().getLayerSizes();
   std::string s = "EXGPOLCY";
-  put(s, std::uint32_t(1));
+  put(s, std::uint32_t(2));
+  put(s, std::int64_t(trainingIteration));
   put(s, std::uint32_t(n));
   put(s, std::uint32_t(k));
   put(s, std::uint32_t(sizes.size() - 1));
@@ -45,15 +52,17 @@ std::string encodeExportedPolicy(const GaussianPolicy<Scalar>& policy,
 
 template <class Scalar>
 void writeExportedPolicy(const GaussianPolicy<Scalar>& policy, const RunningNormalizer* normalizer,
-                         const std::filesystem::path& path) {
-  writeFileAtomically(path, encodeExportedPolicy(policy, normalizer));
+                         const std::filesystem::path& path, std::int64_t trainingIteration) {
+  writeFileAtomically(path, encodeExportedPolicy(policy, normalizer, trainingIteration));
 }
 
-template std::string encodeExportedPolicy<float>(const GaussianPolicy<float>&, const RunningNormalizer*);
-template std::string encodeExportedPolicy<double>(const GaussianPolicy<double>&, const RunningNormalizer*);
+template std::string encodeExportedPolicy<float>(const GaussianPolicy<float>&, const RunningNormalizer*,
+                                                 std::int64_t);
+template std::string encodeExportedPolicy<double>(const GaussianPolicy<double>&, const RunningNormalizer*,
+                                                  std::int64_t);
 template void writeExportedPolicy<float>(const GaussianPolicy<float>&, const RunningNormalizer*,
-                                         const std::filesystem::path&);
+                                         const std::filesystem::path&, std::int64_t);
 template void writeExportedPolicy<double>(const GaussianPolicy<double>&, const RunningNormalizer*,
-                                          const std::filesystem::path&);
+                                          const std::filesystem::path&, std::int64_t);
 
 }  // namespace exoguard::learning

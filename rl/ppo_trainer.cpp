@@ -254,7 +254,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
   void writeExport() const {
     const RunningNormalizer normalizer = policyNormalizer();
     writeExportedPolicy(m_policy, m_config.normalizeObservations ? &normalizer : nullptr,
-                        PpoTrainer::getExportedPolicyPath(m_options.outputDir));
+                        PpoTrainer::getExportedPolicyPath(m_options.outputDir), m_iteration);
   }
 
   // Layout of one rank's message: T, then the value network's inputs (õ, n×T; with m privileged

@@ -11,7 +11,7 @@ weight 0 and the output bias (TAU_0, TAU_1) N m, in the order of HumanExoSystem:
 off_probability to 0.4 times it. The gate, clamp and delays are the device's own, so
 `exoguard stability --device DST_DIR` scores the constant torques behind the same gate.
 
-Sagittal devices only (two actuators). Writes learning/exported_policy.h's format, version 1.
+Sagittal devices only (two actuators). Writes rl/exported_policy.h's format in the version of the policy it starts from.
 """
 import os
 import re

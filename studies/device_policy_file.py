@@ -42,11 +42,13 @@ def read_policy(device_dir: str, tool: str) -> Policy:
         sys.exit(f"{tool}: {path}: {e}")
     if b[:8] != b"EXGPOLCY" or len(b) < 32:
         sys.exit(f"{tool}: {path}: field 'magic': not an exported policy file")
-    version, n, k, layers = struct.unpack_from("<4I", b, 8)
-    if version != 1:
-        sys.exit(f"{tool}: {path}: field 'version': {version}, expected 1")
-    sizes = struct.unpack_from(f"<{layers + 1}I", b, 24)
-    head_end = 24 + 4 * (layers + 1) + 8 * n + 4  # header, sizes, mean, invStd, clip
+    (version,) = struct.unpack_from("<I", b, 8)
+    if version not in (1, 2):
+        sys.exit(f"{tool}: {path}: field 'version': {version}, expected 1 or 2")
+    at = 12 if version == 1 else 20  # version 2 holds the training iteration (i64) after the version
+    n, k, layers = struct.unpack_from("<3I", b, at)
+    sizes = struct.unpack_from(f"<{layers + 1}I", b, at + 12)
+    head_end = at + 12 + 4 * (layers + 1) + 8 * n + 4  # header, sizes, mean, invStd, clip
     count = sum(sizes[i] * sizes[i + 1] + sizes[i + 1] for i in range(layers))
     if head_end + 4 * count + 4 * k + 8 != len(b):
         sys.exit(f"{tool}: {path}: {len(b)} bytes, expected {head_end + 4 * count + 4 * k + 8} for sizes {sizes}")

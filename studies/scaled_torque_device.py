@@ -8,7 +8,7 @@ DST_DIR gets SRC's device.toml, predictor and train_config.toml, and a policy.ex
 layer (weights and bias) is multiplied by SCALE (in (0, 1]), so the mean action, the torques the
 device commands before the ±torque_limit clamp, is SCALE times SRC's; the log-std is kept. The
 gate, clamp and delays are the device's own, so `exoguard stability --device DST_DIR` scores the
-scaled policy behind the same gate. Writes learning/exported_policy.h's format, version 1.
+scaled policy behind the same gate. Writes rl/exported_policy.h's format in the version of the policy it starts from.
 """
 import os
 import sys

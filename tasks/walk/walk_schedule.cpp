@@ -23,6 +23,17 @@ double ScheduledValue::at(long long it) const {
     return points.back().second;
 }
 
+long long WalkSchedule::endIteration() const {
+    long long end = 0;
+    const auto last = [&](const ScheduledValue& v) {
+        if (!v.points.empty()) end = std::max(end, v.points.back().first);
+    };
+    last(k_q);
+    last(target_lead);
+    for (const auto& [name, value] : pd_gain_scale) last(value);
+    return end;
+}
+
 WalkTaskConfig WalkSchedule::apply(const WalkTaskConfig& base, long long it) const {
     WalkTaskConfig c = base;
     if (!k_q.points.empty()) c.k_q = k_q.at(it);

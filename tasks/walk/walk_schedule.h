@@ -30,6 +30,8 @@ struct WalkSchedule {
     /// pd_gain_scale's for that coordinate).
     std::vector<std::pair<std::string, ScheduledValue>> pd_gain_scale;
     bool empty() const { return k_q.points.empty() && target_lead.points.empty() && pd_gain_scale.empty(); }
+    /// The last point's iteration over all series: from there on every value is constant.
+    long long endIteration() const;
     /// `base` with the scheduled values of `iteration`.
     WalkTaskConfig apply(const WalkTaskConfig& base, long long iteration) const;
 };

@@ -70,6 +70,28 @@ int main() {
   } catch (const std::runtime_error& e) {
     check(std::string(e.what()).find("'bad.exgp'") != std::string::npos, "error names the file");
   }
+  // Version 2: the same policy with the training iteration after the version field.
+  std::string v2 = "EXGPOLCY";
+  put<std::uint32_t>(v2, 2);
+  put<std::int64_t>(v2, 1234);
+  v2.append(s, 12, s.size() - 12 - 8);
+  put(v2, fnv1a64(v2));
+  const ExportedPolicy p2 = ExportedPolicy::parse(v2, "v2");
+  check(p.getTrainingIteration() == -1, "version 1 has no training iteration");
+  check(p2.getTrainingIteration() == 1234, "version 2 training iteration");
+  float a2 = 0;
+  p2.calcAction(o, &a2);
+  check(std::abs(a2 - expected) < 1e-6, "version 2 action by hand");
+  std::string v3 = v2;
+  v3[8] = 3;
+  v3.resize(v3.size() - 8);
+  put(v3, fnv1a64(v3));
+  try {
+    ExportedPolicy::parse(v3, "v3.exgp");
+    check(false, "version 3 accepted");
+  } catch (const std::runtime_error& e) {
+    check(std::string(e.what()).find("'version'") != std::string::npos, "error names the version field");
+  }
   std::printf("%s (%d failures)\n", failures ? "FAILED" : "passed", failures);
   return failures ? 1 : 0;
 }

@@ -30,6 +30,7 @@ set_tests_properties(tasks_cartpole_learning_2ranks PROPERTIES LABELS integratio
 # The walking task.
 exoguard_add_test(tasks_walk_task SOURCES test_walk_task.cpp LABELS unit DEPS exoguard::tasks_walk)
 exoguard_add_test(tasks_walk_curriculum SOURCES test_walk_curriculum.cpp LABELS unit DEPS exoguard::tasks_walk)
+exoguard_add_test(tasks_walk_schedule SOURCES test_walk_schedule.cpp LABELS unit DEPS exoguard::tasks_walk)
 
 # The recovery device: torque clamp, gate, zero policy, determinism, config.
 exoguard_add_test(tasks_recovery SOURCES test_recovery.cpp LABELS unit
