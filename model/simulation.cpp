@@ -72,6 +72,7 @@ void Simulation::initialize(const State& state) {
     if (m_stepper) m_stepper->initialize(state);
     else m_integrator->initialize(state);
     m_divergence.clear();
+    m_assist = SpatialVec(Vec3(0), Vec3(0));  // a new run starts without the last run's assistant
 }
 
 StepStatus Simulation::step() {

@@ -46,7 +46,7 @@ public:
     void setPushes(std::vector<Push> pushes) { m_pushes = std::move(pushes); }
     const std::vector<Push>& getPushes() const { return m_pushes; }
     /// An extra pelvis wrench (torque, force) in G added to the pushes, held until changed: the
-    /// fading "virtual assistant" of a training curriculum. Zero unless set.
+    /// fading "virtual assistant" of a training curriculum. Zero unless set; initialize() clears it.
     void setPelvisAssist(const SimTK::SpatialVec& wrench_G) { m_assist = wrench_G; }
 
     Snapshot saveSnapshot() const;

@@ -191,6 +191,9 @@ class TrainerImpl final : public PpoTrainer::Impl {
         }
       });
       if (std::isfinite(row.meanReturn)) summary.lastMeanReturn = row.meanReturn;
+      // Before the checkpoint: what the hook records for the next iteration (a curriculum's level)
+      // is in place whenever the checkpoint exists, so a run killed right after it resumes with it.
+      if (m_options.onIterationEnd) m_options.onIterationEnd(row);
       if (m_iteration % m_config.checkpointEvery == 0 || m_iteration == totalIterations) {
         saveCheckpoint();
         onRoot([&] {
@@ -210,7 +213,6 @@ class TrainerImpl final : public PpoTrainer::Impl {
           }
         });
       }
-      if (m_options.onIterationEnd) m_options.onIterationEnd(row);
     }
     std::vector<double> last{summary.lastMeanReturn};
     m_mpi.broadcastFromRoot(last);

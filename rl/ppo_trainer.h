@@ -30,7 +30,8 @@ struct TrainerOptions {
   StartMode start = StartMode::kFresh;
   ProgressOutput progress = ProgressOutput::kTerminal;
   std::string title = "PPO";        ///< figure title
-  /// Called on every rank after each iteration (after its checkpoint, if one was written).
+  /// Called on every rank after each iteration, before its checkpoint (if one is written), so
+  /// that state the hook keeps in files for the next iteration exists whenever the checkpoint does.
   /// The row is complete on rank 0; other ranks see iteration and samples only.
   std::function<void(const IterationLog&)> onIterationEnd;
   /// The task's left/right mirror of a raw observation and of an action, for

@@ -111,7 +111,9 @@ void CurriculumHistory::append(std::int64_t iteration, const WalkCurriculumLevel
     {
         std::ofstream out(tmp);
         out << "iteration,assist,push_scale\n";
-        for (const Row& r : rows) out << fmt::format("{},{:.6g},{:.6g}\n", r.iteration, r.level.assist, r.level.push_scale);
+        // Shortest round-trip digits: a resumed run must read back the level it left, bit for bit
+        // (0.7200000000000003 read as 0.72 gave another assistant and other rollouts).
+        for (const Row& r : rows) out << fmt::format("{},{},{}\n", r.iteration, r.level.assist, r.level.push_scale);
     }
     std::filesystem::rename(tmp, m_path);
 }

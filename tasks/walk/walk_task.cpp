@@ -408,6 +408,10 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
             const SimTK::State& now = m_sim->getState();
             m_sim->setPelvisAssist(calcAssistWrench(m_curriculum, assist, *m_system, now,
                                                     m_reference->sample(m_task->clipTime(now))));
+        } else {
+            // The assistant is gone (the level reached 0, perhaps in the middle of an episode that
+            // began at 0.01): its last wrench must not stay applied.
+            m_sim->setPelvisAssist(SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
         }
         const controllers::StepReport& report = controlStep.advance();
         if (report.diverged) {

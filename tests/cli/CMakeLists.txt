@@ -41,6 +41,23 @@ add_test(NAME cli_train_walk_resume_on_other_ranks_exits_2
   COMMAND sh -c "rm -rf cli_resume_out; \"$1\" train walk --config \"$2\" --out cli_resume_out > r1.txt 2>&1 || { cat r1.txt; exit 1; }; test -s cli_resume_out/checkpoint.bin || exit 1; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --resume --out cli_resume_out > r2.txt 2>&1; rc=$?; if test $rc -ne 2; then cat r2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q \"exoguard: error: checkpoint.*field 'rank_count'\" r2.txt || { cat r2.txt; exit 1; }"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_train_walk_resume_on_other_ranks_exits_2 PROPERTIES LABELS unit TIMEOUT 300)
+# Kill-and-resume is bit-identical: walk and recovery training killed with SIGKILL at 5 random
+# iterations each (after the first checkpoint) and resumed end with the unbroken run's policy, log
+# and curriculum; the walker also on 2 ranks.
+set(KILL_RESUME ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh)
+add_test(NAME cli_train_walk_kill_resume_bit_identical
+  COMMAND ${KILL_RESUME} 1 ${MPIEXEC_EXECUTABLE} ${EXO} random:5:2:9 -- walk
+          --config ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_resume.toml)
+set_tests_properties(cli_train_walk_kill_resume_bit_identical PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME cli_train_walk_kill_resume_bit_identical_2ranks
+  COMMAND ${KILL_RESUME} 2 ${MPIEXEC_EXECUTABLE} ${EXO} random:5:2:9 -- walk
+          --config ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_resume.toml)
+set_tests_properties(cli_train_walk_kill_resume_bit_identical_2ranks PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME cli_train_recovery_kill_resume_bit_identical
+  COMMAND ${KILL_RESUME} 1 ${MPIEXEC_EXECUTABLE} ${EXO} random:5:2:6 -- recovery --sensors imu+encoder
+          --actuation sagittal --walk ${PROJECT_SOURCE_DIR}/tests/data/interim_walker
+          --config ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_resume.toml)
+set_tests_properties(cli_train_recovery_kill_resume_bit_identical PROPERTIES LABELS unit TIMEOUT 300)
 # Refused starts are bad input (exit 2) and leave no output directory: --resume without a
 # checkpoint, and [ppo] asymmetric_critic on the walking task, which has no privileged critic inputs.
 add_test(NAME cli_train_refused_starts_exit_2

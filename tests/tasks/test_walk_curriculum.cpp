@@ -174,6 +174,11 @@ BOOST_AUTO_TEST_CASE(history_gives_the_level_of_the_checkpoint_iteration) {
     BOOST_CHECK_CLOSE(h.levelAt(100, start).assist, 0.9, 1e-9);
     BOOST_CHECK_CLOSE(h.levelAt(100, start).push_scale, 0.25, 1e-9);
     BOOST_CHECK_CLOSE(h.levelAt(5, start).assist, 0.5, 1e-9);
+    // Levels come back bit for bit: a resumed run must continue with the level it left.
+    const double odd = 0.72 + 3e-16, tiny = 1.0 / 3.0 * 1e-7;
+    h.append(7, {odd, tiny});
+    BOOST_CHECK_EQUAL(h.levelAt(7, start).assist, odd);
+    BOOST_CHECK_EQUAL(h.levelAt(7, start).push_scale, tiny);
     dir.write("bad.csv", "iteration,assist,push_scale\n1,x,0\n");
     BOOST_CHECK_THROW(CurriculumHistory(dir.path() / "bad.csv").levelAt(1, start), std::runtime_error);
 }

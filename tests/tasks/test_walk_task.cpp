@@ -4,6 +4,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include "tasks/walk/walk_task.h"
+#include "tasks/walk/walk_curriculum.h"
+#include "model/human_profile.h"
 #include "config/input_error.h"
 #include "model/sensors.h"
 #include "model/simulation.h"
@@ -411,4 +413,44 @@ BOOST_AUTO_TEST_CASE(the_phase_rate_action_moves_the_reference_clock) {
     BOOST_TEST(m[23] == a[23]);
     BOOST_TEST((mirrorWalkAction(m) - a).norm() == 0.0);
     BOOST_CHECK_THROW(mirrorWalkAction(Eigen::VectorXd::Zero(25)), std::invalid_argument);
+}
+
+// A trainer reuses its envs across episodes and a resumed run builds them anew: both must give the
+// same episode for a seed, or kill-and-resume cannot be bit-identical. The env that ran another
+// episode first (with a push, the assistant and a fall) must carry nothing of it over.
+BOOST_AUTO_TEST_CASE(a_reused_env_gives_a_fresh_envs_episode_bit_for_bit) {
+    for (const char* profile : {"paper", "young"}) {
+        BOOST_TEST_CONTEXT("profile " << profile) {
+            WalkTaskConfig c;
+            c.human_profile = model::parseHumanProfile(profile, "test");
+            c.first_push_min = 0.05;
+            c.first_push_max = 0.10;
+            c.push_max = 400;
+            WalkCurriculumConfig curriculum;
+            curriculum.enabled = true;
+            auto level = std::make_shared<WalkCurriculumLevel>(WalkCurriculumLevel{0.5, 1.0});
+            WalkEnv fresh(c, curriculum, level), reused(c, curriculum, level);
+            std::mt19937_64 rng(5);
+            std::normal_distribution<double> noise(0.0, 0.3);
+            reused.reset(3);
+            for (int k = 0; k < 40; ++k) {
+                Eigen::VectorXd a(kWalkActionSize);
+                for (int i = 0; i < a.size(); ++i) a[i] = noise(rng);
+                if (reused.step(a).end != StepEnd::kContinue) break;
+            }
+            // The level then falls to 0, as a curriculum's does: the assistant's last wrench must
+            // not stay applied in the reused env.
+            *level = WalkCurriculumLevel{0.0, 1.0};
+            BOOST_CHECK(fresh.reset(42) == reused.reset(42));
+            for (int k = 0; k < 20; ++k) {
+                const Eigen::VectorXd a = Eigen::VectorXd::Constant(kWalkActionSize, 0.02 * (k % 5) - 0.04);
+                const StepResult rf = fresh.step(a), rr = reused.step(a);
+                BOOST_TEST_INFO("step " << k);
+                BOOST_CHECK(rf.observation == rr.observation);
+                BOOST_CHECK_EQUAL(rf.reward, rr.reward);
+                BOOST_CHECK(rf.end == rr.end);
+                if (rf.end != StepEnd::kContinue) break;
+            }
+        }
+    }
 }
