@@ -81,7 +81,7 @@ Runner addTrainRecoveryCommand(CLI::App& train, const std::string& commandLine) 
                     "Sample budget of the run, all ranks: overrides [training] total_samples of --config (one "
                     "config serves runs of several lengths, e.g. the design suite's devices); recorded in "
                     "metadata.json")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(std::int64_t(1), std::int64_t(1000000000000)));  // a readable range, not DBL_MAX
     return [f]() {
         // Check all input before training or writing anything.
         model::parseSensorSet(f->sensors, "--sensors");

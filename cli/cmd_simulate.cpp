@@ -1,4 +1,5 @@
 // exoguard simulate: one rollout of the person (and device), with pushes.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -204,11 +205,15 @@ Runner addSimulateCommand(CLI::App& app) {
         } else {
             fmt::print("simulated {:.3f} s in {:.2f} s wall ({:.1f}x real time)\n", r.sim_seconds, r.wall_seconds,
                        r.sim_seconds / std::max(r.wall_seconds, 1e-9));
-            if (r.fell) fmt::print("fell at {:.3f} s: {}\n", r.fall_time, r.fall_reason);
+            if (r.diverged) fmt::print("the simulation diverged at {:.3f} s: {}\n", r.sim_seconds, r.divergence);
+            else if (r.fell) fmt::print("fell at {:.3f} s: {}\n", r.fall_time, r.fall_reason);
             else fmt::print("did not fall\n");
-            if (r.diverged) fmt::print("simulation diverged: {}\n", r.divergence);
-            for (std::size_t k = 0; k < r.com_velocity_change.size(); ++k)
-                fmt::print("push {}: COM velocity change {:.3f} m/s\n", k + 1, r.com_velocity_change[k]);
+            for (std::size_t k = 0; k < r.com_velocity_change.size(); ++k) {
+                if (std::isfinite(r.com_velocity_change[k]))
+                    fmt::print("push {}: COM velocity change {:.3f} m/s\n", k + 1, r.com_velocity_change[k]);
+                else
+                    fmt::print("push {}: COM velocity change not measured (the run ended before it)\n", k + 1);
+            }
             fmt::print("max constraint violation {:.2e} m, max exo torque {:.2f} N m\n", r.max_constraint_violation,
                        r.max_exo_torque);
             if (exo)
@@ -216,7 +221,12 @@ Runner addSimulateCommand(CLI::App& app) {
                     fmt::print("device on from {:.3f} s to {}\n", t0 + iv.on,
                                iv.off < 0 ? std::string("the end") : fmt::format("{:.3f} s", t0 + iv.off));
         }
-        return r.diverged ? 3 : 0;
+        if (r.diverged) {
+            std::cerr << fmt::format("exoguard simulate: the simulation diverged at t = {:.3f} s: {} (exit {})\n",
+                                     r.sim_seconds, r.divergence, kExitDiverged);
+            return kExitDiverged;
+        }
+        return 0;
     };
 }
 

@@ -74,6 +74,7 @@ Runner addStabilityCommand(CLI::App& app) {
             o.threads = defaultThreadsPerRank(validation::isLaunchedWithSeveralRanks() ? learning::MpiContext::get().getSize() : 1);
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks
+        validation::checkRegionOptions(o, "--");  // bad input before any loading, naming the flag
         auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy, f->profile.get()));
         std::shared_ptr<const learning::RecoveryDevice> device;
         if (f->device != "none")

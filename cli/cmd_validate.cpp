@@ -277,11 +277,7 @@ Runner addValidateCommand(CLI::App& app) {
             throw InputError(fmt::format("--trials = {}: expected 1..20", f->trials));
         if (ex.torque_trials < 1 || ex.torque_trials > 10000)
             throw InputError(fmt::format("--torque-trials = {}: expected 1..10000", ex.torque_trials));
-        try {
-            validation::checkRegionOptions(ex.region);  // bad input before any work, not a failed check
-        } catch (const InputError& e) {
-            throw InputError(fmt::format("--stability-* options: {}", e.what()));
-        }
+        validation::checkRegionOptions(ex.region, "--stability-");  // bad input before any work, not a failed check
         const auto experiments = validation::makeExperimentSuites(ex);
         if (!f->motion.empty()) {
             opt.motion = f->motion;

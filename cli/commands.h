@@ -8,6 +8,11 @@
 
 namespace exoguard::cli {
 
+/// Exit statuses of every command (README.md, "The command line"): 0 done, 1 a validation check
+/// failed, 2 bad input, 3 an internal error, 4 the simulation diverged (its time and the
+/// integrator's reason are printed; the run's outputs say so).
+constexpr int kExitDiverged = 4;
+
 using Runner = std::function<int()>;
 
 Runner addModelCommand(CLI::App& app);

@@ -321,21 +321,29 @@ nlohmann::ordered_json RegionExperimentResult::toJson() const {
   return j;
 }
 
-void checkRegionOptions(const RegionExperimentOptions& o) {
+void checkRegionOptions(const RegionExperimentOptions& o, const std::string& flagPrefix) {
+  // The flag of a field (--ladder-step) or, without a prefix, its name in words (ladder step).
+  const auto name = [&](const std::string& flag, const std::string& words) {
+    return flagPrefix.empty() ? words : flagPrefix + flag;
+  };
   if (o.directions < 3 || o.directions > 3600)
-    throw InputError(fmt::format("directions = {}: expected 3..3600", o.directions));
-  if (o.threads < 1 || o.threads > 64) throw InputError(fmt::format("threads = {}: expected 1..64", o.threads));
+    throw InputError(fmt::format("{} = {}: expected 3..3600", name("directions", "directions"), o.directions));
+  if (o.threads < 1 || o.threads > 64)
+    throw InputError(fmt::format("{} = {}: expected 1..64", name("threads", "threads"), o.threads));
   if (!(o.push_duration > 0 && o.push_duration <= 1))
-    throw InputError(fmt::format("push duration = {} s: expected (0, 1] s", o.push_duration));
-  if (!(o.settle > 0 && o.settle <= 60)) throw InputError(fmt::format("settle = {} s: expected (0, 60] s", o.settle));
-  if (!(o.resolution_N > 0)) throw InputError(fmt::format("resolution = {} N: expected > 0 N", o.resolution_N));
+    throw InputError(fmt::format("{} = {} s: expected (0, 1] s",
+                                 flagPrefix == "--" ? "--duration" : name("duration", "push duration"), o.push_duration));
+  if (!(o.settle > 0 && o.settle <= 60))
+    throw InputError(fmt::format("{} = {} s: expected (0, 60] s", name("settle", "settle"), o.settle));
+  if (!(o.resolution_N > 0))
+    throw InputError(fmt::format("{} = {} N: expected > 0 N", name("resolution", "resolution"), o.resolution_N));
   if (!(o.max_magnitude_N > o.resolution_N && o.max_magnitude_N <= 1e5))
-    throw InputError(fmt::format("max magnitude = {} N: expected more than the resolution ({} N) and <= 1e5 N",
-                                 o.max_magnitude_N, o.resolution_N));
+    throw InputError(fmt::format("{} = {} N: expected more than the resolution ({} N) and <= 1e5 N",
+                                 name("max", "max magnitude"), o.max_magnitude_N, o.resolution_N));
   if (!(o.ladder_step_N == 0 || (o.ladder_step_N >= o.resolution_N && o.ladder_step_N <= o.max_magnitude_N)))
-    throw InputError(fmt::format("ladder step = {} N: expected 0 (bisection) or between the resolution ({} N) and the "
+    throw InputError(fmt::format("{} = {} N: expected 0 (bisection) or between the resolution ({} N) and the "
                                  "max magnitude ({} N)",
-                                 o.ladder_step_N, o.resolution_N, o.max_magnitude_N));
+                                 name("ladder-step", "ladder step"), o.ladder_step_N, o.resolution_N, o.max_magnitude_N));
 }
 
 RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, const RegionExperimentOptions& o) {

@@ -170,8 +170,11 @@ struct RegionExperimentResult {
   nlohmann::ordered_json toJson() const;
 };
 
+/// @param flagPrefix  how the command line spells the options, so that a message names the user's
+///                    flag: "--" (exoguard stability: --directions), "--stability-" (validate);
+///                    empty: the field names (directions, ladder step).
 /// @throws InputError naming the option, its value and the expected range, before any simulation.
-void checkRegionOptions(const RegionExperimentOptions& options);
+void checkRegionOptions(const RegionExperimentOptions& options, const std::string& flagPrefix = "");
 
 /// Checks the options (InputError naming the field), finds the onset, verifies that the unpushed
 /// walker stays up for the settle time (InputError otherwise: the region would be empty by

@@ -110,6 +110,19 @@ StepStatus Simulation::step() {
         m_divergence = fmt::format("state became non-finite at t = {:.4f} s", t1);
         return StepStatus::Diverged;
     }
+    // A finite state can have blown up all the same: the explicit step at 2 ms threw the pelvis
+    // 7.9 km below the floor in 14 ms, which the fall detector then called a fall. No part of a
+    // person moves at kMaxSpeed m/s or turns at kMaxSpeed rad/s (80 turns a second).
+    constexpr double kMaxSpeed = 500.0;
+    const Vector& u = after.getU();
+    for (int i = 0; i < u.size(); ++i)
+        if (std::abs(u[i]) > kMaxSpeed) {
+            m_divergence = fmt::format("the integration blew up at t = {:.4f} s: generalized speed {} is {:.3g} "
+                                       "(beyond {} m/s or rad/s); a smaller --substep or implicit_damping_euler "
+                                       "integrates it",
+                                       t1, i, u[i], kMaxSpeed);
+            return StepStatus::Diverged;
+        }
     ++m_steps;
     return StepStatus::Ok;
 }

@@ -56,6 +56,11 @@ std::string encodeCheckpoint(const TrainingCheckpoint& c) {
   for (std::size_t r = 0; r < c.rolloutRngStates.size(); ++r)
     w.writeBytes("rng.rollout." + std::to_string(r), c.rolloutRngStates[r]);
   w.writeBytes("config", c.configToml);
+  if (!c.envStates.empty() && c.envStates.size() != c.rolloutRngStates.size())
+    throw std::invalid_argument("encodeCheckpoint: " + std::to_string(c.envStates.size()) + " env states for " +
+                                std::to_string(c.rolloutRngStates.size()) + " ranks");
+  for (std::size_t r = 0; r < c.rolloutRngStates.size(); ++r)
+    w.writeBytes("env.rank." + std::to_string(r), c.envStates.empty() ? std::string() : c.envStates[r]);
   return w.finish();
 }
 
@@ -97,6 +102,8 @@ TrainingCheckpoint decodeCheckpoint(std::string bytes, const std::string& source
   for (int k = 0; k < c.rankCount; ++k)
     c.rolloutRngStates.push_back(r.readBytes("rng.rollout." + std::to_string(k)));
   c.configToml = r.readBytes("config");
+  for (int k = 0; k < c.rankCount; ++k)
+    c.envStates.push_back(r.getVersion() >= 4 ? r.readBytes("env.rank." + std::to_string(k)) : std::string());
   r.expectEnd();
   return c;
 }

@@ -38,12 +38,16 @@ struct TrainingCheckpoint {
   std::string updateRngState;                 ///< minibatch shuffling RNG (std::mt19937_64 text)
   std::vector<std::string> rolloutRngStates;  ///< one per rank, rank order
   std::string configToml;                     ///< formatPpoConfig() of the run, for the record
+  /// One per rank, rank order: Environment::getResumeState() of the rank's env (version ≥ 4; an
+  /// older file reads as empty states). Empty when the encoder is given none.
+  std::vector<std::string> envStates;
 };
 
 /// Current format version of checkpoint files.
 /// 2 adds "adam.rate" (the adaptive learning rate); 3 adds "critic_observation_size" (the
-/// asymmetric critic). Version-1 and -2 files still load.
-constexpr std::uint32_t kCheckpointVersion = 3;
+/// asymmetric critic); 4 adds "env.rank.K" (what each rank's env keeps across episodes, e.g. a
+/// bank of starts). Version-1 to -3 files still load.
+constexpr std::uint32_t kCheckpointVersion = 4;
 
 /// Bytes of a checkpoint: magic "EXGCKPT\n", u32 version, named fields (binary_io.h), checksum.
 std::string encodeCheckpoint(const TrainingCheckpoint& checkpoint);

@@ -1,6 +1,8 @@
 // The environment interface that PPO trains against: reset with a seed, step, sizes.
 #pragma once
 
+#include <stdexcept>
+#include <string>
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -54,6 +56,19 @@ class Environment {
   /// last reset() or step() returned (for an episode end, the final state, used for bootstrapping).
   /// Called at most once per reset() and step(). The default has none.
   virtual Eigen::VectorXd getCriticObservation() const { return {}; }
+
+  /// What the env keeps from one episode to the next that its later episodes depend on (e.g. a
+  /// bank of stored starts), as bytes the trainer stores in each checkpoint, so that a resumed run
+  /// continues as the unbroken one would. Called at every checkpoint, after the iteration's
+  /// collection. The default (an env whose episodes depend on their seed alone) keeps nothing.
+  virtual std::string getResumeState() const { return {}; }
+  /// Rebuilds what getResumeState() described, on resume, before the first reset(). @throws
+  /// std::runtime_error for bytes this env did not write. The default accepts only empty bytes.
+  virtual void setResumeState(const std::string& state) {
+    if (!state.empty())
+      throw std::runtime_error("this environment keeps no state across episodes, but the checkpoint has " +
+                               std::to_string(state.size()) + " bytes of it (another task's checkpoint?)");
+  }
 };
 
 /// Builds the environment of one worker. `rank` is the MPI rank (0 without mpirun); factories

@@ -166,6 +166,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   }
   std::vector<std::string> known;
   for (const auto& k : sections) known.push_back("[" + k + "]");
+  for (const auto& k : otherSections) known.push_back("[" + k + "]");  // the task's, e.g. [env], [curriculum]
   top.finish(known);
   validatePpoConfig(c, source);
   return c;

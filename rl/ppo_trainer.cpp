@@ -457,7 +457,8 @@ class TrainerImpl final : public PpoTrainer::Impl {
 
   void saveCheckpoint() {
     const auto rngStates = m_mpi.gatherToRoot(rngToString(m_rolloutRng));
-    onRoot([&] { writeCheckpointOnRoot(rngStates); });
+    const auto envStates = m_mpi.gatherToRoot(m_env->getResumeState());
+    onRoot([&] { writeCheckpointOnRoot(rngStates, envStates); });
   }
 
   void writeFigure() const {
@@ -500,7 +501,8 @@ class TrainerImpl final : public PpoTrainer::Impl {
     if (!error.empty()) throw std::runtime_error("PpoTrainer: rank 0 failed: " + error);
   }
 
-  void writeCheckpointOnRoot(const std::vector<std::string>& rngStates) const {
+  void writeCheckpointOnRoot(const std::vector<std::string>& rngStates,
+                             const std::vector<std::string>& envStates) const {
     TrainingCheckpoint c;
     c.precision = m_config.precision;
     c.observationSize = m_policy.getObservationSize();
@@ -523,6 +525,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
     c.normalizerM2 = m_normalizer.getSumSquaredDeviations();
     c.updateRngState = rngToString(m_updateRng);
     c.rolloutRngStates = rngStates;
+    c.envStates = envStates;
     c.configToml = formatPpoConfig(m_config);
     writeCheckpoint(c, PpoTrainer::getCheckpointPath(m_options.outputDir));
   }
@@ -570,6 +573,16 @@ class TrainerImpl final : public PpoTrainer::Impl {
     rngFromString(m_updateRng, c.updateRngState, "rng.update", file);
     rngFromString(m_rolloutRng, c.rolloutRngStates.at(std::size_t(m_mpi.getRank())),
                   "rng.rollout." + std::to_string(m_mpi.getRank()), file);
+    // Every rank rebuilds its env's state; a failure on any stops all (no rank left in a collective).
+    std::string envError;
+    try {
+      m_env->setResumeState(c.envStates.at(std::size_t(m_mpi.getRank())));
+    } catch (const std::runtime_error& e) {
+      envError = fmt::format("checkpoint '{}': field 'env.rank.{}': {}", file, m_mpi.getRank(), e.what());
+    }
+    if (m_mpi.anyRank(!envError.empty()))
+      throw InputError(envError.empty() ? "another rank could not restore its env from the checkpoint (see rank 0)"
+                                        : envError);
     m_iteration = c.iteration;
     m_samplesDone = c.samplesDone;
     m_wallTime_s = c.wallTime_s;

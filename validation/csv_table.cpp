@@ -97,6 +97,7 @@ CsvTable CsvTable::parse(const std::string& text_in, const std::string& source, 
       t.m_columns[j].push_back(v);
     }
     ++t.m_num_rows;
+    t.m_row_lines.push_back(line_no);
   }
   if (!have_header) throw InputError(fmt::format("{}: no header row (the file is empty)", source));
   return t;

@@ -30,6 +30,8 @@ class CsvTable {
   const std::vector<double>& getColumn(const std::string& name) const;
   const std::vector<std::string>& getColumnNames() const { return m_names; }
   std::size_t getNumRows() const { return m_num_rows; }
+  /// The file's line number (from 1) of each data row, for messages about a row's values.
+  const std::vector<int>& getRowLines() const { return m_row_lines; }
   /// `# key = value` lines before the header (trimmed).
   const std::map<std::string, std::string>& getMetadata() const { return m_meta; }
   const std::string& getSource() const { return m_source; }
@@ -41,6 +43,7 @@ class CsvTable {
   std::vector<std::vector<double>> m_columns;
   std::map<std::string, std::string> m_meta;
   std::size_t m_num_rows = 0;
+  std::vector<int> m_row_lines;
 };
 
 /// Writes a CSV file with `# key = value` metadata lines (may be empty), a header and rows.

@@ -80,24 +80,33 @@ void checkVector(const Eigen::Matrix3Xd& m, int n, const std::string& source, co
 
 }  // namespace
 
-void checkGaitTrial(const GaitTrial& trial, const std::string& source) {
+void checkGaitTrial(const GaitTrial& trial, const std::string& source, const std::vector<int>& rowLines) {
   const int n = trial.getNumSamples();
+  // "line 305 (sample 303)" when the trial came from a file, else "sample 303".
+  const auto at = [&](int i) {
+    return static_cast<int>(rowLines.size()) == n ? fmt::format("line {} (sample {})", rowLines[i], i)
+                                                  : fmt::format("sample {}", i);
+  };
   if (n < 3) throw InputError(fmt::format("{}: field time: {} samples, expected at least 3", source, n));
   checkFinite(trial.time.transpose(), source, "time");
   if (!(trial.body_mass > 0) || !std::isfinite(trial.body_mass))
     throw InputError(fmt::format("{}: field body_mass: {} kg, expected a finite mass > 0 kg "
                                  "(hint: CSV files declare it as '# body_mass = 76.65')",
                                  source, trial.body_mass));
+  // Where time fails to increase first (a repeated or swapped row), before the rate: a repeated
+  // row shifts the mean step, and the first step would be blamed for it.
+  for (int i = 1; i < n; ++i)
+    if (!(trial.time(i) > trial.time(i - 1)))
+      throw InputError(fmt::format("{}: field time: {}: t = {} s after {} s, expected strictly increasing "
+                                   "(a repeated or out-of-order row?)",
+                                   source, at(i), trial.time(i), trial.time(i - 1)));
   const double dt = trial.getTimeStep();
-  if (!(dt > 0))
-    throw InputError(fmt::format("{}: field time: runs from {} s to {} s, expected strictly increasing", source,
-                                 trial.time(0), trial.time(n - 1)));
   for (int i = 1; i < n; ++i) {
     const double step = trial.time(i) - trial.time(i - 1);
     if (std::abs(step - dt) > 1e-6 * dt + 1e-12)
-      throw InputError(fmt::format("{}: field time: step {} s at sample {} (t = {} s) differs from the mean step "
+      throw InputError(fmt::format("{}: field time: step {} s at {} (t = {} s) differs from the mean step "
                                    "{} s; expected a fixed rate (resample first)",
-                                   source, step, i, trial.time(i), dt));
+                                   source, step, at(i), trial.time(i), dt));
   }
   for (const auto* map : {&trial.q, &trial.tau}) {
     const std::string what = map == &trial.q ? "q" : "tau";
@@ -121,8 +130,8 @@ void checkGaitTrial(const GaitTrial& trial, const std::string& source) {
                                      f.contact.size(), n));
       for (int i = 0; i < n; ++i)
         if (f.contact(i) != 0.0 && f.contact(i) != 1.0)
-          throw InputError(fmt::format("{}: field contact_{}: sample {} is {}, expected 0 or 1", source,
-                                       getSideSuffix(s), i, f.contact(i)));
+          throw InputError(fmt::format("{}: field contact_{}: {} is {}, expected 0 or 1", source,
+                                       getSideSuffix(s), at(i), f.contact(i)));
     }
   }
   for (const auto& vf : bodyVectorFields()) checkVector(trial.*(vf.member), n, source, vf.prefix);
@@ -191,7 +200,7 @@ GaitTrial readGaitTrialCsv(const std::filesystem::path& path) {
       throw InputError(fmt::format("{}: column '{}' is not a GaitTrial signal (see validation/gait_trial.h for "
                                    "the names; prefix user columns with 'x_' to have them ignored)",
                                    src, name));
-  checkGaitTrial(trial, src);
+  checkGaitTrial(trial, src, t.getRowLines());
   return trial;
 }
 

@@ -62,8 +62,10 @@ struct GaitTrial {
 
 /// Checks sizes, finiteness, the fixed rate (steps within 1e-6 relative), the mass and the
 /// coordinate names. @p source names the trial in messages (a file path or "retargeted clip").
+/// @param rowLines  the file line of each sample (CsvTable::getRowLines), so that a message about
+///                  a sample names its line; empty: samples are named by index only.
 /// @throws InputError naming the source, the field, the value and what was expected.
-void checkGaitTrial(const GaitTrial& trial, const std::string& source);
+void checkGaitTrial(const GaitTrial& trial, const std::string& source, const std::vector<int>& rowLines = {});
 
 /// CSV form: `# name = ...` and `# body_mass = ...` (kg) lines, then one column per signal:
 ///   time; <coordinate> (rad); tau_<coordinate> (N·m);

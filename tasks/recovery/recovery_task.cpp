@@ -306,15 +306,67 @@ Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
             // the same as every later replay of it (continuing would keep the integrator's history).
             Start start = saveStart();
             m_sim->restoreSnapshot(start.snapshot);
-            if (full)
+            if (full) {
                 m_bank[slot] = std::move(start);
-            else
+                m_bankSeeds[slot] = {seed, true};
+            } else {
                 m_bank.push_back(std::move(start));
+                m_bankSeeds.emplace_back(seed, false);
+            }
         }
     }
     // The first observation: the delayed sensors at the switch-on (a snapshot restore leaves them as they are).
     const std::vector<double> f = features();
     return Eigen::Map<const Eigen::VectorXd>(f.data(), getObservationSize());
+}
+
+namespace {
+constexpr const char* kBankStateHeader = "exoguard recovery start bank 1";
+}
+
+std::string RecoveryEnv::getResumeState() const {
+    if (m_bankSeeds.empty()) return {};
+    std::string s = fmt::format("{}\n{}\n", kBankStateHeader, m_bankSeeds.size());
+    for (const auto& [seed, full] : m_bankSeeds) s += fmt::format("{} {}\n", seed, full ? 1 : 0);
+    return s;
+}
+
+void RecoveryEnv::setResumeState(const std::string& state) {
+    m_bank.clear();
+    m_bankSeeds.clear();
+    if (state.empty()) return;
+    std::istringstream in(state);
+    std::string header;
+    std::getline(in, header);
+    long long count = -1;
+    if (header != kBankStateHeader || !(in >> count) || count < 0 || count > m_config.start_bank_size)
+        throw std::runtime_error(fmt::format("not a start bank of at most start_bank_size = {} starts (header '{}', "
+                                             "{} starts)",
+                                             m_config.start_bank_size, header, count));
+    std::vector<std::pair<std::uint64_t, bool>> seeds;
+    for (long long k = 0; k < count; ++k) {
+        std::uint64_t seed = 0;
+        int full = -1;
+        if (!(in >> seed >> full) || (full != 0 && full != 1))
+            throw std::runtime_error(fmt::format("start bank entry {} of {} is malformed", k + 1, count));
+        seeds.emplace_back(seed, full == 1);
+    }
+    // Redraw each start as its reset drew it, without counting these draws as episodes.
+    const RecoveryEpisodeStats counted = *m_stats;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    for (const auto& [seed, full] : seeds) {
+        m_rng.seed(seed);
+        if (full) {
+            (void)u01(m_rng);  // the refresh decision
+            (void)u01(m_rng);  // the slot
+        }
+        drawFreshStart();
+        Start start = saveStart();
+        m_sim->restoreSnapshot(start.snapshot);
+        m_bank.push_back(std::move(start));
+    }
+    m_bankSeeds = std::move(seeds);
+    *m_stats = counted;
 }
 
 Eigen::VectorXd RecoveryEnv::getCriticObservation() const {

@@ -236,6 +236,13 @@ public:
     ///   64       time since the push began [s]; 65, 66 the push force still acting, x and z [N].
     int getCriticObservationSize() const override { return kRecoveryCriticObservationSize; }
     Eigen::VectorXd getCriticObservation() const override;
+    /// The start bank ([env] start_bank_size) as the reset seeds that drew its starts: a fresh
+    /// start is a function of its seed alone, so a resumed run redraws the same bank.
+    std::string getResumeState() const override;
+    /// Redraws the bank getResumeState() described (one fresh start per slot; the episode counters
+    /// are left as they were). @throws std::runtime_error for malformed bytes or a bank larger than
+    /// start_bank_size.
+    void setResumeState(const std::string& state) override;
 
     const model::HumanExoSystem& getSystem() const { return *m_system; }
     const model::Simulation& getSimulation() const { return *m_sim; }
@@ -285,6 +292,9 @@ private:
     model::Push m_push;
     std::vector<double> m_applied;
     std::vector<Start> m_bank;
+    /// Per slot of m_bank: the reset seed that drew it and whether the bank was full then (a full
+    /// bank's reset spends two draws before the start's).
+    std::vector<std::pair<std::uint64_t, bool>> m_bankSeeds;
 };
 
 }  // namespace exoguard::learning

@@ -1,5 +1,6 @@
 #include "tasks/walk/walking_policy.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -12,6 +13,16 @@ namespace exoguard::learning {
 WalkerPolicy loadWalkerPolicy(const std::string& dir, std::optional<model::HumanProfile> profile) {
     WalkerPolicy w;
     w.dir = dir;
+    // Another kind of trained folder given where a walker was expected: say which it is.
+    namespace fs = std::filesystem;
+    if (fs::exists(fs::path(dir) / "device.toml"))
+        throw InputError(fmt::format("--policy {}: a recovery device (it has device.toml), not a walking policy: pass it "
+                                     "as --device, and a walker (e.g. trained/walk) as --policy",
+                                     dir));
+    if (fs::exists(fs::path(dir) / "model.svm"))
+        throw InputError(fmt::format("--policy {}: a fall predictor (it has model.svm), not a walking policy: a walker "
+                                     "is a folder with policy.exgp and train_config.toml (e.g. trained/walk)",
+                                     dir));
     try {
         w.policy = ExportedPolicy::load(dir + "/policy.exgp");
     } catch (const std::runtime_error& e) {

@@ -74,13 +74,14 @@ std::string errorOfDecode(std::string bytes, const std::string& name) {
 }
 
 // The bytes of `c` as an older version wrote them, field by field: version 1 had no "adam.rate",
-// versions 1 and 2 no "critic_observation_size". Frozen here so that a change to the current
+// versions 1 and 2 no "critic_observation_size", versions 1 to 3 no "env.rank.K". Frozen here so that a change to the current
 // encoder cannot silently change what old files are.
 std::string encodeAsVersion(const TrainingCheckpoint& c, std::uint32_t version) {
   FieldWriter w("EXGCKPT\n", version);
   w.writeInt("precision", std::int64_t(c.precision));
   w.writeInt("observation_size", c.observationSize);
   w.writeInt("action_size", c.actionSize);
+  if (version >= 3) w.writeInt("critic_observation_size", c.criticObservationSize);
   w.writeInts("policy_hidden", {4});
   w.writeInts("value_hidden", {5, 2});
   w.writeInt("rank_count", c.rankCount);
@@ -100,6 +101,7 @@ std::string encodeAsVersion(const TrainingCheckpoint& c, std::uint32_t version) 
   w.writeBytes("rng.rollout.0", c.rolloutRngStates[0]);
   w.writeBytes("rng.rollout.1", c.rolloutRngStates[1]);
   w.writeBytes("config", c.configToml);
+  // Version 4 and later write the env states here; an older file ends.
   return w.finish();
 }
 
@@ -146,9 +148,13 @@ BOOST_AUTO_TEST_CASE(version_1_checkpoints_load_without_an_adaptive_rate) {
   BOOST_CHECK(std::isnan(d.adaptiveLearningRate));
   BOOST_CHECK_EQUAL(d.configToml, c.configToml);
   BOOST_CHECK_EQUAL(d.criticObservationSize, 0);
-  // The current version writes the field, and "critic_observation_size" (version 3): its encoding
-  // is longer by exactly those two fields (name length, name, type, count, value).
-  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(), v1.size() + (2 + 9 + 1 + 8 + 8) + (2 + 23 + 1 + 8 + 8));
+  BOOST_CHECK_EQUAL(d.envStates.size(), 2u);
+  BOOST_CHECK(d.envStates[0].empty() && d.envStates[1].empty());
+  // The current version writes the field, "critic_observation_size" (version 3) and one empty
+  // "env.rank.K" per rank (version 4): its encoding is longer by exactly those fields (name
+  // length, name, type, count, value).
+  BOOST_CHECK_EQUAL(encodeCheckpoint(c).size(),
+                    v1.size() + (2 + 9 + 1 + 8 + 8) + (2 + 23 + 1 + 8 + 8) + 2 * (2 + 10 + 1 + 8 + 0));
 }
 
 // A version-2 file (the runs of trained/ from session 9 on) loads with no critic inputs; its
@@ -160,6 +166,22 @@ BOOST_AUTO_TEST_CASE(version_2_checkpoints_load_with_a_plain_critic) {
   BOOST_CHECK(d.valueParameters == c.valueParameters);
   BOOST_CHECK_EQUAL(d.adaptiveLearningRate, 2.5e-4);
   BOOST_CHECK(d.normalizerM2 == c.normalizerM2);
+}
+
+// Version 4: each rank's env state (Environment::getResumeState()) round-trips bit for bit, and a
+// version-3 file (the walker runs before it) loads with empty ones.
+BOOST_AUTO_TEST_CASE(env_states_round_trip_and_version_3_files_have_none) {
+  TrainingCheckpoint c = makeCheckpoint();
+  c.envStates = {std::string("bank\n3\n1 0\n", 12), std::string("\0\xff binary", 9)};
+  const TrainingCheckpoint d = decodeCheckpoint(encodeCheckpoint(c), "v4.bin");
+  BOOST_CHECK(d.envStates == c.envStates);
+  const TrainingCheckpoint old = decodeCheckpoint(encodeAsVersion(c, 3), "v3.bin");
+  BOOST_CHECK_EQUAL(old.envStates.size(), 2u);
+  BOOST_CHECK(old.envStates[0].empty() && old.envStates[1].empty());
+  BOOST_CHECK(old.policyParameters == c.policyParameters);
+  TrainingCheckpoint wrong = c;
+  wrong.envStates.pop_back();
+  BOOST_CHECK_THROW(encodeCheckpoint(wrong), std::invalid_argument);
 }
 
 // With m privileged critic inputs the value network has n + m inputs and the normaliser n + m

@@ -4,6 +4,8 @@
 #define BOOST_TEST_MODULE validation_input_errors
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+
 #include <fstream>
 
 #include "input_error_checks.h"
@@ -122,6 +124,11 @@ BOOST_AUTO_TEST_CASE(gait_trial_csv_round_trips_and_rejects_bad_files) {
                    {"_d.csv", "body_mass"});
   expectInputError([&] { ev::readGaitTrialCsv(writeTemp("e.csv", replaceOnce(text, "\n0.02,", "\n0.025,"))); },
                    {"_e.csv", "field time", "fixed rate"});
+  // A repeated time row is blamed on its own line, not on the first step (the mean step moves).
+  const auto row = text.find("\n0.02,");
+  const int line = 2 + static_cast<int>(std::count(text.begin(), text.begin() + row, '\n'));
+  expectInputError([&] { ev::readGaitTrialCsv(writeTemp("f.csv", replaceOnce(text, "\n0.02,", "\n0.01,"))); },
+                   {"_f.csv", "field time", "line " + std::to_string(line) + " (sample 2)", "strictly increasing"});
   // A contact flag that is not 0 or 1.
   ev::GaitTrial bad = t;
   bad.updFoot(ev::Side::Right).contact(3) = 0.5;
