@@ -6,6 +6,7 @@ project(ExoGuard VERSION 0.1.0 LANGUAGES CXX)
 #   config <- model <- controllers <- tasks/{walk,recovery,falls} <- experiments <- cli
 #   config <- rl <- tasks;  model <- predictor <- tasks/{recovery,falls}
 #   config <- validation <- identification, experiments;  config <- numerics <- identification
+#   python (the exoguard module) sits beside cli, on tasks and model
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +25,26 @@ include(cmake/SimbodyAbiGuard.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/ExoGuardHelpers.cmake)
 
+# The Python module (python/): built when pybind11 is installed (Debian's pybind11-dev). Its
+# extension links the static libraries, so they are compiled position-independent.
+set(PYBIND11_FINDPYTHON ON)
+if(NOT DEFINED Python_EXECUTABLE)
+  # Debian's interpreter, for which tools/install_deps.sh installs NumPy and pytest: a python3
+  # earlier on PATH (pyenv, a virtualenv) may have neither. -DPython_EXECUTABLE=... picks another.
+  find_program(EXOGUARD_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(EXOGUARD_SYSTEM_PYTHON)
+    set(Python_EXECUTABLE ${EXOGUARD_SYSTEM_PYTHON})
+  endif()
+endif()
+find_package(pybind11 CONFIG QUIET)
+option(EXOGUARD_BUILD_PYTHON "Build the exoguard Python module under build/python/" ${pybind11_FOUND})
+if(EXOGUARD_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "EXOGUARD_BUILD_PYTHON is ON but pybind11 was not found: apt-get install pybind11-dev python3-dev")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(config)
 add_subdirectory(model)
 add_subdirectory(controllers)
@@ -35,6 +56,9 @@ add_subdirectory(numerics)
 add_subdirectory(identification)
 add_subdirectory(experiments)
 add_subdirectory(cli)
+if(EXOGUARD_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 # Optional peer benchmark (DART 6.12 + MuJoCo 2.2); adds nothing when they are missing, and its
 # target is outside `all` (build it with --target exoguard_peer_bench).
 add_subdirectory(bench)

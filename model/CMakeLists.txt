@@ -2,6 +2,7 @@
 exoguard_library(model
   SOURCES
     model_description.cpp
+    model_summary.cpp
     model_config.cpp
     human_profile.cpp
     physiological_actuation.cpp

@@ -7,6 +7,7 @@ packages=(
   libsimbody-dev libeigen3-dev libsundials-dev coinor-libipopt-dev libsvm-dev
   libboost-test-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libopenmpi-dev openmpi-bin gnuplot-nox python3 zlib1g-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

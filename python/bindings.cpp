@@ -1,0 +1,170 @@
+// The `exoguard._exoguard` extension: the C++ model, the walking task's environment and trained
+// walkers, for Python (python/exoguard/ wraps it in the user-facing API). Every call runs the
+// same library code as the command line, so numbers agree bit for bit; bad input raises
+// exoguard.InputError (a ValueError) with the command line's message.
+#include <pybind11/pybind11.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "config/input_error.h"
+#include "model/human_exo_system.h"
+#include "model/human_profile.h"
+#include "model/model_config.h"
+#include "model/model_description.h"
+#include "model/model_summary.h"
+#include "tasks/walk/walk_curriculum.h"
+#include "tasks/walk/walk_task.h"
+#include "tasks/walk/walking_policy.h"
+
+namespace py = pybind11;
+using namespace exoguard;
+
+namespace {
+
+/// The model of `exoguard model --human-profile P --exo E`.
+class PyModel {
+public:
+    PyModel(const std::string& profile, const std::string& exo) {
+        model::ModelConfig c;
+        c.human.profile = model::parseHumanProfile(profile, "profile");
+        c.exo.variant = model::parseExoVariant(exo, "exo");
+        m_system = std::make_unique<model::HumanExoSystem>(
+            model::loadHumanDescription(model::defaultHumanDescriptionPath()), c);
+    }
+    /// `exoguard model --json` as text (the Python side parses it).
+    std::string describeJson() const { return model::describeModel(*m_system).dump(); }
+
+private:
+    std::unique_ptr<model::HumanExoSystem> m_system;
+};
+
+/// The walking task of `exoguard train walk`: the trained walker's (policy_dir/train_config.toml,
+/// its [schedule] at the policy's iteration) or a training config's [env], at an assistant level.
+class PyWalkEnv {
+public:
+    PyWalkEnv(const std::optional<std::string>& policyDir, const std::optional<std::string>& config,
+              const std::optional<std::string>& profile, double assist, double pushScale) {
+        if (policyDir && config)
+            throw InputError("give policy_dir (a trained walker's task) or config (a training config), not both");
+        if (!(assist >= 0 && assist <= 1)) throw InputError(fmt::format("assist = {}: expected 0..1", assist));
+        if (!(pushScale >= 0 && pushScale <= 1))
+            throw InputError(fmt::format("push_scale = {}: expected 0..1", pushScale));
+        learning::WalkTaskConfig task;
+        learning::WalkCurriculumConfig curriculum;
+        std::string curriculumFile;
+        if (policyDir) {
+            task = learning::loadWalkerPolicy(*policyDir).task;
+            curriculumFile = *policyDir + "/train_config.toml";
+        } else if (config) {
+            task = learning::loadWalkTaskConfig(*config);
+            curriculumFile = *config;
+        }
+        if (profile) task.human_profile = model::parseHumanProfile(*profile, "profile");
+        if (!curriculumFile.empty()) curriculum = learning::loadWalkCurriculumConfig(curriculumFile);
+        if (assist > 0 && !curriculum.enabled)
+            throw InputError(fmt::format("assist = {}: {} has no [curriculum] with enabled = true, so no assistant gains",
+                                         assist, curriculumFile.empty() ? "the default task" : curriculumFile));
+        curriculum.enabled = true;
+        m_level = std::make_shared<learning::WalkCurriculumLevel>(learning::WalkCurriculumLevel{assist, pushScale});
+        m_env = std::make_unique<learning::WalkEnv>(task, curriculum, m_level);
+    }
+    Eigen::VectorXd reset(std::uint64_t seed) {
+        m_started = true;
+        m_ended = false;
+        return m_env->reset(seed);
+    }
+    py::tuple step(const Eigen::VectorXd& action) {
+        if (!m_started) throw InputError("step() before reset(): call reset(seed=...) first");
+        if (m_ended) throw InputError("step() after the episode ended: call reset(seed=...)");
+        if (action.size() != m_env->getActionSize())
+            throw InputError(fmt::format("action has {} entries, expected {}", action.size(), m_env->getActionSize()));
+        if (!action.allFinite()) throw InputError("action has a value that is not finite");
+        const learning::StepResult r = m_env->step(action);
+        m_ended = r.end != learning::StepEnd::kContinue;
+        const learning::WalkRewardTerms& t = m_env->getLastRewardTerms();
+        py::dict terms;
+        terms["pose"] = t.pose;
+        terms["com"] = t.com;
+        terms["end_effector"] = t.end_effector;
+        terms["torque_sq"] = t.torque_sq;
+        terms["com_deviation_m"] = t.com_deviation;
+        return py::make_tuple(r.observation, r.reward, r.end == learning::StepEnd::kTerminated,
+                              r.end == learning::StepEnd::kTruncated, terms);
+    }
+    int observationSize() const { return m_env->getObservationSize(); }
+    int actionSize() const { return m_env->getActionSize(); }
+    double stepSeconds() const {
+        return m_env->getConfig().policy_interval_steps * m_env->getSystem().getConfig().integrator.control_interval;
+    }
+    double episodeSeconds() const { return m_env->getConfig().episode_seconds; }
+    std::string humanProfile() const { return model::toString(m_env->getConfig().human_profile); }
+
+private:
+    std::shared_ptr<learning::WalkCurriculumLevel> m_level;
+    std::unique_ptr<learning::WalkEnv> m_env;
+    bool m_started = false, m_ended = false;
+};
+
+/// A trained walker's deterministic policy a = μ(o) (DIR/policy.exgp), as the command line runs it.
+class PyWalker {
+public:
+    explicit PyWalker(const std::string& dir) : m_walker(learning::loadWalkerPolicy(dir)) {}
+    Eigen::VectorXd act(const Eigen::VectorXd& observation) const {
+        const auto& p = m_walker.policy;
+        if (observation.size() != p.getObservationSize())
+            throw InputError(fmt::format("observation has {} entries, expected {}", observation.size(),
+                                         p.getObservationSize()));
+        const Eigen::VectorXf o = observation.cast<float>();
+        Eigen::VectorXf a(p.getActionSize());
+        p.calcAction(o.data(), a.data());
+        return a.cast<double>();
+    }
+    int observationSize() const { return m_walker.policy.getObservationSize(); }
+    int actionSize() const { return m_walker.policy.getActionSize(); }
+    long long trainingIteration() const { return m_walker.policy.getTrainingIteration(); }
+    std::string humanProfile() const { return model::toString(m_walker.task.human_profile); }
+    std::string dir() const { return m_walker.dir; }
+
+private:
+    learning::WalkerPolicy m_walker;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_exoguard, m) {
+    m.doc() = "ExoGuard's C++ core (use the exoguard package, not this module)";
+    // Bad input: a ValueError whose message is the command line's.
+    py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+    py::class_<PyModel>(m, "Model")
+        .def(py::init<const std::string&, const std::string&>(), py::arg("profile") = "young", py::arg("exo") = "none")
+        .def("describe_json", &PyModel::describeJson);
+
+    py::class_<PyWalkEnv>(m, "WalkEnv")
+        .def(py::init<const std::optional<std::string>&, const std::optional<std::string>&,
+                      const std::optional<std::string>&, double, double>(),
+             py::arg("policy_dir") = std::nullopt, py::arg("config") = std::nullopt, py::arg("profile") = std::nullopt,
+             py::arg("assist") = 0.0, py::arg("push_scale") = 1.0)
+        .def("reset", &PyWalkEnv::reset, py::arg("seed"))
+        .def("step", &PyWalkEnv::step, py::arg("action"))
+        .def_property_readonly("observation_size", &PyWalkEnv::observationSize)
+        .def_property_readonly("action_size", &PyWalkEnv::actionSize)
+        .def_property_readonly("step_seconds", &PyWalkEnv::stepSeconds)
+        .def_property_readonly("episode_seconds", &PyWalkEnv::episodeSeconds)
+        .def_property_readonly("human_profile", &PyWalkEnv::humanProfile);
+
+    py::class_<PyWalker>(m, "Walker")
+        .def(py::init<const std::string&>(), py::arg("policy_dir"))
+        .def("act", &PyWalker::act, py::arg("observation"))
+        .def_property_readonly("observation_size", &PyWalker::observationSize)
+        .def_property_readonly("action_size", &PyWalker::actionSize)
+        .def_property_readonly("training_iteration", &PyWalker::trainingIteration)
+        .def_property_readonly("human_profile", &PyWalker::humanProfile)
+        .def_property_readonly("dir", &PyWalker::dir);
+}

@@ -1,0 +1,98 @@
+"""The exoguard Python module against the command line (labels: python). Run by ctest with
+PYTHONPATH=build/python; EXOGUARD_CLI is the exoguard program and EXOGUARD_SOURCE_DIR the repository."""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import exoguard
+from exoguard import envs
+
+CLI = os.environ["EXOGUARD_CLI"]
+SOURCE = os.environ["EXOGUARD_SOURCE_DIR"]
+WALKER = os.path.join(SOURCE, "trained", "walk")
+
+
+def cli(*args, expect=0):
+    r = subprocess.run([CLI, *args], capture_output=True, text=True)
+    assert r.returncode == expect, r.stderr
+    return r
+
+
+def test_model_describe_is_the_cli_json():
+    ours = exoguard.Model(profile="older", exo="sagittal").describe()
+    theirs = json.loads(cli("model", "--human-profile", "older", "--exo", "sagittal", "--json").stdout)
+    assert ours == theirs
+    assert ours["human_profile"]["profile"] == "older"
+    assert ours["exo"] == "sagittal" and ours["dof"] == 29
+
+
+def test_bad_arguments_raise_value_error_with_the_library_message():
+    with pytest.raises(ValueError, match="exo"):
+        exoguard.Model(exo="knee")
+    with pytest.raises(exoguard.InputError):
+        exoguard.Model(profile="middle")
+    missing = "/nonexistent/walker"
+    msg = cli("simulate", "--policy", missing, "--duration", "0.1", expect=2).stderr.strip()
+    with pytest.raises(ValueError) as e:
+        exoguard.Walker(missing)
+    assert msg == "exoguard: error: " + str(e.value)
+    with pytest.raises(ValueError, match="assist = 2"):
+        envs.Walk(assist=2.0)
+    env = envs.Walk()
+    with pytest.raises(ValueError, match="before reset"):
+        env.step(np.zeros(env.action_space.shape))
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="action has 3 entries"):
+        env.step(np.zeros(3))
+    with pytest.raises(ValueError, match="seed"):
+        env.reset(seed=-1)
+
+
+def test_walk_env_is_deterministic_for_a_seed():
+    a, b = envs.Walk(), envs.Walk()
+    oa, _ = a.reset(seed=42)
+    ob, _ = b.reset(seed=42)
+    assert oa.shape == a.observation_space.shape == (53,)
+    assert np.array_equal(oa, ob)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        act = 0.1 * rng.standard_normal(a.action_space.shape)
+        ra, rb = a.step(act), b.step(act)
+        assert np.array_equal(ra[0], rb[0]) and ra[1] == rb[1] and ra[2:4] == rb[2:4]
+        if ra[2] or ra[3]:
+            break
+    oc, _ = envs.Walk().reset(seed=43)
+    assert not np.array_equal(oa, oc)
+
+
+def test_a_walk_episode_from_python_equals_the_trainers():
+    """The shipped walker's mean actions on its training task, as `exoguard evaluate task` runs
+    them: the same episode lengths, to the control step."""
+    seeds, push_scale = 2, 1.0
+    theirs = json.loads(cli("evaluate", "task", "--policy", WALKER, "--episodes", str(seeds),
+                            "--seed", "1000", "--push-scale", str(push_scale), "--json").stdout)
+    walker = exoguard.Walker(WALKER)
+    env = envs.Walk(policy_dir=WALKER, push_scale=push_scale)
+    assert env.human_profile == theirs["human_profile"] == walker.human_profile
+    lengths = []
+    names = ("pose", "com", "end_effector", "torque_sq")
+    sums = dict.fromkeys(names + ("total",), 0.0)
+    steps = 0
+    for e in range(seeds):
+        obs, _ = env.reset(seed=1000 + e)
+        n, done = 0, False
+        while not done:
+            obs, reward, terminated, truncated, info = env.step(walker.act(obs))
+            for k in names:
+                sums[k] += info["reward_terms"][k]
+            sums["total"] += reward
+            n += 1
+            done = terminated or truncated
+        lengths.append(n * env.step_seconds)
+        steps += n
+    assert lengths == theirs["episode_s"]
+    # Every step's reward terms, summed in the command's order: equal to the last bit.
+    assert {k: v / steps for k, v in sums.items()} == theirs["reward_terms_mean_per_step"]
