@@ -93,6 +93,7 @@ public:
         terms["com"] = t.com;
         terms["end_effector"] = t.end_effector;
         terms["torque_sq"] = t.torque_sq;
+        terms["grf_excess"] = t.grf_excess;
         terms["com_deviation_m"] = t.com_deviation;
         return py::make_tuple(r.observation, r.reward, r.end == learning::StepEnd::kTerminated,
                               r.end == learning::StepEnd::kTruncated, terms);

@@ -30,6 +30,7 @@ long long WalkSchedule::endIteration() const {
     };
     last(k_q);
     last(target_lead);
+    last(w_grf);
     for (const auto& [name, value] : pd_gain_scale) last(value);
     return end;
 }
@@ -38,6 +39,7 @@ WalkTaskConfig WalkSchedule::apply(const WalkTaskConfig& base, long long it) con
     WalkTaskConfig c = base;
     if (!k_q.points.empty()) c.k_q = k_q.at(it);
     if (!target_lead.points.empty()) c.target_lead = target_lead.at(it);
+    if (!w_grf.points.empty()) c.w_grf = w_grf.at(it);
     for (const auto& [name, value] : pd_gain_scale) {
         auto hit = std::find_if(c.pd_gain_scale.begin(), c.pd_gain_scale.end(),
                                 [&](const auto& e) { return e.first == name; });
@@ -76,6 +78,7 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
     WalkSchedule s;
     if (t.has("k_q")) s.k_q = readSeries(t, "k_q", 0.01, 1000, "1/rad^2");
     if (t.has("target_lead")) s.target_lead = readSeries(t, "target_lead", 0, 0.2, "s");
+    if (t.has("w_grf")) s.w_grf = readSeries(t, "w_grf", 0, 100, "");
     if (auto g = t.getTable("pd_gain_scale")) {
         for (const std::string& name : g->keys()) {
             // The coordinate's name is checked when the task is built (as [env] pd_gain_scale's).
@@ -83,7 +86,7 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
         }
         g->finish();
     }
-    t.finish({"k_q", "target_lead", "pd_gain_scale"});
+    t.finish({"k_q", "target_lead", "w_grf", "pd_gain_scale"});
     return s;
 }
 

@@ -23,6 +23,8 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.w_c = t.getDoubleIn("w_c", c.w_c, 0, 100, "");
     c.w_e = t.getDoubleIn("w_e", c.w_e, 0, 100, "");
     c.w_tau = t.getDoubleIn("w_tau", c.w_tau, 0, 100, "");
+    c.w_grf = t.getDoubleIn("w_grf", c.w_grf, 0, 100, "");
+    c.grf_threshold = t.getDoubleIn("grf_threshold", c.grf_threshold, 0.5, 5, "body weights");
     c.k_q = t.getDoubleIn("k_q", c.k_q, 0, 1e4, "1/rad^2");
     c.k_c = t.getDoubleIn("k_c", c.k_c, 0, 1e4, "1/m^2");
     c.k_e = t.getDoubleIn("k_e", c.k_e, 0, 1e4, "1/m^2");
@@ -163,7 +165,8 @@ constexpr EndEffector kEndEffectors[4] = {{"foot_l", false}, {"foot_r", false}, 
 WalkTask::WalkTask(const model::HumanExoSystem& system, const model::ReferenceMotion& reference, WalkTaskConfig config)
     : m_system(system), m_reference(reference), m_config(std::move(config)), m_gains(controllers::defaultPdGains()),
       m_delay(model::delayInSteps(m_config.observation_delay, system.getConfig().integrator.control_interval,
-                                  "[env] observation_delay")) {
+                                  "[env] observation_delay")),
+      m_weight((system.getHumanMass() + system.getExoMass()) * 9.80665) {
     for (const auto& [name, factor] : m_config.pd_gain_scale) {
         const int i = system.findCoordinate(name);
         if (i < 0)
@@ -198,6 +201,7 @@ void WalkTask::reset(const SimTK::State& s, double offset) {
     m_shift = 0;
     m_delay.reset(model::calcHumanObservation(m_system, s));
     m_phaseResets = m_phaseResetsSkipped = 0;
+    m_peakVerticalGrf = 0;
     if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown)
         for (int foot = 0; foot < 2; ++foot) m_clearSince[foot] = m_system.calcFootSphereDepth(s, foot) > 0 ? -1 : s.getTime();
 }
@@ -212,6 +216,10 @@ void WalkTask::record(const SimTK::State& s) {
     if (m_rate != 1.0) m_offset += (m_rate - 1.0) * (s.getTime() - m_lastRecord);
     m_lastRecord = s.getTime();
     m_delay.push(model::calcHumanObservation(m_system, s));
+    if (m_config.w_grf > 0) {
+        const std::array<SimTK::Vec3, 2> F = m_system.calcFootGroundForces(s);
+        m_peakVerticalGrf = std::max(m_peakVerticalGrf, (F[0][1] + F[1][1]) / m_weight);
+    }
     if (m_config.phase_sync == WalkTaskConfig::PhaseSync::kTouchdown) syncPhaseToTouchdowns(s);
 }
 
@@ -296,6 +304,10 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
     t.end_effector = std::exp(-c.k_e * ee);
     t.torque_sq = etau;
     t.total = c.reward_scale * (c.w_q * t.pose + c.w_c * t.com + c.w_e * t.end_effector - c.w_tau * t.torque_sq);
+    if (c.w_grf > 0) {  // only then: without it the reward is the paper's, bit for bit
+        t.grf_excess = std::max(0.0, m_peakVerticalGrf - c.grf_threshold);
+        t.total -= c.reward_scale * c.w_grf * t.grf_excess * t.grf_excess;
+    }
     return t;
 }
 
@@ -360,7 +372,8 @@ void WalkEnv::setSchedule(std::shared_ptr<const WalkSchedule> schedule, std::sha
 Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     if (m_schedule && m_clock && !m_schedule->empty()) {
         WalkTaskConfig next = m_schedule->apply(m_baseConfig, m_clock->iteration);
-        if (next.k_q != m_config.k_q || next.target_lead != m_config.target_lead || next.pd_gain_scale != m_config.pd_gain_scale) {
+        if (next.k_q != m_config.k_q || next.target_lead != m_config.target_lead || next.w_grf != m_config.w_grf ||
+            next.pd_gain_scale != m_config.pd_gain_scale) {
             m_config = std::move(next);
             m_task = std::make_unique<WalkTask>(*m_system, *m_reference, m_config);
         }
@@ -401,6 +414,7 @@ StepResult WalkEnv::step(const Eigen::VectorXd& action) {
     StepResult r;
     const double assist = m_level && m_curriculum.enabled ? m_level->assist : 0.0;
     m_task->setPhaseRate(action);
+    m_task->beginInterval();
     HeldActionController person(*m_task, action);
     controllers::ControlStep controlStep(*m_sim, person);
     for (int k = 0; k < m_config.policy_interval_steps; ++k) {

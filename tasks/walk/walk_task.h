@@ -52,6 +52,12 @@ struct WalkTaskConfig {
     // Reward r = w_q exp(-k_q sum (q-q^)^2) + w_c exp(-k_c |c-c^|^2) + w_e exp(-k_e sum |e-e^|^2)
     //          - w_tau sum (tau / torque_scale)^2      (the paper's 5, 2, 0.5, 0.005)
     double w_q = 5.0, w_c = 2.0, w_e = 0.5, w_tau = 0.005;
+    // Landing penalty (not the paper's): - w_grf e², e = max(0, F/W - grf_threshold), F the largest
+    // total vertical ground force of the policy interval's control steps and W the weight of the
+    // person and the device. A foot slammed down at 1-2 m/s gives a 30 ms spike of 3-4 body
+    // weights that Winter's first peak (1.1) does not have (docs/history.md, 2026-12-25). 0: off.
+    double w_grf = 0.0;
+    double grf_threshold = 1.2;       ///< [body weights], [0.5, 5]
     double k_q = 2.0;                 ///< [1/rad^2], DeepMimic's pose scale
     double k_c = 10.0;                ///< [1/m^2]
     double k_e = 40.0;                ///< [1/m^2], DeepMimic's end-effector scale
@@ -128,7 +134,9 @@ struct WalkRewardTerms {
     double com = 0;           ///< exp(−k_c |c − ĉ|²)
     double end_effector = 0;  ///< exp(−k_e Σ |e − ê|²)
     double torque_sq = 0;     ///< Σ (τ / torque_scale)²
-    double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq)
+    /// max(0, F/W − grf_threshold) of the interval (w_grf > 0; else 0): the landing penalty's e.
+    double grf_excess = 0;
+    double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq − w_grf grf_excess²)
     double com_deviation = 0; ///< horizontal |c − ĉ| [m], what ends an episode (WalkTask::comDeviation)
     /// q − q̂ per actuated coordinate (the model's order) [rad]: which joints the pose term pays for.
     std::array<double, kWalkActionSize> pose_error{};
@@ -140,8 +148,11 @@ public:
     WalkTask(const model::HumanExoSystem& system, const model::ReferenceMotion& reference, WalkTaskConfig config);
     /// Resets the latency line to the current state and sets the clip time offset (the start phase).
     void reset(const SimTK::State& state, double clip_time_offset);
-    /// Records the state at the end of a control step into the latency line.
+    /// Records the state at the end of a control step into the latency line (and, with w_grf > 0,
+    /// the interval's largest vertical ground force).
     void record(const SimTK::State& state);
+    /// A policy interval begins: the landing penalty's largest force starts again from 0.
+    void beginInterval() { m_peakVerticalGrf = 0; }
     /// 53-D: the 52 physical values of `observation_delay` ago, then the current phase.
     Eigen::VectorXd observe(const SimTK::State& state) const;
     /// PD commands for the current control step: reference pose plus the (clipped) offsets.
@@ -194,6 +205,8 @@ private:
     // PhaseSync::kTouchdown: since when each foot has been clear of the ground [s]; -1 in contact.
     std::array<double, 2> m_clearSince{-1, -1};
     int m_phaseResets = 0, m_phaseResetsSkipped = 0;
+    double m_peakVerticalGrf = 0;  // [body weights] since beginInterval(), recorded when w_grf > 0
+    double m_weight = 0;           // [N] of the person and the device
     void syncPhaseToTouchdowns(const SimTK::State& state);
     mutable SimTK::State m_scratch;  // FK of the reference pose
     // The clip time m_scratch holds. A copied task poses afresh: whether a copied State keeps its

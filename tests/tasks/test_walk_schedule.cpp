@@ -28,6 +28,7 @@ hip_flexion_l = [[0, 1.0], [300, 1.0], [1500, 0.125]]
 
 [schedule]
 k_q = [[0, 2.0], [1500, 2.0], [2000, 8.0]]
+w_grf = [[0, 0.0], [2000, 0.0], [2400, 1.0]]
 )";
 
 double gainScale(const WalkTaskConfig& c, const std::string& name) {
@@ -57,11 +58,12 @@ BOOST_AUTO_TEST_CASE(a_scheduled_value_is_piecewise_linear_and_constant_outside_
 BOOST_AUTO_TEST_CASE(the_schedule_ends_at_its_latest_point_over_all_series) {
     test::ScratchDir dir("schedule_end");
     const WalkSchedule s = loadWalkSchedule(dir.write("c.toml", kScheduledConfig).string());
-    BOOST_TEST(s.endIteration() == 2000);
+    BOOST_TEST(s.endIteration() == 2400);
     BOOST_TEST(WalkSchedule{}.endIteration() == 0);
     const WalkTaskConfig at = s.apply(WalkTaskConfig{}, 1750);
     BOOST_TEST(at.k_q == 5.0, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(gainScale(at, "hip_flexion_l") == 0.125);
+    BOOST_TEST(s.apply(WalkTaskConfig{}, 2200).w_grf == 0.5, boost::test_tools::tolerance(1e-12));
 }
 
 BOOST_AUTO_TEST_CASE(bad_schedules_name_file_key_and_expected_form) {
@@ -79,6 +81,7 @@ BOOST_AUTO_TEST_CASE(bad_schedules_name_file_key_and_expected_form) {
     expectError("[schedule]\ntarget_lead = [[0, 0.5]]\n", "[0, 0.2] s");
     expectError("[schedule]\nk_q = 3.0\n", "[[iteration, value], ...]");
     expectError("[schedule]\nk_qq = [[0, 2.0]]\n", "k_qq");
+    expectError("[schedule]\nw_grf = [[0, 200.0]]\n", "w_grf");
     expectError("[schedule.pd_gain_scale]\nhip_flexion_l = [[0, 20.0]]\n", "hip_flexion_l");
 }
 
@@ -99,7 +102,8 @@ BOOST_AUTO_TEST_CASE(a_walker_that_does_not_say_its_iteration_is_read_at_the_sch
     dir.write("train_config.toml", kScheduledConfig);
     writeWalker(dir, -1);
     const WalkerPolicy w = loadWalkerPolicy(dir.path().string());
-    BOOST_TEST(w.schedule_iteration == 2000);
+    BOOST_TEST(w.schedule_iteration == 2400);
+    BOOST_TEST(w.task.w_grf == 1.0);
     BOOST_TEST(gainScale(w.task, "hip_flexion_l") == 0.125);
     BOOST_TEST(w.task.k_q == 8.0);
 }

@@ -454,3 +454,31 @@ BOOST_AUTO_TEST_CASE(a_reused_env_gives_a_fresh_envs_episode_bit_for_bit) {
         }
     }
 }
+
+// The landing penalty ([env] w_grf) changes the reward only, by exactly its term: the same seed
+// and actions give the same states with and without it, and a landing of the zero-action walker
+// (PD tracking of the clip) exceeds a threshold of half a body weight.
+BOOST_AUTO_TEST_CASE(the_landing_penalty_is_the_intervals_largest_vertical_force_over_a_threshold) {
+    WalkTaskConfig off, on;
+    on.w_grf = 2.0;
+    on.grf_threshold = 0.5;
+    WalkEnv a(off), b(on);
+    BOOST_CHECK(a.reset(7) == b.reset(7));
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kWalkActionSize);
+    int penalized = 0;
+    for (int k = 0; k < 25; ++k) {
+        const StepResult ra = a.step(zero), rb = b.step(zero);
+        BOOST_REQUIRE(ra.observation == rb.observation);
+        const WalkRewardTerms& tb = b.getLastRewardTerms();
+        BOOST_CHECK_EQUAL(a.getLastRewardTerms().grf_excess, 0.0);  // not measured when off
+        BOOST_CHECK_GE(tb.grf_excess, 0.0);
+        BOOST_CHECK_SMALL(ra.reward - rb.reward - on.reward_scale * on.w_grf * tb.grf_excess * tb.grf_excess, 1e-12);
+        penalized += tb.grf_excess > 0;
+        if (ra.end != StepEnd::kContinue) break;
+    }
+    BOOST_CHECK_GT(penalized, 5);  // standing and landing on the clip's feet exceed half the weight
+    // Read strictly.
+    test::ScratchDir dir("grf_config");
+    BOOST_CHECK_THROW(loadWalkTaskConfig(dir.write("g.toml", "[env]\ngrf_threshold = 0.1\n").string()), InputError);
+    BOOST_CHECK_EQUAL(loadWalkTaskConfig(dir.write("h.toml", "[env]\nw_grf = 1.5\n").string()).w_grf, 1.5);
+}
