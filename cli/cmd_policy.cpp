@@ -1,9 +1,10 @@
-// exoguard policy score / policy ship: a walking policy measured against issue 5's checks, and a
+// exoguard policy score / policy ship: a walking policy measured against the walker checks, and a
 // training snapshot shipped as trained/walk with those scores. Run from the repository's root: the
 // default destination is relative to the working directory.
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,11 @@
 #include "cli/self_process.h"
 #include "cli/source_commit.h"
 #include "config/input_error.h"
+#include "config/strict_toml.h"
+#include "model/human_profile.h"
+#include "rl/exported_policy.h"
+#include "tasks/walk/walk_schedule.h"
+#include "tasks/walk/walking_policy.h"
 
 namespace exoguard::cli {
 
@@ -58,8 +64,25 @@ int ship(const ShipFlags& f) {
     // Everything that can be wrong with the input is found before minutes of scoring are spent.
     requireFile(snap / "policy.exgp", "SNAPSHOT_DIR", "a snapshot of a walking run: policy.exgp, train_config.toml");
     requireFile(snap / "train_config.toml", "SNAPSHOT_DIR", "a snapshot of a walking run: policy.exgp, train_config.toml");
-    if (f.iteration < 0) throw InputError(fmt::format("--iteration = {}: expected >= 0", f.iteration));
-    const auto row = logRow(run / "log.csv", f.iteration);
+    // The iteration: the snapshot's own (policy.exgp version 2 records it), or --iteration for an
+    // older file; both given, they must agree.
+    learning::ExportedPolicy policy;
+    try {
+        policy = learning::ExportedPolicy::load((snap / "policy.exgp").string());
+    } catch (const std::runtime_error& e) {
+        throw InputError(fmt::format("SNAPSHOT_DIR: {}", e.what()));
+    }
+    long long iteration = f.iteration;
+    const long long written = policy.getTrainingIteration();
+    if (written >= 0 && iteration >= 0 && written != iteration)
+        throw InputError(fmt::format("--iteration = {}: {}/policy.exgp was written at iteration {}", iteration,
+                                     snap.string(), written));
+    if (iteration < 0) iteration = written;
+    if (iteration < 0)
+        throw InputError(fmt::format("--iteration: {}/policy.exgp does not record its iteration (a version 1 file): "
+                                     "give --iteration",
+                                     snap.string()));
+    const auto row = logRow(run / "log.csv", iteration);
     long long samples = 0;
     double wall = 0;
     try {
@@ -67,21 +90,54 @@ int ship(const ShipFlags& f) {
         wall = std::stod(row.at("wall_time_s"));
     } catch (const std::exception&) {
         throw InputError(fmt::format("--run: {}: iteration {}: samples '{}', wall_time_s '{}': expected numbers",
-                                     (run / "log.csv").string(), f.iteration, row.at("samples"), row.at("wall_time_s")));
+                                     (run / "log.csv").string(), iteration, row.at("samples"), row.at("wall_time_s")));
+    }
+    const learning::WalkerPolicy walker = learning::loadWalkerPolicy(snap.string());
+    const toml::table config = parseTomlFile((snap / "train_config.toml").string());
+    const auto seed = config["training"]["seed"].value<long long>();
+    // Samples and hours at each stage's start (the iterations of the [schedule]'s points), and at the snapshot.
+    ordered_json stages = ordered_json::array();
+    {
+        std::set<long long> starts{0};
+        const learning::WalkSchedule schedule = learning::loadWalkSchedule((snap / "train_config.toml").string());
+        const auto add = [&](const learning::ScheduledValue& v) {
+            for (const auto& [it, value] : v.points) starts.insert(it);
+        };
+        add(schedule.k_q);
+        add(schedule.target_lead);
+        add(schedule.w_grf);
+        for (const auto& [name, v] : schedule.pd_gain_scale) add(v);
+        for (long long it : starts) {
+            if (it == 0 || it > iteration) continue;
+            const auto r = logRow(run / "log.csv", it);
+            stages.push_back({{"iteration", it}, {"samples", std::stoll(r.at("samples"))},
+                              {"wall_time_h", std::stod(r.at("wall_time_s")) / 3600.0}});
+        }
+        stages.push_back({{"iteration", iteration}, {"samples", samples}, {"wall_time_h", wall / 3600.0},
+                          {"what", "the shipped snapshot"}});
     }
     TempDir tmp(dest.parent_path(), dest.filename().string(), "--dest");
     for (const char* name : {"policy.exgp", "train_config.toml"}) fs::copy_file(snap / name, tmp.path() / name);
+    // The learning curve of the run up to the snapshot: its log, curriculum and figure.
+    for (const char* name : {"log.csv", "curriculum.csv", "learning_curve.png", "learning_curve.svg"})
+        if (fs::exists(run / name)) fs::copy_file(run / name, tmp.path() / (std::string("training_") + name));
     scoreWalkingPolicy(tmp.path());
     const ordered_json scored = readJsonFile(tmp.path() / "metadata.json");
     ordered_json meta;
-    meta["what"] = "the shipped human walking policy (issue 5): MLP 2x128 on the 53-D state, PD target offsets on the "
-                   "23 actuated joints";
+    meta["what"] = fmt::format("a walking policy: MLP 2x128 on the 53-D state, PD target offsets on the 23 actuated "
+                               "joints{}; the {} person",
+                               walker.task.phase_rate_action ? " and the reference clock's rate" : "",
+                               model::toString(walker.task.human_profile));
+    meta["human_profile"] = model::toString(walker.task.human_profile);
     meta["training_command"] = f.command;
-    meta["iteration"] = f.iteration;
+    meta["iteration"] = iteration;
     meta["samples"] = samples;
     meta["training_wall_time_s"] = wall;
     meta["training_wall_time_note"] = "summed over the whole lineage of resumed runs, from iteration 0";
-    meta["seed"] = 1;
+    meta["stages"] = stages;
+    meta["learning_curve"] = "training_log.csv, training_curriculum.csv, training_learning_curve.png (the run's, to "
+                             "its last logged iteration)";
+    meta["seed"] = seed ? ordered_json(*seed) : ordered_json(nullptr);
     meta["commit_at_shipping"] = sourceCommit();
     meta["shipped_utc"] = utcNowIso();
     meta["train_config"] = "train_config.toml ([env] exo: the exo it walks wearing)";
@@ -96,11 +152,12 @@ int ship(const ShipFlags& f) {
 }  // namespace
 
 Runner addPolicyCommand(CLI::App& app) {
-    auto* cmd = app.add_subcommand("policy", "Score a walking policy against issue 5's checks; ship one as trained/walk");
+    auto* cmd = app.add_subcommand("policy", "Score a walking policy against the walker checks; ship one into trained/");
     cmd->require_subcommand(1);
     auto* score = cmd->add_subcommand(
-        "score", "Run the 60 s simulate, the 200-push evaluate walk (seed 1) and validate --trials 4 (the four gait "
-                 "suites) on DIR; write their results and the scores into DIR and DIR/metadata.json");
+        "score", "Run the 60 s simulate, the 200-push evaluate walk (seed 1), the push tolerance by velocity change "
+                 "(320 pushes up to 1.6 m/s within 90 deg, 100 forward of 1.2-1.6 m/s) and validate --trials 8 (the "
+                 "four gait suites) on DIR; write their results and the scores into DIR and DIR/metadata.json");
     auto sf = std::make_shared<ScoreFlags>();
     score->add_option("DIR", sf->dir, "Walking policy directory (policy.exgp, train_config.toml)")->required();
     auto* shipCmd = cmd->add_subcommand(
@@ -109,7 +166,8 @@ Runner addPolicyCommand(CLI::App& app) {
     auto f = std::make_shared<ShipFlags>();
     shipCmd->add_option("SNAPSHOT_DIR", f->snapshot, "Snapshot directory: policy.exgp and train_config.toml")->required();
     shipCmd->add_option("--run", f->run, "The training run's directory (its log.csv has the iteration's row)")->required();
-    shipCmd->add_option("--iteration", f->iteration, "The iteration the snapshot was exported at")->required();
+    shipCmd->add_option("--iteration", f->iteration,
+                        "The iteration the snapshot was exported at (default: the one its policy.exgp records)");
     shipCmd->add_option("--command", f->command, "The training command, recorded in metadata.json")->required();
     shipCmd->add_option("--dest", f->dest, "Where it is shipped (replaced whole)")->capture_default_str();
     return [score, sf, f]() {
