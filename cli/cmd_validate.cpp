@@ -9,7 +9,9 @@
 #include <fmt/ranges.h>
 
 #include "experiments/clip_gait_trial.h"
+#include "cli/artifact_dir.h"
 #include "cli/commands.h"
+#include "cli/silenced_streams.h"
 #include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
@@ -17,10 +19,12 @@
 #include "experiments/rollout_gait_trial.h"
 #include "controllers/rollout.h"
 #include "rl/exported_policy.h"
+#include "rl/mpi_context.h"
 #include "tasks/walk/walk_task.h"
 #include "tasks/walk/walker_scene.h"
 #include "config/input_error.h"
 #include "experiments/experiment_suites.h"
+#include "experiments/stability_experiment.h"
 #include "validation/gait_suites.h"
 #include "validation/trial_summary.h"
 
@@ -33,6 +37,7 @@ struct ValidateFlags {
     bool no_figures = false;
     bool quiet = false;
     bool clip = false;  // the retargeted clip instead of the shipped walker
+    const CLI::Option* threadsOption = nullptr;  // --stability-threads, to know whether it was given
     int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
     HumanProfileFlag profile;
@@ -237,8 +242,10 @@ Runner addValidateCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--stability-settle", ex.region.settle, "Walking after a push that counts as survived [s]")
         ->capture_default_str();
-    cmd->add_option("--stability-threads", ex.region.threads, "Simulations in parallel (default: the machine's cores)")
-        ->capture_default_str();
+    f->threadsOption =
+        cmd->add_option("--stability-threads", ex.region.threads,
+                        "Simulations in parallel on each rank (default: the machine's cores shared by the ranks)")
+            ->capture_default_str();
     cmd->add_option("--stability-onsets", ex.stability_onsets,
                     "The stability suite's with/without pair at this many successive left swings; its paper check on "
                     "the mean area change (each region costs about as much as one)")
@@ -256,6 +263,25 @@ Runner addValidateCommand(CLI::App& app) {
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
         checkOutputDirectory("--out", f->out);
+        // Under mpirun the stability regions (nearly all of the work) are spread over the ranks by
+        // direction, as `exoguard stability` does, and every rank ends with the whole regions; the
+        // rest is computed on every rank alike. Rank 0 alone writes the report and prints.
+        const bool distributed = validation::isLaunchedWithSeveralRanks();
+        const bool root = !distributed || learning::MpiContext::get().isRoot();
+        if (distributed) {
+            f->experiments.region.use_mpi = true;
+            if (f->threadsOption->count() == 0)
+                f->experiments.region.threads = defaultThreadsPerRank(learning::MpiContext::get().getSize());
+        }
+        std::optional<TempDir> rankScratch;
+        std::optional<SilencedStandardStreams> silence;
+        if (!root) {
+            rankScratch.emplace(std::filesystem::temp_directory_path(), "exoguard-validate-rank", "validate");
+            f->out = (rankScratch->path() / "report").string();
+            f->no_figures = true;
+            f->quiet = true;
+            silence.emplace();
+        }
         // The shipped walker is what `exoguard validate` validates unless told otherwise.
         if (f->motion.empty() && f->policy.empty() && !f->clip) f->policy = shippedWalkingPolicy();
         if (f->policy.empty() && f->trials != 1)

@@ -290,3 +290,9 @@ add_test(NAME cli_simulate_divergence_exits_4
   COMMAND sh -c "\"$0\" simulate --substep 0.002 --duration 1 > d.txt 2> de.txt; rc=$?; test $rc -eq 4 || { cat d.txt de.txt; echo \"exit $rc, expected 4\"; exit 1; }; grep -q 'the simulation diverged at' d.txt && grep -q 'generalized speed' de.txt && ! grep -q 'did not fall' d.txt || { cat d.txt de.txt; exit 1; }; \"$0\" simulate --substep 0.002 --duration 1 --json > d.json; test $? -eq 4 && python3 -c \"import json; j=json.load(open('d.json')); assert j['diverged'] and not j['fell'] and 'blew up' in j['divergence'], j\""
   ${EXO})
 set_tests_properties(cli_simulate_divergence_exits_4 PROPERTIES LABELS unit)
+# validate under mpirun spreads its stability regions over the ranks: -np 2 gives the metrics of
+# one process, number for number (wall times aside), and only rank 0 writes the report.
+add_test(NAME cli_validate_mpi_ranks_give_one_process_report
+  COMMAND sh -c "rm -rf v1 v2; a='--suite stability --stability-directions 3 --stability-resolution 200 --stability-settle 1 --stability-onsets 1 --no-figures --quiet'; \"$1\" validate $a --out v1 > v1.txt 2>&1; test $? -le 1 || { cat v1.txt; exit 1; }; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" validate $a --out v2 > v2.txt 2>&1; grep -q 'report v2/index.html' v2.txt || { cat v2.txt; exit 1; }; test $(grep -c 'report v2/index.html' v2.txt) -eq 1 || { echo 'printed by more than one rank'; exit 1; }; python3 \"$2\" v1/metrics.json v2/metrics.json"
+  ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/compare_metrics.py)
+set_tests_properties(cli_validate_mpi_ranks_give_one_process_report PROPERTIES LABELS integration TIMEOUT 600)
