@@ -49,6 +49,15 @@ void moveFilesInto(const TempDir& tmp, const fs::path& dest) {
     for (const auto& e : fs::directory_iterator(tmp.path())) fs::rename(e.path(), dest / e.path().filename());
 }
 
+void moveEntriesInto(const TempDir& tmp, const fs::path& dest) {
+    fs::create_directories(dest);
+    for (const auto& e : fs::directory_iterator(tmp.path())) {
+        const fs::path target = dest / e.path().filename();
+        fs::remove_all(target);  // a folder is replaced whole (a rename onto a non-empty one fails)
+        fs::rename(e.path(), target);
+    }
+}
+
 nlohmann::ordered_json readJsonFile(const fs::path& path) {
     std::ifstream in(path);
     if (!in) throw InputError(fmt::format("{}: no such file", path.string()));

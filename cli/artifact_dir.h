@@ -43,6 +43,11 @@ void replaceDirectory(TempDir& tmp, const std::filesystem::path& dest);
 /// are whole. Releases nothing: `tmp` (then empty) is removed as it goes out of scope.
 void moveFilesInto(const TempDir& tmp, const std::filesystem::path& dest);
 
+/// Moves every entry of `tmp` (files and folders, whole) into `dest` (created if missing), each
+/// replacing the entry of the same name there and leaving the others alone: a report folder gets
+/// its new report only once it is complete.
+void moveEntriesInto(const TempDir& tmp, const std::filesystem::path& dest);
+
 /// A JSON file in its own key order. @throws InputError naming the file if it is missing or malformed.
 nlohmann::ordered_json readJsonFile(const std::filesystem::path& path);
 

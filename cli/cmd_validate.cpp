@@ -129,6 +129,7 @@ std::optional<validation::Baseline> validateClipBaseline(const std::string& huma
     validation::ValidateOptions o = opt;
     o.progress = false;  // the clip's baseline beside the policy: the policy's run reports progress
     o.out_dir = std::filesystem::path(opt.out_dir) / "reference_clip";
+    o.shown_dir = validation::shownPath(opt, o.out_dir);
     o.suites = gait.names;
     o.baseline.reset();
     o.title = "ExoGuard validation: the clip the walking policy imitates";
@@ -141,7 +142,7 @@ std::optional<validation::Baseline> validateClipBaseline(const std::string& huma
     const auto outcomes = validation::readCheckOutcomes(o.out_dir / "metrics.json");
     const int passed = static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [](const auto& c) { return c.pass; }));
     std::cout << fmt::format("the clip the policy imitates, on the same gait checks: {} of {} passed; report {}\n",
-                             passed, outcomes.size(), (o.out_dir / "index.html").string());
+                             passed, outcomes.size(), validation::shownPath(o, o.out_dir / "index.html").string());
     return validation::makeBaseline("the clip", "reference_clip/index.html", outcomes);
 }
 
@@ -179,6 +180,7 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
             rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, experiments);
         } else {
             o.out_dir = std::filesystem::path(opt.out_dir) / "trials" / label;
+            o.shown_dir = validation::shownPath(opt, o.out_dir);
             o.suites = gaitSuites;
             if (o.baseline) o.baseline->link = "../../reference_clip/index.html";
             rc = validation::validateGaitTrial(trial, o, std::cout, std::cerr, {});
@@ -191,11 +193,16 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
     }
     validation::TrialSummary summary = validation::summarizeTrials(labels, outcomes);
     summary.baseline = clip;
-    validation::writeTrialSummary(summary, opt.out_dir, std::cout, links);
+    validation::writeTrialSummary(summary, opt.out_dir, std::cout, links, validation::shownPath(opt, opt.out_dir));
     return summary.passed && worst == 0 ? 0 : 1;
 }
 
 }  // namespace
+
+// The report of the flags' motion, policy or clip into opt.out_dir: 0 all checks pass, 1 one
+// fails, 2 bad input.
+int writeReport(const ValidateFlags& flags, const std::string& humanFile, validation::ValidateOptions opt,
+                const std::vector<std::shared_ptr<const validation::Suite>>& experiments);
 
 Runner addValidateCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
@@ -305,6 +312,23 @@ Runner addValidateCommand(CLI::App& app) {
             throw InputError(fmt::format("--torque-trials = {}: expected 1..10000", ex.torque_trials));
         validation::checkRegionOptions(ex.region, "--stability-");  // bad input before any work, not a failed check
         const auto experiments = validation::makeExperimentSuites(ex);
+        // The report is written into a temporary folder beside --out and moved in when whole
+        // (exit 0 or 1); on bad input (2) or an error nothing is left there. Messages name --out.
+        const std::filesystem::path dest = std::filesystem::absolute(f->out);
+        std::filesystem::create_directories(dest.parent_path());
+        TempDir tmp(dest.parent_path(), dest.filename().string(), "--out");
+        opt.out_dir = tmp.path();
+        opt.shown_dir = f->out;
+        const int rc = writeReport(*f, humanFile, opt, experiments);
+        if (rc == 0 || rc == 1) moveEntriesInto(tmp, dest);
+        return rc;
+    };
+}
+
+int writeReport(const ValidateFlags& flags, const std::string& humanFile, validation::ValidateOptions opt,
+                const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
+    const ValidateFlags* f = &flags;
+    {
         if (!f->motion.empty()) {
             opt.motion = f->motion;
             validation::GaitTrial trial;
@@ -333,7 +357,7 @@ Runner addValidateCommand(CLI::App& app) {
         // The best motion the project has today: the retargeted clip and its inverse dynamics.
         opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
         return validation::validateGaitTrial(makeDefaultClipTrial(humanFile), opt, std::cout, std::cerr, experiments);
-    };
+    }
 }
 
 }  // namespace exoguard::cli

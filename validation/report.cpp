@@ -21,6 +21,13 @@
 
 namespace exoguard::validation {
 
+std::filesystem::path shownPath(const ValidateOptions& o, const std::filesystem::path& path) {
+  if (o.shown_dir.empty()) return path;
+  const std::filesystem::path rel = path.lexically_relative(o.out_dir);
+  return rel.empty() || rel == "." ? o.shown_dir : o.shown_dir / rel;
+}
+
+
 std::string escapeHtml(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -330,7 +337,7 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
         for (const auto& s : sec.skipped) out << fmt::format("{:<{}}  SKIPPED: {}\n", sec.id, w, s);
       }
     out << fmt::format("{}: {} of {} checks passed; report {}\n", passed ? "PASS" : "FAIL", n_checks - n_failed,
-                       n_checks, (o.out_dir / "index.html").string());
+                       n_checks, shownPath(o, o.out_dir / "index.html").string());
     return passed ? 0 : 1;
   } catch (const InputError& e) {
     err << "exoguard validate: error: " << e.what() << '\n';

@@ -105,6 +105,9 @@ struct Baseline {
 
 struct ValidateOptions {
   std::filesystem::path out_dir = "validation_report";  ///< created if missing
+  /// Where out_dir will be once the report is whole (a command writes into a temporary folder and
+  /// renames it): messages name paths under it. Empty: out_dir itself.
+  std::filesystem::path shown_dir;
   std::vector<std::string> suites;                      ///< names to run; empty = all
   std::filesystem::path thresholds_file = Thresholds::getDefaultPath();
   std::string title = "ExoGuard validation";
@@ -114,6 +117,10 @@ struct ValidateOptions {
   std::optional<Baseline> baseline;                     ///< a column beside the checks (Baseline)
   bool progress = true;  ///< a line on `err` as each suite starts and ends (suite k of N, its time, the elapsed)
 };
+
+/// `path` (under o.out_dir, or o.out_dir itself) as it will be named once the report is in
+/// o.shown_dir.
+std::filesystem::path shownPath(const ValidateOptions& o, const std::filesystem::path& path);
 
 /// Runs the selected suites and writes the report. Prints the summary table to @p out and errors to
 /// @p err. @return 0 if every evaluated check passes, 1 if any fails, 2 on bad input (InputError:

@@ -188,7 +188,7 @@ TrialSummary summarizeTrials(const std::vector<std::string>& labels,
 }
 
 void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, std::ostream& out,
-                       const std::vector<std::string>& report_links) {
+                       const std::vector<std::string>& report_links, const std::filesystem::path& shown_dir) {
   if (!report_links.empty() && report_links.size() != s.trial_labels.size())
     throw InputError(fmt::format("trial summary: {} report links for {} trials", report_links.size(),
                                  s.trial_labels.size()));
@@ -253,7 +253,7 @@ void writeTrialSummary(const TrialSummary& s, const std::filesystem::path& dir, 
   if (std::any_of(s.checks.begin(), s.checks.end(), [n](const CheckSpread& c) { return c.trials_evaluated != n; }))
     out << "* evaluated in fewer trials than were run (a trial's report lacks the check)\n";
   out << fmt::format("{}: {} of {} trials passed every check; summary {}\n", s.passed ? "PASS" : "FAIL",
-                     s.trials_all_passed, n, (dir / "trials_summary.json").string());
+                     s.trials_all_passed, n, ((shown_dir.empty() ? dir : shown_dir) / "trials_summary.json").string());
 }
 
 }  // namespace exoguard::validation

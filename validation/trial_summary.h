@@ -69,7 +69,8 @@ TrialSummary summarizeTrials(const std::vector<std::string>& labels,
 /// then renamed) and prints the table to @p out. @p report_links: empty, or for each trial the
 /// path of its index.html relative to @p out_dir, for the HTML table.
 /// @throws InputError if report_links is neither empty nor one per trial.
+/// @p shown_dir: where out_dir will be (named in the printed line); empty: out_dir.
 void writeTrialSummary(const TrialSummary& summary, const std::filesystem::path& out_dir, std::ostream& out,
-                       const std::vector<std::string>& report_links = {});
+                       const std::vector<std::string>& report_links = {}, const std::filesystem::path& shown_dir = {});
 
 }  // namespace exoguard::validation
