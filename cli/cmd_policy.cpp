@@ -17,6 +17,7 @@
 #include "config/input_error.h"
 #include "config/strict_toml.h"
 #include "model/human_profile.h"
+#include "rl/checkpoint.h"
 #include "rl/exported_policy.h"
 #include "tasks/walk/walk_schedule.h"
 #include "tasks/walk/walking_policy.h"
@@ -118,6 +119,17 @@ int ship(const ShipFlags& f) {
     }
     TempDir tmp(dest.parent_path(), dest.filename().string(), "--dest");
     for (const char* name : {"policy.exgp", "train_config.toml"}) fs::copy_file(snap / name, tmp.path() / name);
+    // The training state at the snapshot (weights, normaliser, Adam), so that another run can
+    // start from it ([training] init_checkpoint): the snapshot's own, else the run's if it was
+    // written at the same iteration.
+    std::string checkpointNote = "none: no checkpoint of the snapshot's iteration was at hand";
+    for (const fs::path& c : {snap / "checkpoint.bin", run / "checkpoint.bin"}) {
+        if (!fs::exists(c)) continue;
+        if (learning::readCheckpoint(c).iteration != iteration) continue;
+        fs::copy_file(c, tmp.path() / "checkpoint.bin");
+        checkpointNote = "checkpoint.bin: the training state at the snapshot, for [training] init_checkpoint";
+        break;
+    }
     // The learning curve of the run up to the snapshot: its log, curriculum and figure.
     for (const char* name : {"log.csv", "curriculum.csv", "learning_curve.png", "learning_curve.svg"})
         if (fs::exists(run / name)) fs::copy_file(run / name, tmp.path() / (std::string("training_") + name));
@@ -138,6 +150,7 @@ int ship(const ShipFlags& f) {
     meta["learning_curve"] = "training_log.csv, training_curriculum.csv, training_learning_curve.png (the run's, to "
                              "its last logged iteration)";
     meta["seed"] = seed ? ordered_json(*seed) : ordered_json(nullptr);
+    meta["checkpoint"] = checkpointNote;
     meta["commit_at_shipping"] = sourceCommit();
     meta["shipped_utc"] = utcNowIso();
     meta["train_config"] = "train_config.toml ([env] exo: the exo it walks wearing)";

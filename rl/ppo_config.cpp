@@ -4,6 +4,7 @@
 #include "config/input_error.h"
 #include "config/strict_toml.h"
 
+#include <sstream>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -42,6 +43,7 @@ class SectionReader {
 
   void readBool(const char* key, bool& out) { out = m_table.getBool(key, out); }
 
+  std::string readString(const char* key, const std::string& fallback) { return m_table.getString(key, fallback); }
   /// Returns the index of the chosen string in `choices`, or -1 when the key is absent.
   int readChoice(const char* key, const std::vector<std::string>& choices) {
     if (!m_table.has(key)) return -1;
@@ -94,7 +96,8 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
   PpoConfig c;
   {
     SectionReader r(sectionOf(top, "training", empty), "training", source,
-                    {"seed", "total_samples", "samples_per_iteration", "checkpoint_every", "keep_policy_every"});
+                    {"seed", "total_samples", "samples_per_iteration", "checkpoint_every", "keep_policy_every",
+                     "init_checkpoint"});
     std::int64_t seed = std::int64_t(c.seed);
     r.readInt("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
     c.seed = std::uint64_t(seed);
@@ -102,6 +105,7 @@ PpoConfig parsePpoConfig(const toml::table& root, const std::string& source,
     r.readInt("samples_per_iteration", c.samplesPerIteration, 1, 100'000'000);
     r.readInt("checkpoint_every", c.checkpointEvery, 1, 1'000'000);
     r.readInt("keep_policy_every", c.keepPolicyEvery, 0, 1'000'000);
+    c.initCheckpoint = r.readString("init_checkpoint", c.initCheckpoint);
     r.finish();
   }
   {
@@ -220,8 +224,16 @@ std::string formatPpoConfig(const PpoConfig& c) {
   auto widths = [](const std::vector<int>& w) { return fmt::format("[{}]", fmt::join(w, ", ")); };
   std::string s;
   s += fmt::format("[training]\nseed = {}\ntotal_samples = {}\nsamples_per_iteration = {}\n"
-                   "checkpoint_every = {}\nkeep_policy_every = {}\n\n",
+                   "checkpoint_every = {}\nkeep_policy_every = {}\n",
                    c.seed, c.totalSamples, c.samplesPerIteration, c.checkpointEvery, c.keepPolicyEvery);
+  if (!c.initCheckpoint.empty()) {
+    toml::table t;
+    t.insert("init_checkpoint", c.initCheckpoint);
+    std::ostringstream line;
+    line << t;  // toml++ quotes and escapes the path
+    s += line.str() + "\n";
+  }
+  s += "\n";
   s += fmt::format("[ppo]\nepochs = {}\nminibatch_size = {}\ngamma = {}\ngae_lambda = {}\n"
                    "clip_ratio = {}\nvalue_loss_coef = {}\nentropy_coef = {}\nmax_grad_norm = {}\n"
                    "target_kl = {}\nkl_stop = \"{}\"\nnormalize_advantages = {}\nmirror_augmentation = {}\n"

@@ -30,6 +30,12 @@ struct PpoConfig {
   /// policies/iteration-NNNNNN.exgp, so that snapshots can be ranked after the run (a training
   /// return does not rank them). 0 = off, [0, 1e6]; a multiple of checkpoint_every.
   int keepPolicyEvery = 0;
+  /// A fresh run starts from the weights and observation statistics of this checkpoint (another
+  /// run's checkpoint.bin, e.g. the young walker's for the older one) instead of random ones;
+  /// Adam, the iteration count and the random streams start anew. The networks must have the
+  /// same sizes. Ignored on --resume (the run's own checkpoint wins). Empty: random weights.
+  /// Relative paths are taken from the working directory.
+  std::string initCheckpoint;
 
   // [ppo]
   int epochs = 10;                 ///< passes over each iteration's data, [1, 1000]

@@ -128,6 +128,7 @@ class TrainerImpl final : public PpoTrainer::Impl {
       std::filesystem::create_directories(m_options.outputDir);
     });
     if (m_options.start == StartMode::kResume) loadCheckpoint(ckptPath);
+    else if (!m_config.initCheckpoint.empty()) loadInitialWeights(m_config.initCheckpoint);
     onRoot([&] {
       writeFileAtomically(m_options.outputDir / "config.toml", formatPpoConfig(m_config));
       m_log = std::make_unique<TrainingLog>(
@@ -528,6 +529,39 @@ class TrainerImpl final : public PpoTrainer::Impl {
     c.envStates = envStates;
     c.configToml = formatPpoConfig(m_config);
     writeCheckpoint(c, PpoTrainer::getCheckpointPath(m_options.outputDir));
+  }
+
+  /// [training] init_checkpoint: the weights and observation statistics of another run's
+  /// checkpoint; everything else of this run starts fresh.
+  void loadInitialWeights(const std::filesystem::path& path) {
+    std::string bytes;
+    const std::string file = path.string();
+    onRoot([&] {
+      if (!std::filesystem::exists(path))
+        throw InputError(fmt::format("[training] init_checkpoint = '{}': no such file (expected another run's "
+                                     "checkpoint.bin)", file));
+      bytes = readWholeFile(path);
+    });
+    m_mpi.broadcastFromRoot(bytes);
+    TrainingCheckpoint c;
+    try {
+      c = decodeCheckpoint(std::move(bytes), file);
+    } catch (const std::runtime_error& e) {
+      throw InputError(fmt::format("[training] init_checkpoint: {}", e.what()));
+    }
+    const auto sizes = [](int n, int k, int m, const std::vector<int>& p, const std::vector<int>& v) {
+      return fmt::format("{} inputs, {} actions, {} critic inputs, policy [{}], value [{}]", n, k, m, fmt::join(p, ", "),
+                         fmt::join(v, ", "));
+    };
+    const std::string theirs = sizes(c.observationSize, c.actionSize, c.criticObservationSize, c.policyHidden, c.valueHidden);
+    const std::string ours = sizes(m_policy.getObservationSize(), m_policy.getActionSize(), m_criticSize,
+                                   m_config.policyHidden, m_config.valueHidden);
+    if (theirs != ours)
+      throw InputError(fmt::format("[training] init_checkpoint = '{}': its networks have {}, this run's {}", file, theirs,
+                                   ours));
+    m_policy.setParameters(c.policyParameters.cast<Scalar>());
+    m_value.setParameters(c.valueParameters.cast<Scalar>());
+    m_normalizer.setState(c.normalizerCount, c.normalizerMean, c.normalizerM2);
   }
 
   void loadCheckpoint(const std::filesystem::path& path) {

@@ -9,6 +9,7 @@
 #include "rl/exported_policy.h"
 #include "rl/gaussian_policy.h"
 #include "rl/policy_evaluation.h"
+#include "rl/ppo_config_toml.h"
 #include "rl/ppo_trainer.h"
 #include "tests/scratch_dir.h"
 
@@ -474,4 +475,41 @@ BOOST_AUTO_TEST_CASE(an_asymmetric_critic_needs_a_task_with_privileged_inputs) {
   } catch (const std::runtime_error& err) {
     BOOST_CHECK(contains(err.what(), "'test.toml'") && contains(err.what(), "mirror_augmentation"));
   }
+}
+
+// [training] init_checkpoint: a fresh run starts from another run's weights and observation
+// statistics (the older walker from the young one's), at iteration 0 with its own random streams;
+// networks of other sizes and a missing file are bad input naming the key.
+BOOST_AUTO_TEST_CASE(a_fresh_run_starts_from_another_runs_weights) {
+  ScratchDir dir("init_checkpoint");
+  const PpoConfig a = smallConfig(6);
+  const RunResult first = train(a, dir.path() / "a");
+  const TrainingCheckpoint saved = readCheckpoint(dir.path() / "a" / "checkpoint.bin");
+  PpoConfig b = smallConfig(7);
+  b.initCheckpoint = (dir.path() / "a" / "checkpoint.bin").string();
+  {
+    TrainerOptions options;
+    options.outputDir = dir.path() / "b";
+    options.progress = ProgressOutput::kSilent;
+    PpoTrainer trainer(cartPole(), b, options);
+    BOOST_CHECK_EQUAL(trainer.getIteration(), 0);
+    BOOST_CHECK(trainer.getPolicyParameters() == saved.policyParameters);
+    BOOST_CHECK(trainer.getPolicyParameters() == first.policy);
+    BOOST_CHECK(trainer.getValueParameters() == saved.valueParameters);
+    BOOST_CHECK(trainer.getNormalizer().getMean() == first.normalizerMean);
+    BOOST_CHECK_EQUAL(trainer.getNormalizer().getCount(), saved.normalizerCount);
+    trainer.run();  // and it trains on from there
+    BOOST_CHECK(trainer.getPolicyParameters() != saved.policyParameters);
+  }
+  // The config records it, and reads back.
+  const std::string text = formatPpoConfig(b);
+  BOOST_CHECK(contains(text, "init_checkpoint = "));
+  BOOST_CHECK_EQUAL(parsePpoConfig(toml::parse(text), "b.toml").initCheckpoint, b.initCheckpoint);
+  PpoConfig wrong = b;
+  wrong.policyHidden = {8, 8};
+  BOOST_CHECK(contains(errorOfTrainer(wrong, dir.path() / "c", StartMode::kFresh), "init_checkpoint"));
+  BOOST_CHECK(contains(errorOfTrainer(wrong, dir.path() / "c", StartMode::kFresh), "policy [16, 16]"));
+  PpoConfig missing = b;
+  missing.initCheckpoint = (dir.path() / "nothing.bin").string();
+  BOOST_CHECK(contains(errorOfTrainer(missing, dir.path() / "d", StartMode::kFresh), "no such file"));
 }
