@@ -25,6 +25,24 @@ include(cmake/SimbodyAbiGuard.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/ExoGuardHelpers.cmake)
 
+# Fuzzing (tests/fuzz/README.md): clang with libFuzzer, ASan and UBSan; builds only the libraries
+# the fuzzed parsers live in and their targets (tools/run_fuzzers.sh).
+option(EXOGUARD_FUZZ "Build the libFuzzer targets under tests/fuzz (clang) instead of the project" OFF)
+if(EXOGUARD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "EXOGUARD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(config)
+  add_subdirectory(rl)
+  add_subdirectory(validation)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # The Python module (python/): built when pybind11 is installed (Debian's pybind11-dev). Its
 # extension links the static libraries, so they are compiled position-independent.
 set(PYBIND11_FINDPYTHON ON)

@@ -8,6 +8,7 @@ packages=(
   libboost-test-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libopenmpi-dev openmpi-bin gnuplot-nox python3 zlib1g-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  clang libclang-rt-dev
 )
 missing=()
 for p in "${packages[@]}"; do
