@@ -6,6 +6,10 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "model/push.h"
+
+#include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +82,24 @@ public:
         m_started = true;
         m_ended = false;
         return m_env->reset(seed);
+    }
+    /// Pushes for this episode, replacing the drawn ones: (magnitude N, direction deg, start s, duration s).
+    void setPushes(const std::vector<std::array<double, 4>>& pushes) {
+        if (!m_started) throw InputError("set_pushes() before reset(): call reset(seed=...) first");
+        std::vector<model::Push> out;
+        for (const auto& [magnitude, direction, start, duration] : pushes) {
+            if (!(magnitude >= 0 && magnitude <= 1e5))
+                throw InputError(fmt::format("push magnitude = {} N: expected a value in [0, 100000] N", magnitude));
+            if (!(direction >= -360 && direction <= 360))
+                throw InputError(fmt::format("push direction = {} deg: expected a value in [-360, 360] deg", direction));
+            if (!(start >= 0 && start < m_env->getConfig().episode_seconds))
+                throw InputError(fmt::format("push start = {} s: expected a time in [0, {}) s, the episode", start,
+                                             m_env->getConfig().episode_seconds));
+            if (!(duration > 0 && duration <= 10))
+                throw InputError(fmt::format("push duration = {} s: expected a value in (0, 10] s", duration));
+            out.push_back({magnitude, direction * M_PI / 180.0, start, duration});
+        }
+        m_env->setPushes(std::move(out));
     }
     py::tuple step(const Eigen::VectorXd& action) {
         if (!m_started) throw InputError("step() before reset(): call reset(seed=...) first");
@@ -154,6 +176,7 @@ PYBIND11_MODULE(_exoguard, m) {
              py::arg("assist") = 0.0, py::arg("push_scale") = 1.0)
         .def("reset", &PyWalkEnv::reset, py::arg("seed"))
         .def("step", &PyWalkEnv::step, py::arg("action"))
+        .def("set_pushes", &PyWalkEnv::setPushes, py::arg("pushes"))
         .def_property_readonly("observation_size", &PyWalkEnv::observationSize)
         .def_property_readonly("action_size", &PyWalkEnv::actionSize)
         .def_property_readonly("step_seconds", &PyWalkEnv::stepSeconds)

@@ -57,14 +57,26 @@ class Walk:
 
     def reset(self, seed=None, options=None):
         """Starts an episode at a random phase of the clip (and its pushes) drawn from `seed`
-        (an integer >= 0; None draws one)."""
+        (an integer >= 0; None draws one). options={"pushes": [...]} replaces the drawn pushes by
+        these, each a dict magnitude (N), direction (deg, 0 forward, +90 to the person's left),
+        start (s from the episode's start) and duration (s)."""
+        options = dict(options or {})
+        pushes = options.pop("pushes", None)
         if options:
-            raise ValueError(f"options = {options!r}: this environment takes none")
+            raise ValueError(f"options: unknown keys {sorted(options)}; expected 'pushes'")
         if seed is None:
             seed = int(np.random.default_rng().integers(0, 2**63))
         if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
             raise ValueError(f"seed = {seed!r}: expected an integer >= 0")
         obs = self._env.reset(int(seed))
+        if pushes is not None:
+            keys = ("magnitude", "direction", "start", "duration")
+            rows = []
+            for p in pushes:
+                if set(p) != set(keys):
+                    raise ValueError(f"push {p!r}: expected the keys {', '.join(keys)}")
+                rows.append([float(p[k]) for k in keys])
+            self._env.set_pushes(rows)
         self._t = 0.0
         return obs, {"seed": int(seed), "time_s": 0.0}
 

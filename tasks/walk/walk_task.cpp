@@ -364,6 +364,11 @@ void WalkEnv::schedulePushes() {
     m_sim->setPushes(std::move(pushes));
 }
 
+void WalkEnv::setPushes(std::vector<model::Push> pushes) {
+    for (model::Push& p : pushes) p.start += m_startTime;
+    m_sim->setPushes(std::move(pushes));
+}
+
 void WalkEnv::setSchedule(std::shared_ptr<const WalkSchedule> schedule, std::shared_ptr<const ScheduleClock> clock) {
     m_schedule = std::move(schedule);
     m_clock = std::move(clock);

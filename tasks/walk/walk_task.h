@@ -241,6 +241,9 @@ public:
     Eigen::VectorXd reset(std::uint64_t seed) override;
     StepResult step(const Eigen::VectorXd& action) override;
     const model::HumanExoSystem& getSystem() const { return *m_system; }
+    /// Replaces the pushes reset() drew for this episode (times from its start, the episode's
+    /// clock): a study's chosen pushes instead of the training distribution's.
+    void setPushes(std::vector<model::Push> pushes);
     /// The reward terms of the last step() (zeros after reset or a diverged step).
     const WalkRewardTerms& getLastRewardTerms() const { return m_lastTerms; }
     /// Training stages (tasks/walk/walk_schedule.h): at every reset the task is rebuilt on the

@@ -96,3 +96,21 @@ def test_a_walk_episode_from_python_equals_the_trainers():
     assert lengths == theirs["episode_s"]
     # Every step's reward terms, summed in the command's order: equal to the last bit.
     assert {k: v / steps for k, v in sums.items()} == theirs["reward_terms_mean_per_step"]
+
+
+def test_chosen_pushes_replace_the_drawn_ones():
+    walker = exoguard.Walker(WALKER)
+    env = envs.Walk(policy_dir=WALKER, push_scale=0.0)
+    def run(options):
+        obs, _ = env.reset(seed=5, options=options)
+        for _ in range(60):
+            obs, _, terminated, truncated, _ = env.step(walker.act(obs))
+            if terminated or truncated:
+                return True
+        return False
+    assert not run(None) and not run({"pushes": []})
+    assert run({"pushes": [{"magnitude": 3000, "direction": 0, "start": 0.5, "duration": 0.04}]})
+    with pytest.raises(ValueError, match="push start"):
+        env.reset(seed=5, options={"pushes": [{"magnitude": 10, "direction": 0, "start": 50, "duration": 0.04}]})
+    with pytest.raises(ValueError, match="unknown keys"):
+        env.reset(seed=5, options={"push": []})
