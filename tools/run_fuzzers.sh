@@ -13,5 +13,5 @@ cmake --build build-fuzz -j2
 ctest --test-dir build-fuzz -L fuzz --output-on-failure
 for log in build-fuzz/Testing/Temporary/LastTest.log; do
   grep -E "^[0-9]+/[0-9]+ Testing: |stat::number_of_executed_units" "$log" | paste - - | \
-    sed -E 's/^[0-9]+\/[0-9]+ Testing: ([a-z_]+).*stat::number_of_executed_units: *([0-9]+)/\1: \2 executions/'
+    sed -E 's/^[0-9]+\/[0-9]+ Testing: ([a-z_]+).*stat::number_of_executed_units: *([0-9]+)/\1: \2 executions/' || true
 done
