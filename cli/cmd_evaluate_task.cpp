@@ -45,21 +45,12 @@ Runner withEvaluateTaskCommand(CLI::App& evaluate, Runner other) {
     sub->add_flag("--json", f->json, "Machine-readable output on stdout");
     f->profile.add(*sub);
     Runner mine = [f]() {
-        if (!(f->assist >= 0 && f->assist <= 1)) throw InputError(fmt::format("--assist = {}: expected 0..1", f->assist));
-        if (!(f->push_scale >= 0 && f->push_scale <= 1))
-            throw InputError(fmt::format("--push-scale = {}: expected 0..1", f->push_scale));
         if (f->episodes < 1 || f->episodes > 100000)
             throw InputError(fmt::format("--episodes = {}: expected 1..100000", f->episodes));
         const learning::WalkerPolicy walker = learning::loadWalkerPolicy(f->policy, f->profile.get());
-        learning::WalkCurriculumConfig curriculum =
-            learning::loadWalkCurriculumConfig(f->policy + "/train_config.toml");
-        if (f->assist > 0 && !curriculum.enabled)
-            throw InputError(fmt::format("--assist = {}: {}/train_config.toml has no [curriculum] with enabled = true, so "
-                                         "no assistant gains",
-                                         f->assist, f->policy));
-        curriculum.enabled = true;
-        auto level = std::make_shared<learning::WalkCurriculumLevel>(learning::WalkCurriculumLevel{f->assist, f->push_scale});
-        learning::WalkEnv env(walker.task, curriculum, level);
+        const std::unique_ptr<learning::WalkEnv> envAtLevel = learning::makeWalkEnvAtLevel(
+            walker.task, f->policy + "/train_config.toml", f->assist, f->push_scale, "--assist", "--push-scale");
+        learning::WalkEnv& env = *envAtLevel;
         const double stepSeconds =
             walker.task.policy_interval_steps * env.getSystem().getConfig().integrator.control_interval;
         std::vector<double> seconds;

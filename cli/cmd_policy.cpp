@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -18,7 +19,6 @@
 #include "config/strict_toml.h"
 #include "model/human_profile.h"
 #include "rl/checkpoint.h"
-#include "rl/exported_policy.h"
 #include "tasks/walk/walk_schedule.h"
 #include "tasks/walk/walking_policy.h"
 
@@ -38,9 +38,11 @@ struct ShipFlags {
     long long iteration = -1;
 };
 
-// The row of RUN/log.csv for `iteration` (the last one, if a resumed run logged it twice).
-std::map<std::string, std::string> logRow(const fs::path& log, long long iteration) {
-    const auto rows = readCsvRows(log);
+using LogRows = std::vector<std::map<std::string, std::string>>;
+
+// The row of RUN/log.csv (`rows`, read from `log`) for `iteration` (the last one, if a resumed run
+// logged it twice).
+std::map<std::string, std::string> logRow(const LogRows& rows, const fs::path& log, long long iteration) {
     const std::map<std::string, std::string>* found = nullptr;
     for (const auto& r : rows) {
         const auto it = r.find("iteration");
@@ -67,14 +69,9 @@ int ship(const ShipFlags& f) {
     requireFile(snap / "train_config.toml", "SNAPSHOT_DIR", "a snapshot of a walking run: policy.exgp, train_config.toml");
     // The iteration: the snapshot's own (policy.exgp version 2 records it), or --iteration for an
     // older file; both given, they must agree.
-    learning::ExportedPolicy policy;
-    try {
-        policy = learning::ExportedPolicy::load((snap / "policy.exgp").string());
-    } catch (const std::runtime_error& e) {
-        throw InputError(fmt::format("SNAPSHOT_DIR: {}", e.what()));
-    }
+    const learning::WalkerPolicy walker = learning::loadWalkerPolicy(snap.string());
     long long iteration = f.iteration;
-    const long long written = policy.getTrainingIteration();
+    const long long written = walker.policy.getTrainingIteration();
     if (written >= 0 && iteration >= 0 && written != iteration)
         throw InputError(fmt::format("--iteration = {}: {}/policy.exgp was written at iteration {}", iteration,
                                      snap.string(), written));
@@ -83,7 +80,9 @@ int ship(const ShipFlags& f) {
         throw InputError(fmt::format("--iteration: {}/policy.exgp does not record its iteration (a version 1 file): "
                                      "give --iteration",
                                      snap.string()));
-    const auto row = logRow(run / "log.csv", iteration);
+    const fs::path logPath = run / "log.csv";
+    const LogRows logRows = readCsvRows(logPath);
+    const auto row = logRow(logRows, logPath, iteration);
     long long samples = 0;
     double wall = 0;
     try {
@@ -93,7 +92,6 @@ int ship(const ShipFlags& f) {
         throw InputError(fmt::format("--run: {}: iteration {}: samples '{}', wall_time_s '{}': expected numbers",
                                      (run / "log.csv").string(), iteration, row.at("samples"), row.at("wall_time_s")));
     }
-    const learning::WalkerPolicy walker = learning::loadWalkerPolicy(snap.string());
     const toml::table config = parseTomlFile((snap / "train_config.toml").string());
     const auto seed = config["training"]["seed"].value<long long>();
     // Samples and hours at each stage's start (the iterations of the [schedule]'s points), and at the snapshot.
@@ -110,7 +108,7 @@ int ship(const ShipFlags& f) {
         for (const auto& [name, v] : schedule.pd_gain_scale) add(v);
         for (long long it : starts) {
             if (it == 0 || it > iteration) continue;
-            const auto r = logRow(run / "log.csv", it);
+            const auto r = logRow(logRows, logPath, it);
             stages.push_back({{"iteration", it}, {"samples", std::stoll(r.at("samples"))},
                               {"wall_time_h", std::stod(r.at("wall_time_s")) / 3600.0}});
         }

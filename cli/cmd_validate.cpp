@@ -201,7 +201,7 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
 
 // The report of the flags' motion, policy or clip into opt.out_dir: 0 all checks pass, 1 one
 // fails, 2 bad input.
-int writeReport(const ValidateFlags& flags, const std::string& humanFile, validation::ValidateOptions opt,
+int writeReport(const ValidateFlags& f, const std::string& humanFile, validation::ValidateOptions opt,
                 const std::vector<std::shared_ptr<const validation::Suite>>& experiments);
 
 Runner addValidateCommand(CLI::App& app) {
@@ -325,39 +325,36 @@ Runner addValidateCommand(CLI::App& app) {
     };
 }
 
-int writeReport(const ValidateFlags& flags, const std::string& humanFile, validation::ValidateOptions opt,
+int writeReport(const ValidateFlags& f, const std::string& humanFile, validation::ValidateOptions opt,
                 const std::vector<std::shared_ptr<const validation::Suite>>& experiments) {
-    const ValidateFlags* f = &flags;
-    {
-        if (!f->motion.empty()) {
-            opt.motion = f->motion;
-            validation::GaitTrial trial;
-            try {
-                trial = validation::readGaitTrialCsv(f->motion);
-            } catch (const InputError& e) {
-                std::cerr << "exoguard validate: error: " << e.what() << '\n';
-                return 2;
-            }
-            opt.motion = f->motion + " (" + trial.name + ")";
+    if (!f.motion.empty()) {
+        opt.motion = f.motion;
+        validation::GaitTrial trial;
+        try {
+            trial = validation::readGaitTrialCsv(f.motion);
+        } catch (const InputError& e) {
+            std::cerr << "exoguard validate: error: " << e.what() << '\n';
+            return 2;
+        }
+        opt.motion = f.motion + " (" + trial.name + ")";
+        return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
+    }
+    if (!f.policy.empty()) {
+        const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f.policy, f.profile.get());
+        if (f.trials == 1) {
+            int clipRc = 0;
+            opt.baseline = validateClipBaseline(humanFile, f, opt, selectGaitSuites(f.suites, experiments), clipRc);
+            if (clipRc == 2) return 2;
+            std::string motion;
+            const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, 0.0, motion);
+            opt.motion = motion;
             return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
         }
-        if (!f->policy.empty()) {
-            const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f->policy, f->profile.get());
-            if (f->trials == 1) {
-                int clipRc = 0;
-                opt.baseline = validateClipBaseline(humanFile, *f, opt, selectGaitSuites(f->suites, experiments), clipRc);
-                if (clipRc == 2) return 2;
-                std::string motion;
-                const validation::GaitTrial trial = runPolicyTrial(humanFile, f->policy, loaded, 0.0, motion);
-                opt.motion = motion;
-                return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
-            }
-            return validateTrials(*f, humanFile, loaded, opt, experiments);
-        }
-        // The best motion the project has today: the retargeted clip and its inverse dynamics.
-        opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
-        return validation::validateGaitTrial(makeDefaultClipTrial(humanFile), opt, std::cout, std::cerr, experiments);
+        return validateTrials(f, humanFile, loaded, opt, experiments);
     }
+    // The best motion the project has today: the retargeted clip and its inverse dynamics.
+    opt.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")";
+    return validation::validateGaitTrial(makeDefaultClipTrial(humanFile), opt, std::cout, std::cerr, experiments);
 }
 
 }  // namespace exoguard::cli

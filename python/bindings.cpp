@@ -22,7 +22,6 @@
 #include "model/model_config.h"
 #include "model/model_description.h"
 #include "model/model_summary.h"
-#include "tasks/walk/walk_curriculum.h"
 #include "tasks/walk/walk_task.h"
 #include "tasks/walk/walking_policy.h"
 
@@ -56,11 +55,7 @@ public:
               const std::optional<std::string>& profile, double assist, double pushScale) {
         if (policyDir && config)
             throw InputError("give policy_dir (a trained walker's task) or config (a training config), not both");
-        if (!(assist >= 0 && assist <= 1)) throw InputError(fmt::format("assist = {}: expected 0..1", assist));
-        if (!(pushScale >= 0 && pushScale <= 1))
-            throw InputError(fmt::format("push_scale = {}: expected 0..1", pushScale));
         learning::WalkTaskConfig task;
-        learning::WalkCurriculumConfig curriculum;
         std::string curriculumFile;
         if (policyDir) {
             task = learning::loadWalkerPolicy(*policyDir).task;
@@ -70,13 +65,7 @@ public:
             curriculumFile = *config;
         }
         if (profile) task.human_profile = model::parseHumanProfile(*profile, "profile");
-        if (!curriculumFile.empty()) curriculum = learning::loadWalkCurriculumConfig(curriculumFile);
-        if (assist > 0 && !curriculum.enabled)
-            throw InputError(fmt::format("assist = {}: {} has no [curriculum] with enabled = true, so no assistant gains",
-                                         assist, curriculumFile.empty() ? "the default task" : curriculumFile));
-        curriculum.enabled = true;
-        m_level = std::make_shared<learning::WalkCurriculumLevel>(learning::WalkCurriculumLevel{assist, pushScale});
-        m_env = std::make_unique<learning::WalkEnv>(task, curriculum, m_level);
+        m_env = learning::makeWalkEnvAtLevel(task, curriculumFile, assist, pushScale, "assist", "push_scale");
     }
     Eigen::VectorXd reset(std::uint64_t seed) {
         m_started = true;
@@ -129,7 +118,6 @@ public:
     std::string humanProfile() const { return model::toString(m_env->getConfig().human_profile); }
 
 private:
-    std::shared_ptr<learning::WalkCurriculumLevel> m_level;
     std::unique_ptr<learning::WalkEnv> m_env;
     bool m_started = false, m_ended = false;
 };

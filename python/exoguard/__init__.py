@@ -11,6 +11,8 @@ Bad input raises exoguard.InputError, a ValueError whose message is the command 
 """
 import json
 
+import numpy as np
+
 from . import _exoguard
 from ._exoguard import InputError
 from . import envs
@@ -43,7 +45,6 @@ class Walker:
         self._walker = _exoguard.Walker(str(policy_dir))
 
     def act(self, observation):
-        import numpy as np
         return self._walker.act(np.asarray(observation, dtype=np.float64))
 
     @property

@@ -299,21 +299,14 @@ Eigen::VectorXd RecoveryEnv::reset(std::uint64_t seed) {
     if (!fresh) {
         ++m_stats->reused_starts;
         restoreStart(m_bank[slot]);
-    } else {
+    } else if (bankSize == 0) {
         drawFreshStart();
-        if (bankSize > 0) {
-            // Restarting the integrator from the snapshot, as a reuse does, makes the fresh episode
-            // the same as every later replay of it (continuing would keep the integrator's history).
-            Start start = saveStart();
-            m_sim->restoreSnapshot(start.snapshot);
-            if (full) {
-                m_bank[slot] = std::move(start);
-                m_bankSeeds[slot] = {seed, true};
-            } else {
-                m_bank.push_back(std::move(start));
-                m_bankSeeds.emplace_back(seed, false);
-            }
-        }
+    } else if (full) {
+        m_bank[slot] = drawBankedStart();
+        m_bankSeeds[slot] = {seed, true};
+    } else {
+        m_bank.push_back(drawBankedStart());
+        m_bankSeeds.emplace_back(seed, false);
     }
     // The first observation: the delayed sensors at the switch-on (a snapshot restore leaves them as they are).
     const std::vector<double> f = features();
@@ -360,10 +353,7 @@ void RecoveryEnv::setResumeState(const std::string& state) {
             (void)u01(m_rng);  // the refresh decision
             (void)u01(m_rng);  // the slot
         }
-        drawFreshStart();
-        Start start = saveStart();
-        m_sim->restoreSnapshot(start.snapshot);
-        m_bank.push_back(std::move(start));
+        m_bank.push_back(drawBankedStart());
     }
     m_bankSeeds = std::move(seeds);
     *m_stats = counted;
@@ -420,6 +410,15 @@ void RecoveryEnv::restoreStart(const Start& start) {
     m_reward->reset(m_sim->getState(), m_clipStart);
     m_reward->followWalker(m_walker->getTask());  // the phase as the walker had moved it (phase_sync)
     m_applied.assign(getActionSize(), 0.0);
+}
+
+RecoveryEnv::Start RecoveryEnv::drawBankedStart() {
+    drawFreshStart();
+    // Restarting the integrator from the snapshot, as a reuse does, makes the fresh episode the
+    // same as every later replay of it (continuing would keep the integrator's history).
+    Start start = saveStart();
+    m_sim->restoreSnapshot(start.snapshot);
+    return start;
 }
 
 void RecoveryEnv::drawFreshStart() {

@@ -267,6 +267,7 @@ private:
     };
     enum class Advance { kOk, kFell, kDiverged };
     void drawFreshStart();  // simulate starts until the gate switches on (or throw)
+    Start drawBankedStart();  // drawFreshStart(), kept as a Start and restarted from it
     Start saveStart() const;
     void restoreStart(const Start& start);
 

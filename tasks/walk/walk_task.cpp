@@ -364,6 +364,21 @@ void WalkEnv::schedulePushes() {
     m_sim->setPushes(std::move(pushes));
 }
 
+std::unique_ptr<WalkEnv> makeWalkEnvAtLevel(const WalkTaskConfig& task, const std::string& curriculumFile, double assist,
+                                            double pushScale, const std::string& assistName,
+                                            const std::string& pushScaleName) {
+    if (!(assist >= 0 && assist <= 1)) throw InputError(fmt::format("{} = {}: expected 0..1", assistName, assist));
+    if (!(pushScale >= 0 && pushScale <= 1))
+        throw InputError(fmt::format("{} = {}: expected 0..1", pushScaleName, pushScale));
+    WalkCurriculumConfig curriculum;
+    if (!curriculumFile.empty()) curriculum = loadWalkCurriculumConfig(curriculumFile);
+    if (assist > 0 && !curriculum.enabled)
+        throw InputError(fmt::format("{} = {}: {} has no [curriculum] with enabled = true, so no assistant gains",
+                                     assistName, assist, curriculumFile.empty() ? "the default task" : curriculumFile));
+    curriculum.enabled = true;
+    return std::make_unique<WalkEnv>(task, curriculum, std::make_shared<WalkCurriculumLevel>(WalkCurriculumLevel{assist, pushScale}));
+}
+
 void WalkEnv::setPushes(std::vector<model::Push> pushes) {
     for (model::Push& p : pushes) p.start += m_startTime;
     m_sim->setPushes(std::move(pushes));

@@ -270,6 +270,15 @@ private:
     std::shared_ptr<const WalkCurriculumLevel> m_level;
 };
 
+/// The walking task at a fixed curriculum level (`evaluate task`, the Python Walk env): `task` with
+/// the assistant's gains of `curriculumFile`'s [curriculum] (empty: none) at `assist` (0..1) and
+/// [env]'s pushes scaled by `pushScale` (0..1). The names say how the caller spells the two
+/// values in messages (e.g. "--assist", "--push-scale").
+/// @throws InputError for a value out of range, or an assistant without [curriculum] gains.
+std::unique_ptr<WalkEnv> makeWalkEnvAtLevel(const WalkTaskConfig& task, const std::string& curriculumFile, double assist,
+                                            double pushScale, const std::string& assistName,
+                                            const std::string& pushScaleName);
+
 /// A trained walking policy driving the person: the HumanController of `simulate --policy`.
 class WalkPolicyController : public controllers::HumanController {
 public:
