@@ -99,13 +99,8 @@ int ship(const ShipFlags& f) {
     {
         std::set<long long> starts{0};
         const learning::WalkSchedule schedule = learning::loadWalkSchedule((snap / "train_config.toml").string());
-        const auto add = [&](const learning::ScheduledValue& v) {
-            for (const auto& [it, value] : v.points) starts.insert(it);
-        };
-        add(schedule.k_q);
-        add(schedule.target_lead);
-        add(schedule.w_grf);
-        for (const auto& [name, v] : schedule.pd_gain_scale) add(v);
+        for (const learning::ScheduledValue* v : schedule.allSeries())
+            for (const auto& [it, value] : v->points) starts.insert(it);
         for (long long it : starts) {
             if (it == 0 || it > iteration) continue;
             const auto r = logRow(logRows, logPath, it);

@@ -23,15 +23,22 @@ double ScheduledValue::at(long long it) const {
     return points.back().second;
 }
 
+std::vector<const ScheduledValue*> WalkSchedule::allSeries() const {
+    std::vector<const ScheduledValue*> all{&k_q, &target_lead, &w_grf, &w_tau, &phase_rate_max};
+    for (const auto& [name, value] : pd_gain_scale) all.push_back(&value);
+    return all;
+}
+
+bool WalkSchedule::empty() const {
+    for (const ScheduledValue* v : allSeries())
+        if (!v->points.empty()) return false;
+    return true;
+}
+
 long long WalkSchedule::endIteration() const {
     long long end = 0;
-    const auto last = [&](const ScheduledValue& v) {
-        if (!v.points.empty()) end = std::max(end, v.points.back().first);
-    };
-    last(k_q);
-    last(target_lead);
-    last(w_grf);
-    for (const auto& [name, value] : pd_gain_scale) last(value);
+    for (const ScheduledValue* v : allSeries())
+        if (!v->points.empty()) end = std::max(end, v->points.back().first);
     return end;
 }
 
@@ -40,6 +47,8 @@ WalkTaskConfig WalkSchedule::apply(const WalkTaskConfig& base, long long it) con
     if (!k_q.points.empty()) c.k_q = k_q.at(it);
     if (!target_lead.points.empty()) c.target_lead = target_lead.at(it);
     if (!w_grf.points.empty()) c.w_grf = w_grf.at(it);
+    if (!w_tau.points.empty()) c.w_tau = w_tau.at(it);
+    if (!phase_rate_max.points.empty()) c.phase_rate_max = phase_rate_max.at(it);
     for (const auto& [name, value] : pd_gain_scale) {
         auto hit = std::find_if(c.pd_gain_scale.begin(), c.pd_gain_scale.end(),
                                 [&](const auto& e) { return e.first == name; });
@@ -79,6 +88,8 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
     if (t.has("k_q")) s.k_q = readSeries(t, "k_q", 0.01, 1000, "1/rad^2");
     if (t.has("target_lead")) s.target_lead = readSeries(t, "target_lead", 0, 0.2, "s");
     if (t.has("w_grf")) s.w_grf = readSeries(t, "w_grf", 0, 100, "");
+    if (t.has("w_tau")) s.w_tau = readSeries(t, "w_tau", 0, 100, "");
+    if (t.has("phase_rate_max")) s.phase_rate_max = readSeries(t, "phase_rate_max", 1.0, 3.0, "");
     if (auto g = t.getTable("pd_gain_scale")) {
         for (const std::string& name : g->keys()) {
             // The coordinate's name is checked when the task is built (as [env] pd_gain_scale's).
@@ -86,7 +97,7 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
         }
         g->finish();
     }
-    t.finish({"k_q", "target_lead", "w_grf", "pd_gain_scale"});
+    t.finish({"k_q", "target_lead", "w_grf", "w_tau", "phase_rate_max", "pd_gain_scale"});
     return s;
 }
 

@@ -27,12 +27,15 @@ struct WalkSchedule {
     ScheduledValue k_q;          ///< [env] k_q; empty: not scheduled
     ScheduledValue target_lead;  ///< [env] target_lead [s]; empty: not scheduled
     ScheduledValue w_grf;        ///< [env] w_grf, the landing penalty's weight; empty: not scheduled
+    ScheduledValue w_tau;        ///< [env] w_tau, the torque penalty's weight; empty: not scheduled
+    /// [env] phase_rate_max, the fastest reference clock the walker may choose; empty: not scheduled
+    ScheduledValue phase_rate_max;
     /// [schedule.pd_gain_scale]: per coordinate, the factor on its default gains (replacing [env]
     /// pd_gain_scale's for that coordinate).
     std::vector<std::pair<std::string, ScheduledValue>> pd_gain_scale;
-    bool empty() const {
-        return k_q.points.empty() && target_lead.points.empty() && w_grf.points.empty() && pd_gain_scale.empty();
-    }
+    /// Every series of the schedule, the per-coordinate gains included (for loops over stages).
+    std::vector<const ScheduledValue*> allSeries() const;
+    bool empty() const;
     /// The last point's iteration over all series: from there on every value is constant.
     long long endIteration() const;
     /// `base` with the scheduled values of `iteration`.

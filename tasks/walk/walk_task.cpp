@@ -393,6 +393,7 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     if (m_schedule && m_clock && !m_schedule->empty()) {
         WalkTaskConfig next = m_schedule->apply(m_baseConfig, m_clock->iteration);
         if (next.k_q != m_config.k_q || next.target_lead != m_config.target_lead || next.w_grf != m_config.w_grf ||
+            next.w_tau != m_config.w_tau || next.phase_rate_max != m_config.phase_rate_max ||
             next.pd_gain_scale != m_config.pd_gain_scale) {
             m_config = std::move(next);
             m_task = std::make_unique<WalkTask>(*m_system, *m_reference, m_config);

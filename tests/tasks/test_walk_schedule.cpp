@@ -66,6 +66,24 @@ BOOST_AUTO_TEST_CASE(the_schedule_ends_at_its_latest_point_over_all_series) {
     BOOST_TEST(s.apply(WalkTaskConfig{}, 2200).w_grf == 0.5, boost::test_tools::tolerance(1e-12));
 }
 
+BOOST_AUTO_TEST_CASE(the_torque_penalty_and_the_fastest_clock_are_scheduled_too) {
+    test::ScratchDir dir("schedule_tau_rate");
+    const WalkSchedule s = loadWalkSchedule(dir.write("c.toml", R"([schedule]
+w_tau = [[0, 0.005], [2700, 0.005], [3300, 0.05]]
+phase_rate_max = [[0, 1.4], [2700, 1.4], [3300, 1.2]]
+)").string());
+    BOOST_TEST(s.endIteration() == 3300);
+    BOOST_TEST(s.allSeries().size() == 5u);
+    const WalkTaskConfig before = s.apply(WalkTaskConfig{}, 2000), mid = s.apply(WalkTaskConfig{}, 3000);
+    BOOST_TEST(before.w_tau == 0.005);
+    BOOST_TEST(before.phase_rate_max == 1.4);
+    BOOST_TEST(mid.w_tau == 0.0275, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(mid.phase_rate_max == 1.3, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(s.apply(WalkTaskConfig{}, 9000).phase_rate_max == 1.2);
+    BOOST_TEST(!s.empty());
+    BOOST_TEST(WalkSchedule{}.empty());
+}
+
 BOOST_AUTO_TEST_CASE(bad_schedules_name_file_key_and_expected_form) {
     test::ScratchDir dir("schedule_bad");
     const auto expectError = [&](const std::string& text, const std::string& part) {
@@ -82,6 +100,8 @@ BOOST_AUTO_TEST_CASE(bad_schedules_name_file_key_and_expected_form) {
     expectError("[schedule]\nk_q = 3.0\n", "[[iteration, value], ...]");
     expectError("[schedule]\nk_qq = [[0, 2.0]]\n", "k_qq");
     expectError("[schedule]\nw_grf = [[0, 200.0]]\n", "w_grf");
+    expectError("[schedule]\nw_tau = [[0, -1.0]]\n", "w_tau");
+    expectError("[schedule]\nphase_rate_max = [[0, 0.9]]\n", "[1, 3]");
     expectError("[schedule.pd_gain_scale]\nhip_flexion_l = [[0, 20.0]]\n", "hip_flexion_l");
 }
 
