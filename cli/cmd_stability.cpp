@@ -10,6 +10,7 @@
 
 #include "cli/artifact_dir.h"
 #include "cli/commands.h"
+#include "validation/bootstrap.h"
 #include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "rl/mpi_context.h"
@@ -59,6 +60,11 @@ Runner addStabilityCommand(CLI::App& app) {
                                             "among the ranks)");
     cmd->add_option("--warmup", r.warmup, "Walking before the interval of the push may start [s]")->capture_default_str();
     cmd->add_option("--settle", r.settle, "Walking after the push that counts as survived [s]")->capture_default_str();
+    cmd->add_option("--repeats", r.repeats,
+                    "Pushes per magnitude and direction (odd, 1-9), their onsets spread evenly over +-(--jitter); a "
+                    "magnitude survives when most of them do")
+        ->capture_default_str();
+    cmd->add_option("--jitter", r.jitter_s, "Largest onset shift of the repeats [s], (0, 0.05]")->capture_default_str();
     cmd->add_option("--onsets", f->onsets,
                     "Regions at this many successive intervals of the walk (the first after --warmup), with the "
                     "mean and spread of their areas: one saved state is one sample")
@@ -99,6 +105,8 @@ Runner addStabilityCommand(CLI::App& app) {
         j["phase_of"] = f->phase_of;
         j["push_duration_s"] = o.push_duration;
         j["settle_s"] = o.settle;
+        j["repeats"] = o.repeats;
+        if (o.repeats > 1) j["jitter_s"] = o.jitter_s;
         std::vector<double> areas;
         double wall = 0;
         for (const auto& r : results) areas.push_back(r.region.area_N2), wall += r.wall_seconds;
@@ -113,8 +121,10 @@ Runner addStabilityCommand(CLI::App& app) {
                               {"censored_directions", results[k].region.countCensoredDirections()},
                               {"wall_seconds", results[k].wall_seconds}});
             j["onsets"] = on;
+            const validation::BootstrapInterval ci = validation::bootstrapMean(areas);
             j["area_N2_over_onsets"] = {{"count", sum.count}, {"mean", sum.mean}, {"sd", sum.sd}, {"min", sum.min},
-                                        {"max", sum.max}};
+                                        {"max", sum.max}, {"mean_ci95", {ci.low, ci.high}},
+                                        {"ci", "percentile bootstrap over the onsets, 10000 resamples, seed 1"}};
             j["wall_seconds_all_onsets"] = wall;
         }
         if (!f->out.empty()) {

@@ -247,6 +247,12 @@ Runner addValidateCommand(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--stability-warmup", ex.region.warmup, "Walking before the pushed swing or cycle may start [s]")
         ->capture_default_str();
+    cmd->add_option("--stability-repeats", ex.region.repeats,
+                    "Pushes per magnitude and direction of every region (odd, 1-9), onsets spread over "
+                    "+-(--stability-jitter); a magnitude survives when most do (exoguard stability --repeats)")
+        ->capture_default_str();
+    cmd->add_option("--stability-jitter", ex.region.jitter_s, "Largest onset shift of the repeats [s], (0, 0.05]")
+        ->capture_default_str();
     cmd->add_option("--stability-settle", ex.region.settle, "Walking after a push that counts as survived [s]")
         ->capture_default_str();
     f->threadsOption =

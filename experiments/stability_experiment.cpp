@@ -340,6 +340,11 @@ void checkRegionOptions(const RegionExperimentOptions& o, const std::string& fla
   if (!(o.max_magnitude_N > o.resolution_N && o.max_magnitude_N <= 1e5))
     throw InputError(fmt::format("{} = {} N: expected more than the resolution ({} N) and <= 1e5 N",
                                  name("max", "max magnitude"), o.max_magnitude_N, o.resolution_N));
+  if (o.repeats < 1 || o.repeats > 9 || o.repeats % 2 == 0)
+    throw InputError(fmt::format("{} = {}: expected an odd count in 1..9 (a majority decides)", name("repeats", "repeats"),
+                                 o.repeats));
+  if (!(o.jitter_s > 0 && o.jitter_s <= 0.05))
+    throw InputError(fmt::format("{} = {} s: expected (0, 0.05] s", name("jitter", "jitter"), o.jitter_s));
   if (!(o.ladder_step_N == 0 || (o.ladder_step_N >= o.resolution_N && o.ladder_step_N <= o.max_magnitude_N)))
     throw InputError(fmt::format("{} = {} N: expected 0 (bisection) or between the resolution ({} N) and the "
                                  "max magnitude ({} N)",
@@ -354,7 +359,8 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
   res.onset = scene.findPushOnset(o.timing, o.phase_pct, o.warmup);
   res.threads = o.threads;
   const PushBrancher brancher(scene, res.onset.time, o.threads);
-  const double until = res.onset.time + o.push_duration + o.settle;
+  // A repeat's push starts up to jitter later than the onset; every branch walks to the same end.
+  const double until = res.onset.time + (o.repeats > 1 ? o.jitter_s : 0.0) + o.push_duration + o.settle;
   {
     const controllers::RolloutResult unpushed = brancher.branch({}, until, false);
     if (unpushed.fell || unpushed.diverged)
@@ -368,14 +374,28 @@ RegionExperimentResult computeSceneStabilityRegion(const WalkingScene& scene, co
   // Simulated time summed in whole microseconds, so that the totals do not depend on the order in
   // which the threads finish.
   long long survived_us = 0, fell_us = 0;
-  auto survives = [&](double direction, double magnitude) {
+  auto push = [&](double direction, double magnitude, double start) {
     const controllers::RolloutResult r =
-        brancher.branch({model::Push{magnitude, direction, res.onset.time, o.push_duration}}, until, false);
+        brancher.branch({model::Push{magnitude, direction, start, o.push_duration}}, until, false);
     const bool ok = !r.fell && !r.diverged;
     std::lock_guard<std::mutex> lock(outcome_mutex);
     (ok ? survived_us : fell_us) += std::llround(r.sim_seconds * 1e6);
-    if (r.fell) res.fall_delays_s.push_back(r.fall_time - (res.onset.time + o.push_duration));
+    if (r.fell) res.fall_delays_s.push_back(r.fall_time - (start + o.push_duration));
     return ok;
+  };
+  auto survives = [&](double direction, double magnitude) {
+    if (o.repeats == 1) return push(direction, magnitude, res.onset.time);
+    // The repeats in a fixed order (the onset first, then outwards), stopping once a majority is
+    // reached: the result is that of all of them.
+    const int need = o.repeats / 2 + 1;
+    int up = 0, down = 0;
+    for (int k = 0; k < o.repeats && up < need && down < need; ++k) {
+      const int step = (k + 1) / 2, sign = k % 2 == 1 ? -1 : 1;  // 0, -1, +1, -2, +2, ... of repeats/2
+      const double shift = o.jitter_s * sign * step / (o.repeats / 2);
+      const double start = roundToStep(res.onset.time + shift, 0.002);
+      (push(direction, magnitude, start) ? up : down) += 1;
+    }
+    return up >= need;
   };
   RegionSearchOptions search;
   search.ladder_step_N = o.ladder_step_N;

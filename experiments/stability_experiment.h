@@ -145,6 +145,12 @@ struct RegionExperimentOptions {
   double ladder_step_N = 250.0;
   double warmup = 1.0;            ///< [s] of walking before the interval the onset is in may start
   double settle = 4.0;            ///< [s] after the push's end that the walker must stay up
+  /// Pushes per magnitude and direction, 1..9 and odd: each at the onset shifted by an even spread over
+  /// [−jitter, +jitter] (for 3: −jitter, 0, +jitter); the magnitude survives when most of them do, so
+  /// that a boundary is where survival crosses one half, not where one trajectory happened to fall.
+  /// 1 is one push at the onset (jitter unused).
+  int repeats = 1;
+  double jitter_s = 0.02;         ///< [s], the largest shift of a repeat, (0, 0.05]
   int threads = 1;                ///< simulations in parallel on this process, 1..64
   /// Spread directions over the ranks of MPI_COMM_WORLD (direction_indices + mergeRegions); every
   /// rank must call with the same arguments and gets the merged region. Ignored with one rank.

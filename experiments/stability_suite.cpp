@@ -1,5 +1,6 @@
 // The `stability` suite of `exoguard validate`: the paper's Fig. 6, stability regions with and without the device.
 #include "experiments/suite_support.h"
+#include "validation/bootstrap.h"
 
 namespace exoguard::validation {
 
@@ -70,6 +71,8 @@ class StabilitySuite : public Suite {
     // More onsets: the same pair at the next left swings, each from its own saved state.
     const int K = m_o.stability_onsets;
     std::vector<double> gains{gain};
+    std::vector<double> areas_none, areas_with;  // per onset, for the intervals
+    if (none && with) areas_none.push_back(none->region.area_N2), areas_with.push_back(with->region.area_N2);
     std::string onset_error;
     if (K > 1 && none && with) {
       std::vector<double> warmups;
@@ -94,12 +97,35 @@ class StabilitySuite : public Suite {
         const double g = a.result->region.area_N2 > 0 ? 100.0 * (b.result->region.area_N2 / a.result->region.area_N2 - 1.0) : kNaN;
         s.metrics.push_back({pre + ".area_gain", g, "%", fmt::format("change of the region's area with the device at onset {}", k + 1)});
         gains.push_back(g);
+        areas_none.push_back(a.result->region.area_N2);
+        areas_with.push_back(b.result->region.area_N2);
       }
       s.checks.push_back(inputCheck(th, "stability.onsets", fmt::format("the regions at {} successive onsets", K), onset_error));
     }
     const SampleSummary gs = summarize(gains);
     const bool all_gains = static_cast<int>(gains.size()) == K && std::none_of(gains.begin(), gains.end(), [](double g) { return std::isnan(g); });
-    const double tested = K == 1 ? gain : all_gains ? gs.mean : kNaN;
+    // Over several onsets the tested change is that of the mean area, paired onset by onset, with its
+    // bootstrap interval over the onsets (validation/README.md, "Intervals"): the mean of the per-onset
+    // ratios would let one onset with a small region dominate.
+    std::optional<BootstrapInterval> change;
+    if (K > 1 && all_gains) {
+      change = bootstrapPairedRelativeChange(areas_none, areas_with);
+      for (const auto& [name, areas, what] : {std::tuple{"no_device", &areas_none, "walking policy alone"},
+                                              std::tuple{"with_device", &areas_with, "with the device"}}) {
+        const BootstrapInterval m = bootstrapMean(*areas);
+        s.metrics.push_back({fmt::format("stability.{}.area_mean", name), m.estimate, "N^2",
+                             fmt::format("mean area over {} onsets, {}", K, what)});
+        s.metrics.push_back({fmt::format("stability.{}.area_mean_ci_low", name), m.low, "N^2",
+                             fmt::format("its bootstrap 95 % interval, low end ({} onsets, {} resamples)", K, m.resamples)});
+        s.metrics.push_back({fmt::format("stability.{}.area_mean_ci_high", name), m.high, "N^2", "its high end"});
+      }
+      s.metrics.push_back({"stability.area_change", change->estimate, "%",
+                           fmt::format("change of the mean area with the device, paired over {} onsets", K)});
+      s.metrics.push_back({"stability.area_change_ci_low", change->low, "%",
+                           fmt::format("its bootstrap 95 % interval over the onsets, low end ({} resamples)", change->resamples)});
+      s.metrics.push_back({"stability.area_change_ci_high", change->high, "%", "its high end"});
+    }
+    const double tested = K == 1 ? gain : change ? change->estimate : kNaN;
     if (K > 1 && all_gains) {
       s.metrics.push_back({"stability.onset1.area_gain", gain, "%", "change of the region's area with the device at onset 1"});
       s.metrics.push_back({"stability.area_gain_mean", gs.mean, "%", fmt::format("mean of the area changes at {} onsets", K)});
@@ -109,7 +135,7 @@ class StabilitySuite : public Suite {
     }
     Check c = th.makeCheck("stability.area_gain", "device_region_area_gain", tested,
                            K == 1 ? "change of the region's area with the device (paper: +35 %)"
-                                  : fmt::format("mean change of the region's area with the device over {} onsets (paper: +35 %)", K));
+                                  : fmt::format("change of the mean area with the device over {} onsets (paper: +35 %)", K));
     if (std::isnan(tested))
       s.paragraphs.push_back(
           "Ours: the area change cannot be computed: " +
@@ -129,10 +155,17 @@ class StabilitySuite : public Suite {
       for (double g : gains) each += fmt::format("{}{:+.1f} %", each.empty() ? "" : ", ", g);
       s.paragraphs.push_back(fmt::format(
           "Ours, at {} successive left swings (each pair from its own saved walking state; the figure shows the first): "
-          "area changes {}; mean {:+.1f} %, sample SD {:.1f} %. The mean {} with the paper's +35 % (accepted band {}).",
-          K, each, gs.mean, gs.sd, agreeWord(c.pass), c.formatThreshold()));
+          "area changes {} (mean {:+.1f} %, sample SD {:.1f} %). The mean area changes by {:+.1f} % (bootstrap 95 % "
+          "interval over the {} onsets {:+.1f} to {:+.1f} %); this {} with the paper's +35 % (accepted band {}).",
+          K, each, gs.mean, gs.sd, change->estimate, K, change->low, change->high, agreeWord(c.pass), c.formatThreshold()));
     }
     s.checks.push_back(c);
+    if (K > 1) {
+      // An effect that an interval over too few onsets cannot tell from zero is not shown (fall-prevention issue).
+      Check ci = th.makeCheck("stability.area_gain_ci_low", "device_region_area_gain_ci_low", change ? change->low : kNaN,
+                              fmt::format("low end of the area change's bootstrap 95 % interval over {} onsets", K));
+      s.checks.push_back(ci);
+    }
     if (!drawn.empty())
       s.figures.push_back(makeStabilityRegionFigure(drawn, "stability_region_device", "Stability region with and without the device"));
     res.sections.push_back(std::move(s));

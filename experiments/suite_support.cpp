@@ -93,8 +93,12 @@ std::string regionSettings(const RegionExperimentOptions& o) {
           : std::string("bisection (assumes survival monotone in magnitude)");
   return fmt::format("{} directions, {} N resolution, magnitudes up to {} N, {} ms pushes on the pelvis parallel to the "
                      "ground; survived = no fall within {} s after the push; boundary = {}; every push branches from "
-                     "one saved walk.",
-                     o.directions, o.resolution_N, o.max_magnitude_N, o.push_duration * 1000, o.settle, search);
+                     "one saved walk.{}",
+                     o.directions, o.resolution_N, o.max_magnitude_N, o.push_duration * 1000, o.settle, search,
+                     o.repeats > 1 ? fmt::format(" Each magnitude is pushed {} times, the onsets spread evenly over "
+                                                 "+-{:.0f} ms, and survives when most of the pushes do.",
+                                                 o.repeats, o.jitter_s * 1000)
+                                   : std::string());
 }
 
 std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }

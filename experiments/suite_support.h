@@ -67,9 +67,10 @@ class RegionMemo {
                     const RegionExperimentOptions& o) {
     // Threads and ranks are left out: they change the wall time, not the region.
     const std::string key = fmt::format(
-        "{}|{}|{}|{:.17g}|{:.17g}|{}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}", canonical(walk_dir),
+        "{}|{}|{}|{:.17g}|{:.17g}|{}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{}|{:.17g}", canonical(walk_dir),
         device_dir.empty() ? std::string("none") : canonical(device_dir), toString(o.timing), o.phase_pct,
-        o.push_duration, o.directions, o.resolution_N, o.max_magnitude_N, o.ladder_step_N, o.warmup, o.settle);
+        o.push_duration, o.directions, o.resolution_N, o.max_magnitude_N, o.ladder_step_N, o.warmup, o.settle,
+        o.repeats, o.repeats > 1 ? o.jitter_s : 0.0);
     if (auto it = m_done.find(key); it != m_done.end()) {
       RegionAttempt a = it->second;
       a.reused = true;

@@ -12,6 +12,7 @@ exoguard_library(validation
     foot_placement.cpp
     moore2015.cpp
     paired_outcomes.cpp
+    bootstrap.cpp
     thresholds.cpp
     report.cpp
     gait_suites.cpp

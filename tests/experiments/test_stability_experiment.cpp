@@ -101,6 +101,43 @@ BOOST_AUTO_TEST_CASE(onset_in_the_left_swing_and_the_region_is_reproducible) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(with_repeats_a_magnitude_survives_when_most_of_its_jittered_pushes_do) {
+  auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
+  const ev::WalkingScene scene(walker, nullptr);
+  ev::RegionExperimentOptions o = cheapOptions();
+  o.repeats = 3;
+  o.jitter_s = 0.02;
+  o.threads = 2;
+  const ev::RegionExperimentResult r = ev::computeSceneStabilityRegion(scene, o);
+  // The same pushes one by one, from the same saved walk: at each direction's boundary most of the
+  // three (onset, onset - 20 ms, onset + 20 ms) survive.
+  const ev::PushBrancher brancher(scene, r.onset.time, 1);
+  const double until = r.onset.time + o.jitter_s + o.push_duration + o.settle;
+  int boundaries = 0;
+  for (std::size_t i = 0; i < r.region.directions_rad.size(); ++i) {
+    const double m = r.region.max_survived_N[i];
+    if (m <= 0) continue;
+    ++boundaries;
+    int up = 0;
+    for (double shift : {0.0, -0.02, 0.02}) {
+      const auto b = brancher.branch({exoguard::model::Push{m, r.region.directions_rad[i], std::round((r.onset.time + shift) / 0.002) * 0.002,
+                                                           o.push_duration}},
+                                     until, false);
+      up += !b.fell && !b.diverged;
+    }
+    BOOST_TEST_INFO("direction " << i << " at " << m << " N");
+    BOOST_TEST(up >= 2);
+  }
+  BOOST_TEST(boundaries > 0);
+  // Reproducible, and the options are checked: an even count or a jitter outside (0, 0.05] s.
+  checkIdentical(r.region, ev::computeSceneStabilityRegion(scene, o).region);
+  o.repeats = 2;
+  BOOST_CHECK_THROW(ev::computeSceneStabilityRegion(scene, o), exoguard::InputError);
+  o.repeats = 3;
+  o.jitter_s = 0.2;
+  BOOST_CHECK_THROW(ev::computeSceneStabilityRegion(scene, o), exoguard::InputError);
+}
+
 BOOST_AUTO_TEST_CASE(bad_options_are_input_errors) {
   auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
   const ev::WalkingScene scene(walker, nullptr);
@@ -249,13 +286,31 @@ BOOST_AUTO_TEST_CASE(the_stability_suite_at_two_onsets_checks_the_mean_change) {
   const ev::Metric* w1 = findMetric(s, "stability.with_device.area");
   BOOST_REQUIRE(a1 && w1);
   BOOST_TEST(std::abs(g1->value - 100.0 * (w1->value / a1->value - 1.0)) < 1e-9);
-  bool checked = false;
-  for (const auto& c : s.checks)
+  // The check tests the change of the mean area (paired over the onsets), with its bootstrap interval.
+  const ev::Metric* a2 = findMetric(s, "stability.onset2.no_device.area");
+  const ev::Metric* w2 = findMetric(s, "stability.onset2.with_device.area");
+  const ev::Metric* change = findMetric(s, "stability.area_change");
+  const ev::Metric* lo = findMetric(s, "stability.area_change_ci_low");
+  const ev::Metric* hi = findMetric(s, "stability.area_change_ci_high");
+  BOOST_REQUIRE(a2 && w2 && change && lo && hi);
+  BOOST_TEST(std::abs(change->value - 100.0 * ((w1->value + w2->value) / (a1->value + a2->value) - 1.0)) < 1e-9);
+  // Two onsets: every resample is one of the pairs twice or both, so the interval runs between the two gains.
+  BOOST_TEST(std::abs(lo->value - std::min(g1->value, g2->value)) < 1e-9);
+  BOOST_TEST(std::abs(hi->value - std::max(g1->value, g2->value)) < 1e-9);
+  bool checked = false, ci_checked = false;
+  for (const auto& c : s.checks) {
     if (c.name == "stability.area_gain") {
       checked = true;
-      BOOST_TEST(c.value == mean->value);
+      BOOST_TEST(c.value == change->value);
     }
+    if (c.name == "stability.area_gain_ci_low") {
+      ci_checked = true;
+      BOOST_TEST(c.value == lo->value);
+      BOOST_TEST(c.pass == (lo->value >= 15.0));
+    }
+  }
   BOOST_TEST(checked);
+  BOOST_TEST(ci_checked);
   BOOST_TEST(r.tables.size() == 4u);  // both regions at both onsets
 }
 

@@ -41,3 +41,4 @@ exoguard_add_test(validation_gait_statistics
   DEPS exoguard::validation)
 
 exoguard_add_test(validation_paired_outcomes SOURCES test_paired_outcomes.cpp LABELS unit DEPS exoguard::validation)
+exoguard_add_test(validation_bootstrap SOURCES test_bootstrap.cpp LABELS unit DEPS exoguard::validation)
