@@ -43,6 +43,7 @@ struct EvaluateFlags {
     // Pushes near a stability region's boundary: scale x the boundary's magnitude in the drawn direction.
     std::string push_boundary;  ///< a region's JSON (exoguard stability --json or --out DIR/region.json)
     double boundary_scale_min = 0.8, boundary_scale_max = 1.3;
+    double unpushed_seconds = 60.0;  ///< unpushed walking with the device, for its false switch-ons
     bool json = false;
     bool quiet = false;
     HumanProfileFlag profile;
@@ -81,6 +82,11 @@ Runner addEvaluateCommand(CLI::App& app) {
     walk->add_option("--boundary-scale-min", f->boundary_scale_min, "Smallest multiple of the boundary (--push-boundary)")
         ->capture_default_str();
     walk->add_option("--boundary-scale-max", f->boundary_scale_max, "Largest multiple of the boundary (--push-boundary)")
+        ->capture_default_str();
+    walk->add_option("--unpushed-seconds", f->unpushed_seconds,
+                     "With --device: unpushed walking with the device (walks of 20 s from seeded start phases) whose "
+                     "switch-ons are false alarms, reported per minute; 0: none")
+        ->check(CLI::Range(0.0, 3600.0))
         ->capture_default_str();
     walk->add_flag("--json", f->json, "Machine-readable output on stdout");
     walk->add_flag("--quiet", f->quiet, "No progress lines on stderr (pushes done, time elapsed and left)");
@@ -172,6 +178,11 @@ Runner addEvaluateCommand(CLI::App& app) {
         double maxTorque = 0;
         long long switchOns = 0;
         int trialsOn = 0, chattering = 0;
+        // The gate's switch-off (the paper: off "when the stable gait cycle is recovered"): of the pushes
+        // survived with the device after it switched on, and of those it saved, how many end with the device
+        // off again within kOffWithin of the push's end.
+        constexpr double kOffWithin = 3.0;
+        int survivedOn = 0, survivedOff = 0, savedOn = 0, savedOff = 0;
         const double controlInterval = sys.getConfig().integrator.control_interval;
         const auto started = std::chrono::steady_clock::now();
         int nextReport = 1;  // progress at every tenth of the pushes
@@ -229,6 +240,13 @@ Runner addEvaluateCommand(CLI::App& app) {
             switchOns += ons;
             trialsOn += ons > 0;
             chattering += ons > 1;
+            if (aliveWith && ons > 0) {
+                const double off = exo.getGate().getIntervals().back().off;
+                const bool offAgain = !exo.getGate().isOn() && off <= p.start + p.duration + kOffWithin + 1e-9;
+                ++survivedOn;
+                survivedOff += offAgain;
+                if (!alive) ++savedOn, savedOff += offAgain;
+            }
             if (alive != aliveWith) {
                 nlohmann::json push = {{"trial", k},
                                        {"magnitude_N", p.magnitude},
@@ -279,6 +297,52 @@ Runner addEvaluateCommand(CLI::App& app) {
             d["trials_device_switched_on"] = trialsOn;
             d["trials_with_more_than_one_switch_on"] = chattering;
             d["switch_ons_per_trial"] = static_cast<double>(switchOns) / f->pushes;
+            const auto share = [](int part, int whole) {
+                return whole > 0 ? nlohmann::json(static_cast<double>(part) / whole) : nlohmann::json(nullptr);
+            };
+            nlohmann::json& g = d["gate_off_again"];
+            g["within_s_of_push_end"] = kOffWithin;
+            if (f->after + 1e-9 < kOffWithin) {
+                g["note"] = fmt::format("not measured: --after = {} s is shorter than {} s", f->after, kOffWithin);
+            } else {
+                g["survived_with_device_switched_on"] = survivedOn;
+                g["of_those_off_again"] = survivedOff;
+                g["share_off_again"] = share(survivedOff, survivedOn);
+                g["saved_switched_on"] = savedOn;
+                g["of_saved_off_again"] = savedOff;
+                g["share_of_saved_off_again"] = share(savedOff, savedOn);
+            }
+            if (f->unpushed_seconds > 0) {
+                // Unpushed walks with the device: every switch-on after the gate's start-up delay is a false alarm.
+                const double walkSeconds = std::min(20.0, f->unpushed_seconds);
+                const int walks = static_cast<int>(std::ceil(f->unpushed_seconds / walkSeconds - 1e-9));
+                std::mt19937_64 calm(f->seed + 1000003);
+                int falseOns = 0, fellUnpushed = 0;
+                double watched = 0;
+                for (int k = 0; k < walks; ++k) {
+                    const double phase = u01(calm) * ref.getPeriod();
+                    const auto ctrl = scene.makeWalker(phase);
+                    model::Simulation sim(sys);
+                    sim.initialize(scene.makeStartState(phase));
+                    learning::RecoveryController exo(device->policy, device->config, device->predictor, controlInterval);
+                    controllers::RolloutOptions opt;
+                    opt.duration = walkSeconds;
+                    opt.record = false;
+                    opt.sensors.delay = device->config.sensor_delay;
+                    const auto r = controllers::runRollout(sim, *ctrl, &exo, opt);
+                    fellUnpushed += r.fell || r.diverged;
+                    falseOns += exo.getGate().getSwitchOnCount();
+                    watched += std::max(0.0, (r.fell || r.diverged ? r.fall_time : walkSeconds) -
+                                                 device->config.gate_config.start_delay_seconds);
+                }
+                d["unpushed"] = {{"walks", walks},
+                                 {"walk_s", walkSeconds},
+                                 {"watched_s", watched},
+                                 {"fell", fellUnpushed},
+                                 {"switch_ons", falseOns},
+                                 {"false_switch_ons_per_minute", watched > 0 ? nlohmann::json(60.0 * falseOns / watched)
+                                                                             : nlohmann::json(nullptr)}};
+            }
         }
         if (f->json) std::cout << j.dump(2) << "\n";
         else fmt::print("{}\n", j.dump(2));
