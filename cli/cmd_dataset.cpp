@@ -1,5 +1,6 @@
 // exoguard dataset falls: labelled states for the fall predictor (issue 7); run under mpirun for
 // more ranks. Resumes an existing --out file with the same definition.
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -44,6 +45,8 @@ struct DatasetFlags {
     int chunk = 4;
     int per_push = 4;
     std::vector<double> onset;
+    std::vector<double> push_dv;
+    std::optional<double> push_duration;
     bool quiet = false;
     HumanProfileFlag profile;
 };
@@ -78,6 +81,13 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
                       "Push onset uniform in [MIN, MAX] after walking starts [s]; default: the walking policy's "
                       "training distribution (first push)")
         ->expected(2);
+    falls->add_option("--push-dv", f->push_dv,
+                      "Pushes by the velocity change they give the person and exo, uniform in [MIN, MAX] m/s (magnitude "
+                      "= dv x mass / duration), so that outcomes are in doubt near the walker's boundary; default: "
+                      "the walking policy's training magnitudes")
+        ->expected(2);
+    falls->add_option("--push-duration", f->push_duration,
+                      "Push duration [s], (0, 1]; default: the walking policy's training pushes'");
     falls->add_option("--chunk", f->chunk, "Rollouts per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
     f->profile.add(*falls);
@@ -106,6 +116,23 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
                                              f->onset[1]));
             opt.pushes.start_min = f->onset[0];
             opt.pushes.start_max = f->onset[1];
+        }
+        if (f->push_duration) {
+            if (!(*f->push_duration > 0 && *f->push_duration <= 1))
+                throw InputError(fmt::format("--push-duration = {} s: expected (0, 1] s", *f->push_duration));
+            opt.pushes.duration = *f->push_duration;
+        }
+        if (!f->push_dv.empty()) {
+            if (!(f->push_dv[0] >= 0 && f->push_dv[0] < f->push_dv[1] && f->push_dv[1] <= 10))
+                throw InputError(fmt::format("--push-dv {} {}: expected 0 <= MIN < MAX <= 10 m/s", f->push_dv[0],
+                                             f->push_dv[1]));
+            const model::HumanExoSystem& sys = walker->getSystem();
+            const double mass = sys.getHumanMass() + sys.getExoMass();
+            opt.pushes.dv_min = f->push_dv[0];
+            opt.pushes.dv_max = f->push_dv[1];
+            opt.pushes.pushed_mass = mass;
+            opt.pushes.magnitude_min = f->push_dv[0] * mass / opt.pushes.duration;
+            opt.pushes.magnitude_max = f->push_dv[1] * mass / opt.pushes.duration;
         }
         const learning::FallDatasetSummary s = learning::generateFallDataset(*walker, opt, f->out);
         const auto& mpi = learning::MpiContext::get();

@@ -379,11 +379,13 @@ std::string progressBar(long long done, long long total, double rate, double eta
 }  // namespace
 
 nlohmann::json FallPushDistribution::toJson() const {
-    return {{"magnitude_N", {0.0, magnitude_max}},
-            {"direction_deg", {-direction_max_deg, direction_max_deg}},
-            {"duration_s", duration},
-            {"onset_s", {start_min, start_max}},
-            {"law", "uniform magnitude, direction and onset; 0 deg forward, +90 deg to the left"}};
+    nlohmann::json j = {{"magnitude_N", {magnitude_min, magnitude_max}},
+                        {"direction_deg", {-direction_max_deg, direction_max_deg}},
+                        {"duration_s", duration},
+                        {"onset_s", {start_min, start_max}},
+                        {"law", "uniform magnitude, direction and onset; 0 deg forward, +90 deg to the left"}};
+    if (dv_max > 0) j["velocity_change_mps"] = {{"range", {dv_min, dv_max}}, {"pushed_mass_kg", pushed_mass}};
+    return j;
 }
 
 FallPushDistribution pushDistributionOf(const WalkTaskConfig& task) {
@@ -458,7 +460,8 @@ std::vector<FallSample> simulateFallRollout(const FallDatasetWalker& walker, con
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         const double uPhase = u01(rng);
         model::Push p;
-        p.magnitude = d.magnitude_max * u01(rng);
+        // (max − min) u + min: with min = 0 the same bits as the datasets drawn before min existed.
+        p.magnitude = (d.magnitude_max - d.magnitude_min) * u01(rng) + d.magnitude_min;
         p.direction = (2 * u01(rng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
         p.start = d.start_min + (d.start_max - d.start_min) * u01(rng);
         p.duration = d.duration;

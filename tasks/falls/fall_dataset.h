@@ -28,7 +28,11 @@ namespace exoguard::learning {
 /// [0, magnitude_max], direction uniform in [-direction_max, direction_max] (0 = forward, + = to the
 /// left), fixed duration, onset uniform in [start_min, start_max] after walking starts.
 struct FallPushDistribution {
+    /// [N]; > 0 draws near a walker's boundary instead of from 0 (e.g. by velocity change: Δv m / duration)
+    double magnitude_min = 0.0;
     double magnitude_max = 800.0;     ///< [N]
+    /// When set, the velocity changes [m/s] the magnitudes were derived from (the header records them).
+    double dv_min = 0.0, dv_max = 0.0, pushed_mass = 0.0;
     double direction_max_deg = 90.0;  ///< [deg]
     double duration = 0.050;          ///< [s]
     double start_min = 1.0, start_max = 3.0;  ///< [s]

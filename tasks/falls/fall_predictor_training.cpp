@@ -359,6 +359,7 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
         FallPushDistribution d;
         if (def.contains("pushes")) {
             const auto& pj = def["pushes"];
+            d.magnitude_min = pj["magnitude_N"][0].get<double>();
             d.magnitude_max = pj["magnitude_N"][1].get<double>();
             d.direction_max_deg = pj["direction_deg"][1].get<double>();
             d.duration = pj["duration_s"].get<double>();
@@ -412,7 +413,7 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
         for (int k = 0; k < opt.trials; ++k) {
             const double phaseU = u01(orng);
             model::Push p;
-            p.magnitude = d.magnitude_max * u01(orng);
+            p.magnitude = (d.magnitude_max - d.magnitude_min) * u01(orng) + d.magnitude_min;  // the data's own pushes
             p.direction = (2 * u01(orng) - 1) * d.direction_max_deg * SimTK::Pi / 180.0;
             p.start = d.start_min + (d.start_max - d.start_min) * u01(orng);
             p.duration = d.duration;
