@@ -448,11 +448,23 @@ nlohmann::ordered_json evaluateFallPredictor(const std::string& dir, const FallD
             row["persistence_ms"] = (persistSteps[l] - 1) * dtMs;
             row["false_alarms_per_minute"] = perMinute(falseAlarms[l]);
             row["falls_warned"] = falls - missed[l];
+            row["recall"] = falls > 0 ? nlohmann::json(static_cast<double>(falls - missed[l]) / falls) : nlohmann::json(nullptr);
             row["median_lead_time_ms"] = nullIfNan(percentile(leads[l], 0.5));
             row["p10_lead_time_ms"] = nullIfNan(percentile(leads[l], 0.1));
             byPersistence.push_back(row);
         }
         j["by_alarm_persistence"] = byPersistence;
+        // The operating point a device would use: the shortest persistence whose false alarms on unpushed
+        // walking are at most kMaxFalseAlarmsPerMinute, with its recall of the pushed falls and lead time.
+        constexpr double kMaxFalseAlarmsPerMinute = 1.0;
+        nlohmann::ordered_json op = {{"max_false_alarms_per_minute", kMaxFalseAlarmsPerMinute}};
+        for (std::size_t l = 0; l < nL; ++l) {
+            if (!(counted > 0) || falseAlarms[l] / (counted / 60.0) > kMaxFalseAlarmsPerMinute) continue;
+            op.update(byPersistence[l]);
+            break;
+        }
+        if (!op.contains("persistence_ms")) op["note"] = "no persistence up to 100 ms keeps the false alarms this low";
+        j["at_most_one_false_alarm_per_minute"] = op;
     } else {
         j["false_alarms_per_minute"] = nullptr;
         j["median_lead_time_ms"] = nullptr;
