@@ -105,6 +105,7 @@ public:
         terms["end_effector"] = t.end_effector;
         terms["torque_sq"] = t.torque_sq;
         terms["grf_excess"] = t.grf_excess;
+        terms["phase_rate_offset"] = t.phase_rate_offset;
         terms["com_deviation_m"] = t.com_deviation;
         return py::make_tuple(r.observation, r.reward, r.end == learning::StepEnd::kTerminated,
                               r.end == learning::StepEnd::kTruncated, terms);

@@ -24,7 +24,7 @@ double ScheduledValue::at(long long it) const {
 }
 
 std::vector<const ScheduledValue*> WalkSchedule::allSeries() const {
-    std::vector<const ScheduledValue*> all{&k_q, &target_lead, &w_grf, &w_tau, &phase_rate_max};
+    std::vector<const ScheduledValue*> all{&k_q, &target_lead, &w_grf, &w_tau, &w_rate, &phase_rate_max};
     for (const auto& [name, value] : pd_gain_scale) all.push_back(&value);
     return all;
 }
@@ -48,6 +48,7 @@ WalkTaskConfig WalkSchedule::apply(const WalkTaskConfig& base, long long it) con
     if (!target_lead.points.empty()) c.target_lead = target_lead.at(it);
     if (!w_grf.points.empty()) c.w_grf = w_grf.at(it);
     if (!w_tau.points.empty()) c.w_tau = w_tau.at(it);
+    if (!w_rate.points.empty()) c.w_rate = w_rate.at(it);
     if (!phase_rate_max.points.empty()) c.phase_rate_max = phase_rate_max.at(it);
     for (const auto& [name, value] : pd_gain_scale) {
         auto hit = std::find_if(c.pd_gain_scale.begin(), c.pd_gain_scale.end(),
@@ -89,6 +90,7 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
     if (t.has("target_lead")) s.target_lead = readSeries(t, "target_lead", 0, 0.2, "s");
     if (t.has("w_grf")) s.w_grf = readSeries(t, "w_grf", 0, 100, "");
     if (t.has("w_tau")) s.w_tau = readSeries(t, "w_tau", 0, 100, "");
+    if (t.has("w_rate")) s.w_rate = readSeries(t, "w_rate", 0, 100, "");
     if (t.has("phase_rate_max")) s.phase_rate_max = readSeries(t, "phase_rate_max", 1.0, 3.0, "");
     if (auto g = t.getTable("pd_gain_scale")) {
         for (const std::string& name : g->keys()) {
@@ -97,7 +99,7 @@ WalkSchedule readWalkSchedule(StrictTable& t) {
         }
         g->finish();
     }
-    t.finish({"k_q", "target_lead", "w_grf", "w_tau", "phase_rate_max", "pd_gain_scale"});
+    t.finish({"k_q", "target_lead", "w_grf", "w_tau", "w_rate", "phase_rate_max", "pd_gain_scale"});
     return s;
 }
 

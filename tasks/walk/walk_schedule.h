@@ -28,6 +28,7 @@ struct WalkSchedule {
     ScheduledValue target_lead;  ///< [env] target_lead [s]; empty: not scheduled
     ScheduledValue w_grf;        ///< [env] w_grf, the landing penalty's weight; empty: not scheduled
     ScheduledValue w_tau;        ///< [env] w_tau, the torque penalty's weight; empty: not scheduled
+    ScheduledValue w_rate;       ///< [env] w_rate, the clock penalty's weight; empty: not scheduled
     /// [env] phase_rate_max, the fastest reference clock the walker may choose; empty: not scheduled
     ScheduledValue phase_rate_max;
     /// [schedule.pd_gain_scale]: per coordinate, the factor on its default gains (replacing [env]

@@ -25,6 +25,7 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.w_tau = t.getDoubleIn("w_tau", c.w_tau, 0, 100, "");
     c.w_grf = t.getDoubleIn("w_grf", c.w_grf, 0, 100, "");
     c.grf_threshold = t.getDoubleIn("grf_threshold", c.grf_threshold, 0.5, 5, "body weights");
+    c.w_rate = t.getDoubleIn("w_rate", c.w_rate, 0, 100, "");
     c.k_q = t.getDoubleIn("k_q", c.k_q, 0, 1e4, "1/rad^2");
     c.k_c = t.getDoubleIn("k_c", c.k_c, 0, 1e4, "1/m^2");
     c.k_e = t.getDoubleIn("k_e", c.k_e, 0, 1e4, "1/m^2");
@@ -308,6 +309,9 @@ WalkRewardTerms WalkTask::calcRewardTerms(const SimTK::State& s) const {
         t.grf_excess = std::max(0.0, m_peakVerticalGrf - c.grf_threshold);
         t.total -= c.reward_scale * c.w_grf * t.grf_excess * t.grf_excess;
     }
+    if (c.phase_rate_action) t.phase_rate_offset = m_rate - 1.0;
+    if (c.w_rate > 0)  // only then, as the landing penalty: without it the reward is unchanged, bit for bit
+        t.total -= c.reward_scale * c.w_rate * t.phase_rate_offset * t.phase_rate_offset;
     return t;
 }
 
@@ -393,7 +397,7 @@ Eigen::VectorXd WalkEnv::reset(std::uint64_t seed) {
     if (m_schedule && m_clock && !m_schedule->empty()) {
         WalkTaskConfig next = m_schedule->apply(m_baseConfig, m_clock->iteration);
         if (next.k_q != m_config.k_q || next.target_lead != m_config.target_lead || next.w_grf != m_config.w_grf ||
-            next.w_tau != m_config.w_tau || next.phase_rate_max != m_config.phase_rate_max ||
+            next.w_tau != m_config.w_tau || next.phase_rate_max != m_config.phase_rate_max || next.w_rate != m_config.w_rate ||
             next.pd_gain_scale != m_config.pd_gain_scale) {
             m_config = std::move(next);
             m_task = std::make_unique<WalkTask>(*m_system, *m_reference, m_config);

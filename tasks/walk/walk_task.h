@@ -58,6 +58,11 @@ struct WalkTaskConfig {
     // weights that Winter's first peak (1.1) does not have (docs/history.md, 2026-12-25). 0: off.
     double w_grf = 0.0;
     double grf_threshold = 1.2;       ///< [body weights], [0.5, 5]
+    // Clock penalty (not the paper's): - w_rate (rate - 1)², rate the reference clock's speed chosen
+    // for the interval (phase_rate_action). Free to choose, walker v4 ran its clock at 1.3x the clip's
+    // unpushed, and its left and right steps 12 % apart; the penalty keeps the clip's own timing
+    // unless a push makes a sooner step worth it. 0: off.
+    double w_rate = 0.0;
     double k_q = 2.0;                 ///< [1/rad^2], DeepMimic's pose scale
     double k_c = 10.0;                ///< [1/m^2]
     double k_e = 40.0;                ///< [1/m^2], DeepMimic's end-effector scale
@@ -136,7 +141,9 @@ struct WalkRewardTerms {
     double torque_sq = 0;     ///< Σ (τ / torque_scale)²
     /// max(0, F/W − grf_threshold) of the interval (w_grf > 0; else 0): the landing penalty's e.
     double grf_excess = 0;
-    double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq − w_grf grf_excess²)
+    /// rate − 1 of the interval's reference clock (phase_rate_action; else 0): the clock penalty's d.
+    double phase_rate_offset = 0;
+    double total = 0;         ///< reward_scale (w_q pose + w_c com + w_e end_effector − w_tau torque_sq − w_grf grf_excess² − w_rate phase_rate_offset²)
     double com_deviation = 0; ///< horizontal |c − ĉ| [m], what ends an episode (WalkTask::comDeviation)
     /// q − q̂ per actuated coordinate (the model's order) [rad]: which joints the pose term pays for.
     std::array<double, kWalkActionSize> pose_error{};

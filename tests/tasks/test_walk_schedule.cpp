@@ -71,15 +71,18 @@ BOOST_AUTO_TEST_CASE(the_torque_penalty_and_the_fastest_clock_are_scheduled_too)
     const WalkSchedule s = loadWalkSchedule(dir.write("c.toml", R"([schedule]
 w_tau = [[0, 0.005], [2700, 0.005], [3300, 0.05]]
 phase_rate_max = [[0, 1.4], [2700, 1.4], [3300, 1.2]]
+w_rate = [[0, 0.0], [2950, 0.0], [3300, 5.0]]
 )").string());
     BOOST_TEST(s.endIteration() == 3300);
-    BOOST_TEST(s.allSeries().size() == 5u);
+    BOOST_TEST(s.allSeries().size() == 6u);
     const WalkTaskConfig before = s.apply(WalkTaskConfig{}, 2000), mid = s.apply(WalkTaskConfig{}, 3000);
     BOOST_TEST(before.w_tau == 0.005);
     BOOST_TEST(before.phase_rate_max == 1.4);
     BOOST_TEST(mid.w_tau == 0.0275, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(mid.phase_rate_max == 1.3, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(s.apply(WalkTaskConfig{}, 9000).phase_rate_max == 1.2);
+    BOOST_TEST(before.w_rate == 0.0);
+    BOOST_TEST(s.apply(WalkTaskConfig{}, 3300).w_rate == 5.0);
     BOOST_TEST(!s.empty());
     BOOST_TEST(WalkSchedule{}.empty());
 }

@@ -482,3 +482,30 @@ BOOST_AUTO_TEST_CASE(the_landing_penalty_is_the_intervals_largest_vertical_force
     BOOST_CHECK_THROW(loadWalkTaskConfig(dir.write("g.toml", "[env]\ngrf_threshold = 0.1\n").string()), InputError);
     BOOST_CHECK_EQUAL(loadWalkTaskConfig(dir.write("h.toml", "[env]\nw_grf = 1.5\n").string()).w_grf, 1.5);
 }
+
+// The clock penalty ([env] w_rate) changes the reward only, by exactly w_rate (rate − 1)² of the
+// interval's clamped clock: the same seed and actions give the same states with and without it.
+BOOST_AUTO_TEST_CASE(the_clock_penalty_is_the_squared_offset_of_the_chosen_clock) {
+    WalkTaskConfig off, on;
+    off.phase_rate_action = on.phase_rate_action = true;
+    on.w_rate = 3.0;
+    WalkEnv a(off), b(on);
+    BOOST_CHECK(a.reset(11) == b.reset(11));
+    // Clock actions inside the bounds, and one beyond them that the clamp holds at phase_rate_max.
+    const double offsets[] = {0.0, 0.2, -0.25, 0.9};
+    const double expected[] = {0.0, 0.2, -0.25, on.phase_rate_max - 1.0};
+    for (int k = 0; k < 4; ++k) {
+        Eigen::VectorXd act = Eigen::VectorXd::Zero(kWalkActionSize + 1);
+        act[kWalkActionSize] = offsets[k];
+        const StepResult ra = a.step(act), rb = b.step(act);
+        BOOST_REQUIRE(ra.observation == rb.observation);
+        const WalkRewardTerms& tb = b.getLastRewardTerms();
+        BOOST_CHECK_CLOSE(tb.phase_rate_offset + 10.0, expected[k] + 10.0, 1e-9);
+        BOOST_CHECK_EQUAL(a.getLastRewardTerms().phase_rate_offset, tb.phase_rate_offset);  // reported when off too
+        BOOST_CHECK_SMALL(ra.reward - rb.reward - on.reward_scale * on.w_rate * expected[k] * expected[k], 1e-12);
+        if (ra.end != StepEnd::kContinue) break;
+    }
+    test::ScratchDir dir("rate_config");
+    BOOST_CHECK_THROW(loadWalkTaskConfig(dir.write("r.toml", "[env]\nw_rate = -1\n").string()), InputError);
+    BOOST_CHECK_EQUAL(loadWalkTaskConfig(dir.write("s.toml", "[env]\nw_rate = 2.5\n").string()).w_rate, 2.5);
+}
