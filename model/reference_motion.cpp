@@ -329,4 +329,36 @@ ReferenceMotion ReferenceMotion::loadTable(const std::string& path, const HumanE
     return m;
 }
 
+ReferenceMotion ReferenceMotion::withGaitScale(const HumanExoSystem& system, double strideScale, double cadenceScale,
+                                               const std::string& what) const {
+    for (const double v : {strideScale, cadenceScale})
+        if (!(v >= 0.5 && v <= 1.5))
+            throw InputError(fmt::format("{}: stride scale {}, cadence scale {}: expected each in [0.5, 1.5]", what,
+                                         strideScale, cadenceScale));
+    if (strideScale == 1.0 && cadenceScale == 1.0) return *this;
+    std::vector<ReferencePose> frames = m_frames;
+    ReferencePose closing = m_frames.front();  // the first pose one cycle on
+    closing.X_GP.updP() += m_cycleAdvance;
+    frames.push_back(closing);
+    const Vec3 p0 = frames.front().X_GP.p();
+    const Vec3 forward = m_cycleAdvance / m_cycleAdvance.norm();
+    std::vector<int> hips;
+    for (std::size_t k = 0; k < m_coordinateNames.size(); ++k)
+        if (m_coordinateNames[k] == "hip_flexion_l" || m_coordinateNames[k] == "hip_flexion_r") hips.push_back(static_cast<int>(k));
+    if (hips.size() != 2) throw InputError(fmt::format("{}: the reference has no hip_flexion_l/_r coordinates", what));
+    for (const int k : hips) {
+        double mean = 0;
+        for (std::size_t i = 0; i + 1 < frames.size(); ++i) mean += frames[i].q[k];
+        mean /= static_cast<double>(frames.size() - 1);
+        for (auto& f : frames) f.q[k] = mean + strideScale * (f.q[k] - mean);
+    }
+    for (auto& f : frames) {
+        const Vec3 d = f.X_GP.p() - p0;
+        f.X_GP.updP() += (strideScale - 1.0) * SimTK::dot(d, forward) * forward;
+    }
+    ReferenceMotion m = *this;
+    m.finish(system, std::move(frames), m_dt / cadenceScale);
+    return m;
+}
+
 }  // namespace exoguard::model

@@ -45,6 +45,15 @@ public:
     static ReferenceMotion loadDeepMimic(const std::string& path, const HumanExoSystem& system);
     /// Reads a retargeted table written by writeTable() (reference_data/deepmimic_walk/).
     static ReferenceMotion loadTable(const std::string& path, const HumanExoSystem& system);
+    /// The same gait with shorter or longer steps at a lower or higher cadence, for a person who walks
+    /// differently from the clip (e.g. an older adult: shorter steps at about the same cadence).
+    /// @p stride_scale multiplies the pelvis's forward advance along the walking direction and the hip
+    /// flexion angles' excursion about their cycle mean, so that the stance foot keeps (to first order)
+    /// the ground still; @p cadence_scale divides the frame interval. Velocities, height offset,
+    /// contact report and landing phases are re-derived. (1, 1) returns the motion unchanged.
+    /// @throws InputError if a scale is outside [0.5, 1.5] (naming @p what).
+    ReferenceMotion withGaitScale(const HumanExoSystem& system, double stride_scale, double cadence_scale,
+                                  const std::string& what = "gait scale") const;
     /// Writes the frames: time_s, pelvis position (m) and quaternion (w,x,y,z), 23 coordinates (rad).
     void writeTable(const std::string& path) const;
     /// reference_data/deepmimic_walk/walk_retargeted.csv

@@ -247,8 +247,7 @@ RecoveryEnv::RecoveryEnv(const RecoveryTaskConfig& config, const ExportedPolicy&
         throw InputError(fmt::format("[env] torque_limit = {} N m: expected at most the exo's limit {} N m",
                                      m_config.torque_limit, mc.exo.torque_limit));
     m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
-    m_reference = std::make_unique<model::ReferenceMotion>(
-        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
+    m_reference = std::make_unique<model::ReferenceMotion>(learning::loadWalkReference(*m_system, walkTask));
     m_sim = std::make_unique<model::Simulation>(*m_system);
     model::SensorConfig sc;
     sc.delay = m_config.sensor_delay;

@@ -45,6 +45,8 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
     c.phase_rate_action = t.getBool("phase_rate_action", c.phase_rate_action);
     c.phase_rate_min = t.getDoubleIn("phase_rate_min", c.phase_rate_min, 0.1, 1.0, "");
     c.phase_rate_max = t.getDoubleIn("phase_rate_max", c.phase_rate_max, 1.0, 3.0, "");
+    c.reference_stride_scale = t.getDoubleIn("reference_stride_scale", c.reference_stride_scale, 0.5, 1.5, "");
+    c.reference_cadence_scale = t.getDoubleIn("reference_cadence_scale", c.reference_cadence_scale, 0.5, 1.5, "");
     c.exo = t.getString("exo", c.exo);
     model::parseExoVariant(c.exo, t.where("exo"));
     const std::string sync = t.getString("phase_sync", c.phase_sync == WalkTaskConfig::PhaseSync::kClock ? "clock" : "touchdown");
@@ -76,6 +78,12 @@ void readWalkTaskConfig(StrictTable& t, WalkTaskConfig& c) {
         pd->finish();
     }
     t.finish();
+}
+
+model::ReferenceMotion loadWalkReference(const model::HumanExoSystem& system, const WalkTaskConfig& task) {
+    const model::ReferenceMotion clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), system);
+    return clip.withGaitScale(system, task.reference_stride_scale, task.reference_cadence_scale,
+                              "[env] reference_stride_scale, reference_cadence_scale");
 }
 
 model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task) {
@@ -335,8 +343,7 @@ WalkEnv::WalkEnv(const WalkTaskConfig& config) : m_config(config) {
     m_baseConfig = config;
     const model::ModelConfig mc = makeWalkerModelConfig(config);
     m_system = std::make_unique<model::HumanExoSystem>(model::loadHumanDescription(model::defaultHumanDescriptionPath()), mc);
-    m_reference = std::make_unique<model::ReferenceMotion>(
-        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
+    m_reference = std::make_unique<model::ReferenceMotion>(loadWalkReference(*m_system, config));
     m_task = std::make_unique<WalkTask>(*m_system, *m_reference, config);
     m_sim = std::make_unique<model::Simulation>(*m_system);
     m_initial = m_system->makeDefaultState();

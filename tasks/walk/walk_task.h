@@ -49,6 +49,10 @@ struct WalkTaskConfig {
     /// clock runs at 1.
     bool phase_rate_action = false;
     double phase_rate_min = 0.7, phase_rate_max = 1.4;  ///< [-], 0 < min <= 1 <= max <= 3
+    /// The reference gait's step length and cadence relative to the clip's (ReferenceMotion::
+    /// withGaitScale), each in [0.5, 1.5]: a person who walks with shorter steps than the clip (the
+    /// older profile's walker) imitates the clip so scaled. 1, 1: the clip itself.
+    double reference_stride_scale = 1.0, reference_cadence_scale = 1.0;
     // Reward r = w_q exp(-k_q sum (q-q^)^2) + w_c exp(-k_c |c-c^|^2) + w_e exp(-k_e sum |e-e^|^2)
     //          - w_tau sum (tau / torque_scale)^2      (the paper's 5, 2, 0.5, 0.005)
     double w_q = 5.0, w_c = 2.0, w_e = 0.5, w_tau = 0.005;
@@ -110,6 +114,10 @@ struct WalkTaskConfig {
 /// ([env] exo) and integrator.
 /// Callers that dress the person differently (a device's actuation) change exo afterwards.
 model::ModelConfig makeWalkerModelConfig(const WalkTaskConfig& task);
+
+/// The reference a walker of @p task imitates: the retargeted clip, scaled by the task's
+/// reference_stride_scale and reference_cadence_scale. Every walker scene loads it through this.
+model::ReferenceMotion loadWalkReference(const model::HumanExoSystem& system, const WalkTaskConfig& task);
 
 /// Reads [env] strictly (unknown keys are errors naming them).
 void readWalkTaskConfig(StrictTable& table, WalkTaskConfig& config);
@@ -248,6 +256,7 @@ public:
     Eigen::VectorXd reset(std::uint64_t seed) override;
     StepResult step(const Eigen::VectorXd& action) override;
     const model::HumanExoSystem& getSystem() const { return *m_system; }
+    const model::ReferenceMotion& getReference() const { return *m_reference; }
     /// Replaces the pushes reset() drew for this episode (times from its start, the episode's
     /// clock): a study's chosen pushes instead of the training distribution's.
     void setPushes(std::vector<model::Push> pushes);

@@ -21,8 +21,7 @@ WalkerScene::WalkerScene(const WalkerPolicy& walker, const WalkerSceneOptions& o
 
 WalkerScene::WalkerScene(const WalkerPolicy& walker, std::unique_ptr<model::HumanExoSystem> system)
     : m_walker(walker), m_system(std::move(system)) {
-    m_reference = std::make_unique<model::ReferenceMotion>(
-        model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *m_system));
+    m_reference = std::make_unique<model::ReferenceMotion>(loadWalkReference(*m_system, m_walker.task));
     m_default = m_system->makeDefaultState();
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 
+#include "config/input_error.h"
 #include "model/reference_motion.h"
 #include "tests/model/test_helpers.h"
 
@@ -98,4 +99,33 @@ BOOST_AUTO_TEST_CASE(each_foot_lands_once_a_cycle_at_its_touchdown_phase) {
     double apart = std::abs(td[0] - td[1]);
     apart = std::min(apart, 1.0 - apart);
     BOOST_TEST(apart == 0.5, boost::test_tools::tolerance(0.06));
+}
+
+// A gait with shorter steps at a lower cadence (an older adult's): the period, the stride and the
+// hips' excursion scale as asked, the feet stay nearly still in stance, each foot still lands once a
+// cycle, and (1, 1) or a scale out of range are the clip itself or an error.
+BOOST_AUTO_TEST_CASE(a_gait_scaled_to_shorter_steps_keeps_its_feet_on_the_ground) {
+    auto sys = test::makeSystem();
+    const ReferenceMotion clip = ReferenceMotion::loadTable(ReferenceMotion::defaultTablePath(), *sys);
+    const ReferenceMotion older = clip.withGaitScale(*sys, 0.9, 0.95);
+    BOOST_TEST(older.getPeriod() == clip.getPeriod() / 0.95, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(older.getReport().stride_length == 0.9 * clip.getReport().stride_length, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(older.getReport().speed == 0.9 * 0.95 * clip.getReport().speed, boost::test_tools::tolerance(1e-9));
+    const auto range = [](const ReferenceMotion& m, int k) {
+        double lo = 1e9, hi = -1e9;
+        for (const auto& f : m.getFrames()) lo = std::min(lo, f.q[k]), hi = std::max(hi, f.q[k]);
+        return hi - lo;
+    };
+    const int hipL = 0, kneeL = 3;  // docs/notation.md order
+    BOOST_TEST(range(older, hipL) == 0.9 * range(clip, hipL), boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(range(older, kneeL) == range(clip, kneeL), boost::test_tools::tolerance(1e-12));
+    // The stance foot slides at most 1.5 cm more than in the clip (2.9 cm against 1.8 cm at 0.9, 0.95).
+    BOOST_TEST_INFO("slide " << older.getReport().max_stance_slide << " m, clip " << clip.getReport().max_stance_slide);
+    BOOST_TEST(older.getReport().max_stance_slide < clip.getReport().max_stance_slide + 0.015);
+    for (int foot = 0; foot < 2; ++foot) BOOST_TEST(older.getTouchdownPhases()[foot] >= 0.0);
+    const ReferenceMotion same = clip.withGaitScale(*sys, 1.0, 1.0);
+    BOOST_TEST(same.getPeriod() == clip.getPeriod());
+    BOOST_TEST(same.getFrames()[7].q == clip.getFrames()[7].q);
+    BOOST_CHECK_THROW(clip.withGaitScale(*sys, 0.3, 1.0), exoguard::InputError);
+    BOOST_CHECK_THROW(clip.withGaitScale(*sys, 1.0, 2.0), exoguard::InputError);
 }

@@ -509,3 +509,17 @@ BOOST_AUTO_TEST_CASE(the_clock_penalty_is_the_squared_offset_of_the_chosen_clock
     BOOST_CHECK_THROW(loadWalkTaskConfig(dir.write("r.toml", "[env]\nw_rate = -1\n").string()), InputError);
     BOOST_CHECK_EQUAL(loadWalkTaskConfig(dir.write("s.toml", "[env]\nw_rate = 2.5\n").string()).w_rate, 2.5);
 }
+
+// [env] reference_stride_scale and reference_cadence_scale give the walker the scaled clip to imitate
+// (read strictly, in [0.5, 1.5]).
+BOOST_AUTO_TEST_CASE(the_walker_imitates_the_clip_scaled_by_its_gait_scales) {
+    test::ScratchDir dir("gait_scale_config");
+    const WalkTaskConfig c = loadWalkTaskConfig(
+        dir.write("o.toml", "[env]\nreference_stride_scale = 0.9\nreference_cadence_scale = 0.95\n").string());
+    const WalkEnv scaled(c), clip{WalkTaskConfig{}};
+    const auto& a = scaled.getReference().getReport();
+    const auto& b = clip.getReference().getReport();
+    BOOST_TEST(a.stride_length == 0.9 * b.stride_length, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(a.period == b.period / 0.95, boost::test_tools::tolerance(1e-12));
+    BOOST_CHECK_THROW(loadWalkTaskConfig(dir.write("p.toml", "[env]\nreference_stride_scale = 0.2\n").string()), InputError);
+}
