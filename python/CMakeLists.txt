@@ -3,7 +3,7 @@
 #   PYTHONPATH=build/python python3 -c "import exoguard"
 # works after the build. On top of the libraries, beside the CLI (nothing depends on it).
 pybind11_add_module(_exoguard bindings.cpp)
-target_link_libraries(_exoguard PRIVATE exoguard::tasks_walk exoguard::model exoguard::config)
+target_link_libraries(_exoguard PRIVATE exoguard::tasks_recovery exoguard::tasks_walk exoguard::model exoguard::config)
 exoguard_target_defaults(_exoguard)
 set(EXOGUARD_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/exoguard)
 set_target_properties(_exoguard PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EXOGUARD_PYTHON_DIR})

@@ -22,6 +22,8 @@
 #include "model/model_config.h"
 #include "model/model_description.h"
 #include "model/model_summary.h"
+#include "tasks/recovery/recovery_device.h"
+#include "tasks/recovery/recovery_task.h"
 #include "tasks/walk/walk_task.h"
 #include "tasks/walk/walking_policy.h"
 
@@ -147,6 +149,88 @@ private:
     learning::WalkerPolicy m_walker;
 };
 
+/// The recovery task of `exoguard train recovery`: a trained walker wearing the device, pushed, with
+/// the device's sensors, gate and reward. From a trained device (its device.toml and predictor) or
+/// from a training config with the sensors, actuation and predictor the command line takes.
+class PyRecoveryEnv {
+public:
+    PyRecoveryEnv(const std::string& walk, const std::optional<std::string>& device,
+                  const std::optional<std::string>& config, const std::string& sensors, const std::string& actuation,
+                  const std::optional<std::string>& predictor) {
+        if (device && (config || predictor))
+            throw InputError("give device (a trained device's task and predictor) or config and predictor, not both");
+        const learning::WalkerPolicy walker = learning::loadWalkerPolicy(walk);
+        learning::RecoveryTaskConfig task;
+        learning::FallProbabilityFunction p;
+        if (device) {
+            const learning::RecoveryDevice d = learning::loadRecoveryDevice(*device);
+            task = d.config;
+            p = d.predictor;
+        } else {
+            if (config) task = learning::loadRecoveryTaskConfig(*config);
+            // As `train recovery --sensors --actuation [--predictor]`: no predictor is the gate-less device.
+            task.sensors = sensors;
+            task.actuation = actuation;
+            task.gate = predictor ? learning::GateMode::kPredictor : learning::GateMode::kAlways;
+            task.getSensorSet();  // checks the names
+            task.getExoVariant();
+            if (predictor) p = learning::loadFallProbabilityFunction(*predictor, task.getSensorSet());
+        }
+        m_env = std::make_unique<learning::RecoveryEnv>(task, walker.policy, walker.task, p);
+    }
+    Eigen::VectorXd reset(std::uint64_t seed) {
+        m_started = true;
+        m_ended = false;
+        return m_env->reset(seed);
+    }
+    py::tuple step(const Eigen::VectorXd& action) {
+        if (!m_started) throw InputError("step() before reset(): call reset(seed=...) first");
+        if (m_ended) throw InputError("step() after the episode ended: call reset(seed=...)");
+        if (action.size() != m_env->getActionSize())
+            throw InputError(fmt::format("action has {} entries, expected {}", action.size(), m_env->getActionSize()));
+        if (!action.allFinite()) throw InputError("action has a value that is not finite");
+        const learning::StepResult r = m_env->step(action);
+        m_ended = r.end != learning::StepEnd::kContinue;
+        py::dict info;
+        info["device_on"] = m_env->getGate().isOn();
+        info["switch_ons"] = m_env->getGate().getSwitchOnCount();
+        info["applied_torques_Nm"] = m_env->getAppliedTorques();
+        info["push_magnitude_N"] = m_env->getPush().magnitude;
+        info["push_start_s"] = m_env->getPush().start;
+        info["time_s"] = m_env->getSimulation().getTime();
+        return py::make_tuple(r.observation, r.reward, r.end == learning::StepEnd::kTerminated,
+                              r.end == learning::StepEnd::kTruncated, info);
+    }
+    int observationSize() const { return m_env->getObservationSize(); }
+    int actionSize() const { return m_env->getActionSize(); }
+
+private:
+    std::unique_ptr<learning::RecoveryEnv> m_env;
+    bool m_started = false, m_ended = false;
+};
+
+/// A trained device's deterministic recovery policy a = μ(o) (DIR/policy.exgp), as the device runs it.
+class PyDevice {
+public:
+    explicit PyDevice(const std::string& dir) : m_device(learning::loadRecoveryDevice(dir)) {}
+    Eigen::VectorXd act(const Eigen::VectorXd& observation) const {
+        const auto& p = m_device.policy;
+        if (observation.size() != p.getObservationSize())
+            throw InputError(fmt::format("observation has {} entries, expected {}", observation.size(),
+                                         p.getObservationSize()));
+        const Eigen::VectorXf o = observation.cast<float>();
+        Eigen::VectorXf a(p.getActionSize());
+        p.calcAction(o.data(), a.data());
+        return a.cast<double>();
+    }
+    std::string sensors() const { return m_device.config.sensors; }
+    std::string actuation() const { return m_device.config.actuation; }
+    double torqueLimit() const { return m_device.config.torque_limit; }
+
+private:
+    learning::RecoveryDevice m_device;
+};
+
 }  // namespace
 
 PYBIND11_MODULE(_exoguard, m) {
@@ -171,6 +255,23 @@ PYBIND11_MODULE(_exoguard, m) {
         .def_property_readonly("step_seconds", &PyWalkEnv::stepSeconds)
         .def_property_readonly("episode_seconds", &PyWalkEnv::episodeSeconds)
         .def_property_readonly("human_profile", &PyWalkEnv::humanProfile);
+
+    py::class_<PyRecoveryEnv>(m, "RecoveryEnv")
+        .def(py::init<const std::string&, const std::optional<std::string>&, const std::optional<std::string>&,
+                      const std::string&, const std::string&, const std::optional<std::string>&>(),
+             py::arg("walk"), py::arg("device") = std::nullopt, py::arg("config") = std::nullopt,
+             py::arg("sensors") = "imu+encoder", py::arg("actuation") = "sagittal", py::arg("predictor") = std::nullopt)
+        .def("reset", &PyRecoveryEnv::reset, py::arg("seed"))
+        .def("step", &PyRecoveryEnv::step, py::arg("action"))
+        .def_property_readonly("observation_size", &PyRecoveryEnv::observationSize)
+        .def_property_readonly("action_size", &PyRecoveryEnv::actionSize);
+
+    py::class_<PyDevice>(m, "Device")
+        .def(py::init<const std::string&>(), py::arg("device_dir"))
+        .def("act", &PyDevice::act, py::arg("observation"))
+        .def_property_readonly("sensors", &PyDevice::sensors)
+        .def_property_readonly("actuation", &PyDevice::actuation)
+        .def_property_readonly("torque_limit_Nm", &PyDevice::torqueLimit);
 
     py::class_<PyWalker>(m, "Walker")
         .def(py::init<const std::string&>(), py::arg("policy_dir"))

@@ -17,7 +17,7 @@ from . import _exoguard
 from ._exoguard import InputError
 from . import envs
 
-__all__ = ["InputError", "Model", "Walker", "envs"]
+__all__ = ["InputError", "Model", "Walker", "Device", "envs"]
 
 
 class Model:
@@ -63,3 +63,27 @@ class Walker:
     @property
     def human_profile(self):
         return self._walker.human_profile
+
+
+class Device:
+    """A trained recovery device (a folder with policy.exgp, device.toml and its predictor),
+    deterministic: act(observation) -> hip torques before the device's clamp, the mean of the
+    policy the trainer learned. Its observation is envs.Recovery's."""
+
+    def __init__(self, device_dir):
+        self._device = _exoguard.Device(str(device_dir))
+
+    def act(self, observation):
+        return self._device.act(np.asarray(observation, dtype=np.float64))
+
+    @property
+    def sensors(self):
+        return self._device.sensors
+
+    @property
+    def actuation(self):
+        return self._device.actuation
+
+    @property
+    def torque_limit_Nm(self):
+        return self._device.torque_limit_Nm

@@ -85,3 +85,41 @@ class Walk:
         self._t += self.step_seconds
         info = {"reward_terms": terms, "time_s": self._t}
         return obs, reward, terminated, truncated, info
+
+
+class Recovery:
+    """The recovery task (tasks/recovery/recovery_task.h): a trained walker wearing the device is
+    pushed; the device's policy sees its delayed sensors (10-D for imu+encoder) and sets the hip
+    torques (2 sagittal, or 4 with frontal), gated by the fall predictor; the reward is r_walk
+    minus the COM-velocity terms and the torque cost, as `exoguard train recovery` trains it.
+
+    walk: the trained walker's folder (e.g. "trained/walk"). device: a trained device's folder
+    (its device.toml and predictor/); or instead config (a training config's [env]), sensors,
+    actuation and predictor (a predictor folder; None: a gate-less device, always on).
+    Episodes end at a fall (terminated) or at the active-time limit (truncated). info carries the
+    gate's state, the switch-ons, the applied torques (N m) and the episode's push.
+    """
+
+    def __init__(self, walk, device=None, config=None, sensors="imu+encoder", actuation="sagittal",
+                 predictor=None):
+        opt = lambda v: None if v is None else str(v)
+        self._env = _exoguard.RecoveryEnv(str(walk), opt(device), opt(config), str(sensors), str(actuation),
+                                          opt(predictor))
+        self.observation_space = Box(-np.inf, np.inf, (self._env.observation_size,))
+        self.action_space = Box(-np.inf, np.inf, (self._env.action_size,))
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode (a start state, a push) drawn from `seed` (an integer >= 0; None
+        draws one). No options are defined yet."""
+        if options:
+            raise ValueError(f"options: unknown keys {sorted(options)}; expected none")
+        if seed is None:
+            seed = int(np.random.default_rng().integers(0, 2**63))
+        if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
+            raise ValueError(f"seed = {seed!r}: expected an integer >= 0")
+        obs = self._env.reset(int(seed))
+        return obs, {"seed": int(seed)}
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self._env.step(np.asarray(action, dtype=np.float64))
+        return obs, reward, terminated, truncated, info

@@ -114,3 +114,60 @@ def test_chosen_pushes_replace_the_drawn_ones():
         env.reset(seed=5, options={"pushes": [{"magnitude": 10, "direction": 0, "start": 50, "duration": 0.04}]})
     with pytest.raises(ValueError, match="unknown keys"):
         env.reset(seed=5, options={"push": []})
+
+
+DEVICE = os.path.join(SOURCE, "trained", "recovery-imu+encoder-sagittal")
+
+
+def run_recovery_episode(env, device, seed):
+    obs, _ = env.reset(seed=seed)
+    rows = []
+    while True:
+        obs, reward, terminated, truncated, info = env.step(device.act(obs))
+        rows.append((obs.copy(), reward, info["device_on"], tuple(info["applied_torques_Nm"])))
+        if terminated or truncated:
+            return rows, terminated, truncated, info
+
+
+def test_recovery_env_with_a_shipped_device_is_deterministic_for_a_seed():
+    device = exoguard.Device(DEVICE)
+    assert (device.sensors, device.actuation, device.torque_limit_Nm) == ("imu+encoder", "sagittal", 30.0)
+    a = envs.Recovery(WALKER, device=DEVICE)
+    b = envs.Recovery(WALKER, device=DEVICE)
+    # The paper's 10-D device state (IMU + hip encoders) and two sagittal hip torques.
+    assert a.observation_space.shape == (10,) and a.action_space.shape == (2,)
+    ra, ta, ua, ia = run_recovery_episode(a, device, seed=5)
+    rb, tb, ub, ib = run_recovery_episode(b, device, seed=5)
+    assert len(ra) == len(rb) and (ta, ua) == (tb, ub)
+    for x, y in zip(ra, rb):
+        assert np.array_equal(x[0], y[0]) and x[1:] == y[1:]
+    assert ta or ua
+    assert ia["switch_ons"] >= 0 and 0 <= ia["push_magnitude_N"] <= 800
+    # The clamp: no applied torque above the device's limit.
+    assert max(abs(t) for r in ra for t in r[3]) <= 30.0 + 1e-9
+    # Another seed, another episode.
+    rc, *_ = run_recovery_episode(a, device, seed=6)
+    assert len(rc) != len(ra) or not np.array_equal(rc[0][0], ra[0][0])
+
+
+def test_recovery_env_without_a_predictor_is_the_gate_less_device():
+    env = envs.Recovery(WALKER, sensors="imu", actuation="sagittal+frontal")
+    obs, _ = env.reset(seed=1)
+    assert env.action_space.shape == (4,)
+    _, _, _, _, info = env.step(np.zeros(4))
+    assert info["device_on"]  # gate "always": on from the start
+
+
+def test_recovery_bad_arguments_raise_value_error():
+    with pytest.raises(ValueError, match="not both"):
+        envs.Recovery(WALKER, device=DEVICE, predictor=DEVICE)
+    with pytest.raises(ValueError, match="elbow"):
+        envs.Recovery(WALKER, sensors="elbow")
+    with pytest.raises(ValueError, match="/nonexistent/device"):
+        envs.Recovery(WALKER, device="/nonexistent/device")
+    env = envs.Recovery(WALKER, device=DEVICE)
+    with pytest.raises(ValueError, match="before reset"):
+        env.step(np.zeros(2))
+    env.reset(seed=1)
+    with pytest.raises(ValueError, match="expected 2"):
+        env.step(np.zeros(3))
