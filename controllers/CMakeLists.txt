@@ -8,6 +8,7 @@ exoguard_library(controllers
     control_step.cpp
     rollout.cpp
     trajectory_files.cpp
+    motion_bodies.cpp
   DEPS
     exoguard::model
 )
