@@ -3,6 +3,7 @@ add_executable(exoguard
   main.cpp
   model_setup.cpp
   policy_setup.cpp
+  motion_viewer.cpp
   source_commit.cpp
   cmd_model.cpp
   cmd_simulate.cpp

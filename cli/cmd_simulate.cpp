@@ -10,7 +10,9 @@
 #include "cli/artifact_dir.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
+#include "cli/motion_viewer.h"
 #include "cli/policy_setup.h"
+#include "cli/source_commit.h"
 #include "experiments/rollout_gait_trial.h"
 #include "controllers/clip_tracking_controller.h"
 #include "controllers/pd_hold_controller.h"
@@ -42,7 +44,7 @@ struct SimulateFlags {
 
 }  // namespace
 
-Runner addSimulateCommand(CLI::App& app) {
+Runner addSimulateCommand(CLI::App& app, const std::string& commandLine) {
     auto* cmd = app.add_subcommand("simulate", "Run the person (and device) forward in time");
     auto f = std::make_shared<SimulateFlags>();
     f->model.add(*cmd);
@@ -63,10 +65,11 @@ Runner addSimulateCommand(CLI::App& app) {
                     "--exo defaults to its actuation");
     auto* exoOption = cmd->get_option("--exo");
     cmd->add_option("--out", f->out,
-                    "Write DIR/motion.mot (OpenSim), DIR/trajectory.csv and DIR/gait_trial.csv (exoguard validate --motion)");
+                    "Write DIR/motion.mot (OpenSim), DIR/trajectory.csv, DIR/gait_trial.csv (exoguard validate --motion), "
+                    "DIR/motion_bodies.json (body poses and ground forces) and DIR/viewer.html (3-D viewer)");
     cmd->add_flag("--json", f->json, "Machine-readable summary on stdout");
     cmd->get_option("--policy")->excludes(controllerOption);
-    return [f, exoOption, controllerOption, phaseOption]() {
+    return [f, exoOption, controllerOption, phaseOption, commandLine]() {
         checkOutputDirectory("--out", f->out);
         // Check all input before building or writing anything.
         if (!(f->duration > 0 && f->duration <= 3600))
@@ -141,8 +144,8 @@ Runner addSimulateCommand(CLI::App& app) {
         const controllers::RolloutResult r = controllers::runRollout(sim, *human, exo.get(), opt);
         const validation::GaitTrial gait = validation::makeRolloutGaitTrial(*sys, r, opt.pushes, "exoguard simulate");
         if (!f->out.empty()) {
-            // All three files are written into a temporary folder beside --out and moved in only when
-            // every one is whole: a failure leaves --out as it was.
+            // All files are written into a temporary folder beside --out and moved in only when every one
+            // is whole: a failure leaves --out as it was.
             namespace fs = std::filesystem;
             const fs::path dest = fs::absolute(f->out);
             fs::create_directories(dest.parent_path());
@@ -158,9 +161,14 @@ Runner addSimulateCommand(CLI::App& app) {
                 throw InputError(fmt::format("--duration = {} s: too short a run for its gait trial ({})", f->duration,
                                              e.what()));
             }
-            fs::create_directories(dest);
-            for (const char* name : {"motion.mot", "trajectory.csv", "gait_trial.csv"})
-                fs::rename(tmp.path() / name, dest / name);
+            controllers::MotionBodiesInfo info;
+            info.label = fmt::format("{}, exo {}{}", f->policy.empty() ? "controller " + f->controller
+                                                                       : "walking policy " + f->policy,
+                                     exoName, device ? ", device " + f->device : std::string());
+            info.command = commandLine;
+            info.commit = sourceCommit();
+            writeMotionViewer(tmp.path(), *sys, r.steps, opt.pushes, info, std::cerr);
+            moveEntriesInto(tmp, dest);
         }
         nlohmann::json j;
         j["fell"] = r.fell;

@@ -15,7 +15,9 @@
 #include "cli/human_profile_flag.h"
 #include "cli/flag_checks.h"
 #include "cli/model_setup.h"
+#include "cli/motion_viewer.h"
 #include "cli/policy_setup.h"
+#include "cli/source_commit.h"
 #include "experiments/rollout_gait_trial.h"
 #include "controllers/rollout.h"
 #include "rl/exported_policy.h"
@@ -41,13 +43,17 @@ struct ValidateFlags {
     int trials = 1;  // start phases of the policy's trial
     validation::ExperimentSuiteOptions experiments;  // the stability, timing, torques and design suites
     HumanProfileFlag profile;
+    std::string command_line;  // of this run, for the motion viewer's metadata
 };
 
 // 20 s of the policy walking from `start_phase` (fraction of the clip's cycle), with four sagittal
 // pushes of different magnitudes, alternately forward and backward, 4 s apart: the foot-placement
-// suite compares the steps after each with the reference model (issue 5).
+// suite compares the steps after each with the reference model (issue 5). A non-empty `viewer` gets
+// the walk as body poses with the 3-D viewer (cli/motion_viewer.h); `viewerCopied` says whether the
+// viewer's page is there to link from the report.
 validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::string& dir, const learning::WalkerPolicy& loaded,
-                                     double start_phase, std::string& motion) {
+                                     double start_phase, std::string& motion, const std::filesystem::path& viewer = {},
+                                     const std::string& commandLine = {}, bool* viewerCopied = nullptr) {
     const learning::WalkTaskConfig& task = loaded.task;
     learning::WalkerSceneOptions so;
     so.human_file = humanFile;
@@ -88,6 +94,15 @@ validation::GaitTrial runPolicyTrial(const std::string& humanFile, const std::st
     motion = fmt::format("walking policy {} (20 s from {}; pushes 75 N forward at 4 s, 150 N backward at 8 s, 225 N "
                          "forward at 12 s, 300 N backward at 16 s, 50 ms each{}{})",
                          dir, from, sync, integ);
+    if (!viewer.empty()) {
+        std::filesystem::create_directories(viewer);
+        controllers::MotionBodiesInfo info;
+        info.label = "walking policy " + dir + fmt::format(" (20 s from {}, four pushes)", from);
+        info.command = commandLine;
+        info.commit = sourceCommit();
+        const bool copied = writeMotionViewer(viewer, sys, r.steps, ro.pushes, info, std::cerr);
+        if (viewerCopied) *viewerCopied = copied;
+    }
     return validation::makeRolloutGaitTrial(sys, r, ro.pushes, motion);
 }
 
@@ -170,8 +185,12 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
         const std::string label = fmt::format("phase_{:02.0f}", 100 * phase);
         validation::ValidateOptions o = opt;
         std::string motion;
-        const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, phase, motion);
+        bool viewer = false;
+        const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, phase, motion,
+                                                           k == 0 ? opt.out_dir / "viewer" : std::filesystem::path(),
+                                                           f.command_line, &viewer);
         o.motion = motion;
+        if (viewer) o.motion_viewer = "viewer/viewer.html";
         std::cout << fmt::format("\n== trial {} of {}: start at {:.0f} % of the clip's cycle ==\n", k + 1, f.trials,
                                  100 * phase);
         int rc;
@@ -204,9 +223,10 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
 int writeReport(const ValidateFlags& f, const std::string& humanFile, validation::ValidateOptions opt,
                 const std::vector<std::shared_ptr<const validation::Suite>>& experiments);
 
-Runner addValidateCommand(CLI::App& app) {
+Runner addValidateCommand(CLI::App& app, const std::string& commandLine) {
     auto* cmd = app.add_subcommand("validate", "Compare a gait with the literature; write an HTML report");
     auto f = std::make_shared<ValidateFlags>();
+    f->command_line = commandLine;
     auto* motion = cmd->add_option("--motion", f->motion, "A GaitTrial CSV (validation/gait_trial.h) to validate");
     f->profile.add(*cmd);
     auto* policy = cmd->add_option("--policy", f->policy,
@@ -352,8 +372,11 @@ int writeReport(const ValidateFlags& f, const std::string& humanFile, validation
             opt.baseline = validateClipBaseline(humanFile, f, opt, selectGaitSuites(f.suites, experiments), clipRc);
             if (clipRc == 2) return 2;
             std::string motion;
-            const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, 0.0, motion);
+            bool viewer = false;
+            const validation::GaitTrial trial = runPolicyTrial(humanFile, f.policy, loaded, 0.0, motion,
+                                                               opt.out_dir / "viewer", f.command_line, &viewer);
             opt.motion = motion;
+            if (viewer) opt.motion_viewer = "viewer/viewer.html";
             return validation::validateGaitTrial(trial, opt, std::cout, std::cerr, experiments);
         }
         return validateTrials(f, humanFile, loaded, opt, experiments);

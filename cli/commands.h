@@ -16,9 +16,9 @@ constexpr int kExitDiverged = 4;
 using Runner = std::function<int()>;
 
 Runner addModelCommand(CLI::App& app);
-Runner addSimulateCommand(CLI::App& app);
+Runner addSimulateCommand(CLI::App& app, const std::string& commandLine);
 Runner addBenchCommand(CLI::App& app);
-Runner addValidateCommand(CLI::App& app);
+Runner addValidateCommand(CLI::App& app, const std::string& commandLine);
 Runner addReferenceCommand(CLI::App& app);
 Runner addTrainCommand(CLI::App& app, const std::string& commandLine);
 /// `train recovery` under the `train` command (cli/cmd_recovery.cpp).

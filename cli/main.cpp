@@ -12,13 +12,13 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     std::map<CLI::App*, exoguard::cli::Runner> runners;
     auto add = [&](exoguard::cli::Runner r) { runners[app.get_subcommands({}).back()] = std::move(r); };
-    add(exoguard::cli::addModelCommand(app));
-    add(exoguard::cli::addSimulateCommand(app));
-    add(exoguard::cli::addBenchCommand(app));
-    add(exoguard::cli::addValidateCommand(app));
-    add(exoguard::cli::addReferenceCommand(app));
     std::string commandLine;
     for (int i = 0; i < argc; ++i) commandLine += (i ? " " : "") + std::string(argv[i]);
+    add(exoguard::cli::addModelCommand(app));
+    add(exoguard::cli::addSimulateCommand(app, commandLine));
+    add(exoguard::cli::addBenchCommand(app));
+    add(exoguard::cli::addValidateCommand(app, commandLine));
+    add(exoguard::cli::addReferenceCommand(app));
     add(exoguard::cli::addTrainCommand(app, commandLine));
     add(exoguard::cli::addEvaluateCommand(app));
     add(exoguard::cli::addStabilityCommand(app));

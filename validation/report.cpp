@@ -306,7 +306,12 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
            ".info{color:#555}.skip{color:#8a6d00}\n.cite{font-style:italic;color:#444}img{max-width:100%}"
            "figure{margin:1em 0}figcaption{font-size:90%;color:#444}\n</style>\n</head>\n<body>\n";
       f << "<h1>" << escapeHtml(o.title) << "</h1>\n";
-      if (!o.motion.empty()) f << "<p>Motion: " << escapeHtml(o.motion) << "</p>\n";
+      if (!o.motion.empty())
+        f << "<p>Motion: " << escapeHtml(o.motion)
+          << (o.motion_viewer.empty() ? std::string()
+                                      : fmt::format(" &mdash; <a href=\"{}\">watch it in 3-D</a> (the person, the exo, "
+                                                    "the ground forces and the pushes)", escapeHtml(o.motion_viewer)))
+          << "</p>\n";
       f << fmt::format("<p>Result: <span class=\"{}\">{}</span> &mdash; {} of {} checks passed. Thresholds: "
                        "<code>{}</code>. Numbers: <a href=\"metrics.json\">metrics.json</a>.</p>\n",
                        passed ? "pass" : "fail", passed ? "PASS" : "FAIL", n_checks - n_failed, n_checks,

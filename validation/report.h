@@ -112,6 +112,9 @@ struct ValidateOptions {
   std::filesystem::path thresholds_file = Thresholds::getDefaultPath();
   std::string title = "ExoGuard validation";
   std::string motion;                                   ///< what was validated (file, policy, clip)
+  /// A page showing the motion in 3-D (validation/viewer/), relative to out_dir and written there by
+  /// the caller: linked beside the motion. Empty: none.
+  std::string motion_viewer;
   bool make_figures = true;                             ///< run gnuplot
   std::string gnuplot = "";                             ///< executable; empty = the one CMake found, else "gnuplot"
   std::optional<Baseline> baseline;                     ///< a column beside the checks (Baseline)
