@@ -9,6 +9,7 @@ packages=(
   libopenmpi-dev openmpi-bin gnuplot-nox python3 zlib1g-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   clang libclang-rt-dev
+  chromium  # the 3-D motion viewer's test opens it headless (tests/cli/check_viewer_chromium.py)
 )
 missing=()
 for p in "${packages[@]}"; do

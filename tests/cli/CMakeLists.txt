@@ -248,6 +248,23 @@ add_test(NAME cli_device_ship
   COMMAND sh -c "set -e; rm -rf run trained; d=trained/recovery-imu+encoder-sagittal; mkdir -p $d; touch $d/old_file; \"$0\" train recovery --sensors imu+encoder --actuation sagittal --walk \"$1\" --config \"$2\" --out run > train.txt 2>&1 || { cat train.txt; exit 1; }; grep '^push_boundary_\\(directions_deg\\|N\\) = ' \"$3/device.toml\" >> run/device.toml; sed -i 's/^push_boundary_scale_min = .*/push_boundary_scale_min = 0.8/; s/^push_boundary_scale_max = .*/push_boundary_scale_max = 1.2/' run/device.toml; \"$0\" device ship run --command 'the tiny run' --pushes 2 > ship.txt 2>&1 || { cat ship.txt; exit 1; }; grep -q \"shipped $d\" ship.txt; test ! -e $d/old_file; test \"$(ls -A trained)\" = recovery-imu+encoder-sagittal; test -s $d/policy.exgp; test -s $d/training_metadata.json; test -s $d/validate_torques/metrics.json; grep -q '\"with_device\"' $d/evaluate_walk_device_seed1.json; grep -q '\"survival_rate_by_boundary_scale\"' $d/evaluate_walk_device_own_pushes_seed1.json; ! grep -rqF 'trained/.recovery.' $d; python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); keys=[\"what\",\"sensors\",\"actuation\",\"gate\",\"walking_policy\",\"fall_predictor\",\"training_command\",\"training\",\"training_wall_time_s\",\"commit_at_shipping\",\"shipped_utc\",\"scores\",\"score_commands\",\"score_wall_time_s\",\"score_note\"]; assert list(m) == keys, list(m); assert m[\"training_command\"] == \"the tiny run\"; assert m[\"training\"][\"iterations\"] == 2; s=m[\"scores\"]; assert s[\"evaluate_walk_device_seed1\"][\"pushes\"] == 2 and s[\"validate_torques\"][\"checks\"], s; c=m[\"score_commands\"][1]; assert \"--push-boundary trained/recovery-imu+encoder-sagittal/own_push_boundary.json --boundary-scale-min 0.8 --boundary-scale-max 1.2 --json\" in c, c' $d/metadata.json"
   ${EXO} ${PROJECT_SOURCE_DIR}/tests/data/interim_walker ${CMAKE_CURRENT_SOURCE_DIR}/data/recovery_tiny.toml ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal)
 set_tests_properties(cli_device_ship PROPERTIES LABELS unit TIMEOUT 300)
+# simulate --out writes the motion for the 3-D viewer (validation/viewer/README.md): 50 Hz frames of
+# 19 bodies (the human's 16, the exo's 3: the shipped walker wears it), unit quaternions, the pelvis
+# walking forward, the feet carrying the weight, the push at its time and the viewer's files.
+add_test(NAME cli_simulate_motion_bodies
+  COMMAND sh -c "rm -rf mb; \"$0\" simulate --policy \"$1\" --duration 1 --push magnitude=150,direction=0,start=0.5,duration=0.05 --out mb > /dev/null || exit 1; python3 \"$2\" mb 1 19 0.5 0"
+  ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${CMAKE_CURRENT_SOURCE_DIR}/check_motion_bodies.py)
+set_tests_properties(cli_simulate_motion_bodies PROPERTIES LABELS unit)
+# The viewer in headless Chromium from file://: no errors, a canvas that is not blank, the slider
+# moves the person, and a pushed walk with the recovery device beside the same push without it.
+# Its screenshots (viewer_t0.png, viewer_t1.png at the push, viewer_pair.png) stay in its work
+# folder. Skipped (77) without Chromium (tools/install_deps.sh installs it).
+find_program(EXOGUARD_CHROMIUM NAMES chromium chromium-browser google-chrome)
+add_test(NAME cli_viewer_headless_chromium
+  COMMAND sh -c "rm -rf vw vw0; p='magnitude=150,direction=0,start=0.5,duration=0.05'; \"$0\" simulate --policy \"$1\" --device \"$2\" --duration 1 --push $p --out vw > /dev/null || exit 1; \"$0\" simulate --policy \"$1\" --duration 1 --push $p --out vw0 > /dev/null || exit 1; python3 \"$3\" \"$4\" vw 0.1 0.52 ../vw0/motion_bodies.js"
+  ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_viewer_chromium.py ${EXOGUARD_CHROMIUM})
+set_tests_properties(cli_viewer_headless_chromium PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Every CLI test runs in a directory of its own: they write scratch files with common names
 # (e.txt, out.json) and ctest -j2 runs them side by side, so a shared directory is a race
 # (CI saw cli_simulate_start_phase read another test's e.txt). Keep this block last, so that it
