@@ -254,7 +254,12 @@ set_tests_properties(cli_device_ship PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME cli_simulate_motion_bodies
   COMMAND sh -c "rm -rf mb; \"$0\" simulate --policy \"$1\" --duration 1 --push magnitude=150,direction=0,start=0.5,duration=0.05 --out mb > /dev/null || exit 1; python3 \"$2\" mb 1 19 0.5 0"
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${CMAKE_CURRENT_SOURCE_DIR}/check_motion_bodies.py)
-set_tests_properties(cli_simulate_motion_bodies PROPERTIES LABELS unit)
+# validate puts the walking policy's trial (20 s, the first push 75 N forward at 4 s) into
+# REPORT/viewer/ and links it from index.html.
+add_test(NAME cli_validate_writes_viewer
+  COMMAND sh -c "rm -rf rep; rc=0; \"$0\" validate --policy \"$1\" --suite gait_cycle --no-figures --quiet --out rep > v.txt 2>&1 || rc=$?; test $rc -le 1 || { cat v.txt; exit 1; }; grep -q 'href=\"viewer/viewer.html\"' rep/index.html || exit 1; python3 \"$2\" rep/viewer 20 19 4 0"
+  ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${CMAKE_CURRENT_SOURCE_DIR}/check_motion_bodies.py)
+set_tests_properties(cli_simulate_motion_bodies cli_validate_writes_viewer PROPERTIES LABELS unit)
 # The viewer in headless Chromium from file://: no errors, a canvas that is not blank, the slider
 # moves the person, and a pushed walk with the recovery device beside the same push without it.
 # Its screenshots (viewer_t0.png, viewer_t1.png at the push, viewer_pair.png) stay in its work

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Checks what `exoguard simulate --out DIR` writes for the 3-D viewer (validation/viewer/README.md).
+"""Checks what `exoguard simulate --out DIR` (or validate, in REPORT/viewer) writes for the 3-D viewer
+(validation/viewer/README.md).
 
 usage: check_motion_bodies.py DIR DURATION_S BODIES [PUSH_START_S PUSH_DIRECTION_DEG]
 
@@ -31,8 +32,8 @@ def main():
     for key in ("label", "command", "commit", "frame", "units", "columns", "exo"):
         if key not in m:
             fail("no metadata key " + key)
-    if "simulate" not in m["command"]:
-        fail("command %r does not name simulate" % m["command"])
+    if not any(c in m["command"] for c in (" simulate ", " validate")):
+        fail("command %r names neither simulate nor validate" % m["command"])
     if abs(m["frame_rate_hz"] - 50) > 1e-6:
         fail("frame_rate_hz %r, expected 50" % m["frame_rate_hz"])
     t = m["time_s"]
