@@ -114,8 +114,10 @@ Runner addSimulateCommand(CLI::App& app, const std::string& commandLine) {
         if (phaseOption->count() > 0 && !walker && f->controller != "clip")
             throw InputError("--start-phase: applies to --policy and --controller clip, not --controller stand");
         if (walker || f->controller == "clip") {
-            ref = std::make_unique<model::ReferenceMotion>(model::ReferenceMotion::loadTable(
-                model::ReferenceMotion::defaultTablePath(), *sys));
+            // A walker imitates its task's reference (the clip, scaled for its gait: loadWalkReference).
+            ref = std::make_unique<model::ReferenceMotion>(
+                walker ? learning::loadWalkReference(*sys, walker->task)
+                       : model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), *sys));
             if (!(f->start_phase >= 0 && f->start_phase < ref->getPeriod()))
                 throw InputError(fmt::format("--start-phase = {} s: expected a clip time in [0, {}) s", f->start_phase,
                                              ref->getPeriod()));

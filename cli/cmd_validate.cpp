@@ -124,11 +124,13 @@ GaitSelection selectGaitSuites(const std::vector<std::string>& suites,
     return g;
 }
 
-validation::GaitTrial makeDefaultClipTrial(const std::string& humanFile) {
+// The clip, or with @p task the reference its walker imitates (the clip scaled for its gait).
+validation::GaitTrial makeDefaultClipTrial(const std::string& humanFile, const learning::WalkTaskConfig* task = nullptr) {
     model::ModelConfig cfg;
     cfg.contact.enabled = false;
     model::HumanExoSystem sys(model::loadHumanDescription(humanFile), cfg);
-    const auto clip = model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
+    const auto clip = task ? learning::loadWalkReference(sys, *task)
+                           : model::ReferenceMotion::loadTable(model::ReferenceMotion::defaultTablePath(), sys);
     return validation::makeClipGaitTrial(sys, clip);
 }
 
@@ -138,7 +140,8 @@ validation::GaitTrial makeDefaultClipTrial(const std::string& humanFile) {
 // experiments are selected. @return nullopt, or the baseline; exit code 2 in `rc` on bad input.
 std::optional<validation::Baseline> validateClipBaseline(const std::string& humanFile, const ValidateFlags& f,
                                                          const validation::ValidateOptions& opt,
-                                                         const GaitSelection& gait, int& rc) {
+                                                         const GaitSelection& gait, const learning::WalkTaskConfig& task,
+                                                         int& rc) {
     rc = 0;
     if (!f.model_file.empty() || !gait.any) return std::nullopt;
     validation::ValidateOptions o = opt;
@@ -148,10 +151,14 @@ std::optional<validation::Baseline> validateClipBaseline(const std::string& huma
     o.suites = gait.names;
     o.baseline.reset();
     o.title = "ExoGuard validation: the clip the walking policy imitates";
-    o.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() +
-               "), joint moments by inverse dynamics";
+    o.motion = "retargeted DeepMimic walking clip (" + model::ReferenceMotion::defaultTablePath() + ")" +
+               (task.reference_stride_scale != 1.0 || task.reference_cadence_scale != 1.0
+                    ? fmt::format(" with the walker's gait scales (steps x{}, cadence x{})", task.reference_stride_scale,
+                                  task.reference_cadence_scale)
+                    : std::string()) +
+               ", joint moments by inverse dynamics";
     std::ostringstream table;  // the policy's table is the one printed
-    rc = validation::validateGaitTrial(makeDefaultClipTrial(humanFile), o, table, std::cerr, {});
+    rc = validation::validateGaitTrial(makeDefaultClipTrial(humanFile, &task), o, table, std::cerr, {});
     if (rc == 2) return std::nullopt;
     rc = 0;
     const auto outcomes = validation::readCheckOutcomes(o.out_dir / "metrics.json");
@@ -175,7 +182,7 @@ int validateTrials(const ValidateFlags& f, const std::string& humanFile, const l
         return 2;
     }
     int clipRc = 0;
-    const std::optional<validation::Baseline> clip = validateClipBaseline(humanFile, f, opt, gait, clipRc);
+    const std::optional<validation::Baseline> clip = validateClipBaseline(humanFile, f, opt, gait, loaded.task, clipRc);
     if (clipRc == 2) return 2;
     std::vector<std::string> labels, links;
     std::vector<std::vector<validation::CheckOutcome>> outcomes;
@@ -369,7 +376,8 @@ int writeReport(const ValidateFlags& f, const std::string& humanFile, validation
         const learning::WalkerPolicy loaded = learning::loadWalkerPolicy(f.policy, f.profile.get());
         if (f.trials == 1) {
             int clipRc = 0;
-            opt.baseline = validateClipBaseline(humanFile, f, opt, selectGaitSuites(f.suites, experiments), clipRc);
+            opt.baseline =
+                validateClipBaseline(humanFile, f, opt, selectGaitSuites(f.suites, experiments), loaded.task, clipRc);
             if (clipRc == 2) return 2;
             std::string motion;
             bool viewer = false;

@@ -77,10 +77,10 @@ BootstrapInterval bootstrapMean(const std::vector<double>& values, const Bootstr
     return finish(mean(values), stats, o, static_cast<int>(n));
 }
 
-BootstrapInterval bootstrapPairedRelativeChange(const std::vector<double>& without, const std::vector<double>& with,
-                                                const BootstrapOptions& o) {
-    const char* who = "bootstrapPairedRelativeChange";
-    checkOptions(o, who);
+namespace {
+
+/// Checks one paired set and returns 100 (mean(with) / mean(without) − 1).
+double checkedPairedChange(const std::vector<double>& without, const std::vector<double>& with, const char* who) {
     if (without.size() != with.size())
         throw std::invalid_argument(fmt::format("{}: {} values without and {} with: expected pairs", who,
                                                 without.size(), with.size()));
@@ -89,22 +89,51 @@ BootstrapInterval bootstrapPairedRelativeChange(const std::vector<double>& witho
     checkValues(with, who, "with", true);
     const double m0 = mean(without);
     if (!(m0 > 0)) throw std::invalid_argument(fmt::format("{}: the mean without is {}: expected > 0", who, m0));
+    return 100.0 * (mean(with) / m0 - 1.0);
+}
+
+/// One replicate of a paired change: the pairs resampled with replacement (redrawn while the
+/// resample's sum without is not positive; it terminates, as some pair has without > 0).
+double resampledPairedChange(const std::vector<double>& without, const std::vector<double>& with, std::mt19937_64& rng) {
     const std::size_t n = without.size();
+    double a = 0, b = 0;
+    do {
+        a = b = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t k = drawIndex(rng, n);
+            a += without[k];
+            b += with[k];
+        }
+    } while (!(a > 0));
+    return 100.0 * (b / a - 1.0);
+}
+
+}  // namespace
+
+BootstrapInterval bootstrapPairedRelativeChange(const std::vector<double>& without, const std::vector<double>& with,
+                                                const BootstrapOptions& o) {
+    const char* who = "bootstrapPairedRelativeChange";
+    checkOptions(o, who);
+    const double estimate = checkedPairedChange(without, with, who);
+    std::mt19937_64 rng(o.seed);
+    std::vector<double> stats(static_cast<std::size_t>(o.resamples));
+    for (double& s : stats) s = resampledPairedChange(without, with, rng);
+    return finish(estimate, stats, o, static_cast<int>(without.size()));
+}
+
+BootstrapInterval bootstrapChangeDifference(const std::vector<double>& without_a, const std::vector<double>& with_a,
+                                            const std::vector<double>& without_b, const std::vector<double>& with_b,
+                                            const BootstrapOptions& o) {
+    const char* who = "bootstrapChangeDifference";
+    checkOptions(o, who);
+    const double estimate = checkedPairedChange(without_b, with_b, who) - checkedPairedChange(without_a, with_a, who);
     std::mt19937_64 rng(o.seed);
     std::vector<double> stats(static_cast<std::size_t>(o.resamples));
     for (double& s : stats) {
-        double a = 0, b = 0;
-        do {  // terminates: some pair has without > 0, so a resample of it alone is positive
-            a = b = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                const std::size_t k = drawIndex(rng, n);
-                a += without[k];
-                b += with[k];
-            }
-        } while (!(a > 0));
-        s = 100.0 * (b / a - 1.0);
+        const double a = resampledPairedChange(without_a, with_a, rng);
+        s = resampledPairedChange(without_b, with_b, rng) - a;
     }
-    return finish(100.0 * (mean(with) / m0 - 1.0), stats, o, static_cast<int>(n));
+    return finish(estimate, stats, o, static_cast<int>(without_a.size() + without_b.size()));
 }
 
 }  // namespace exoguard::validation

@@ -40,6 +40,14 @@ BootstrapInterval bootstrapMean(const std::vector<double>& values, const Bootstr
 BootstrapInterval bootstrapPairedRelativeChange(const std::vector<double>& without, const std::vector<double>& with,
                                                 const BootstrapOptions& options = {});
 
+/// The difference of two paired relative changes from independent samples (e.g. the device's gain
+/// on the older walker minus its gain on the young one, each over its own onsets):
+/// change(b) − change(a) [percentage points], each resampled on its own pairs in every replicate.
+/// @throws std::invalid_argument as bootstrapPairedRelativeChange for either set.
+BootstrapInterval bootstrapChangeDifference(const std::vector<double>& without_a, const std::vector<double>& with_a,
+                                            const std::vector<double>& without_b, const std::vector<double>& with_b,
+                                            const BootstrapOptions& options = {});
+
 /// The quantile @p p in [0, 1] of @p sorted (ascending, non-empty), interpolating linearly between
 /// order statistics (R's type 7).
 double calcSortedQuantile(const std::vector<double>& sorted, double p);

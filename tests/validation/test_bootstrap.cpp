@@ -114,6 +114,28 @@ BOOST_AUTO_TEST_CASE(pairing_keeps_what_the_pairs_share_out_of_the_interval) {
     BOOST_TEST((w.high - w.low) / r.estimate > 1.0);
 }
 
+BOOST_AUTO_TEST_CASE(the_difference_of_two_constant_changes_is_exact) {
+    // +50 % on one set, +20 % on another: every replicate's difference is 30 points.
+    const std::vector<double> a{1000, 2000, 1500}, b{800, 1200, 900, 1100};
+    std::vector<double> a2, b2;
+    for (double x : a) a2.push_back(1.2 * x);
+    for (double x : b) b2.push_back(1.5 * x);
+    const BootstrapInterval d = bootstrapChangeDifference(a, a2, b, b2);
+    BOOST_TEST(d.estimate == 30.0, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(d.low == 30.0, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(d.high == 30.0, boost::test_tools::tolerance(1e-9));
+    BOOST_TEST(d.samples == 7);
+    // Noisy changes: the interval holds the estimate and is wider than either set's own interval.
+    const std::vector<double> n0{1000, 1100, 900, 1050, 950, 1000}, n1{1300, 1250, 1100, 1400, 1150, 1200};
+    const BootstrapInterval one = bootstrapPairedRelativeChange(n0, n1);
+    const BootstrapInterval diff = bootstrapChangeDifference(n0, n1, n0, n1);
+    BOOST_TEST(diff.estimate == 0.0, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(diff.low < 0.0);
+    BOOST_TEST(diff.high > 0.0);
+    BOOST_TEST(diff.high - diff.low > one.high - one.low);
+    BOOST_CHECK_THROW(bootstrapChangeDifference(a, a2, b, {1.0}), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(bad_inputs_are_named) {
     const auto says = [](const std::string& part) {
         return [part](const std::invalid_argument& e) { return std::string(e.what()).find(part) != std::string::npos; };
