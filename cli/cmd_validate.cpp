@@ -300,6 +300,15 @@ Runner addValidateCommand(CLI::App& app, const std::string& commandLine) {
                     "swings; its findings on the mean areas and mean boundaries")
         ->check(CLI::Range(1, 20))
         ->capture_default_str();
+    cmd->add_option("--older-onsets", ex.older_onsets,
+                    "The older suite's with/without pairs (young and older person) at this many successive left swings")
+        ->check(CLI::Range(2, 20))
+        ->capture_default_str();
+    cmd->add_option("--older-policy", ex.older_walk_policy,
+                    "The older suite's walker of the older person (default: trained/walk-older); the young person is "
+                    "--policy");
+    cmd->add_option("--older-device", ex.older_device,
+                    "The older person's default device (default: trained/older/recovery-imu+encoder-sagittal)");
     cmd->add_option("--torque-trials", ex.torque_trials, "Random pushes of the torques suite")->capture_default_str();
     return [f]() {
         checkOutputDirectory("--out", f->out);

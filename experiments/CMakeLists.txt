@@ -12,6 +12,7 @@ exoguard_library(experiments
     timing_suite.cpp
     torques_suite.cpp
     design_suite.cpp
+    older_suite.cpp
   DEPS
     exoguard::validation
     exoguard::tasks_recovery

@@ -7,6 +7,7 @@
 ///   torques    hip torques over random 200-800 N pushes at 30 % of the left gait cycle: human alone, human
 ///              with device, device alone (mean and 3 sigma), the device's 30 N m limit
 ///   design     regions of the six devices imu/encoder/imu+encoder x sagittal/sagittal+frontal
+///   older      the young and the older person, each with its walker and default device, with and without it
 /// Every suite states the paper's finding beside ours and checks agreement; a missing or unusable policy
 /// or device directory is a failed check naming it (experiment_inputs_available), never a crash or a skip.
 /// The simulations run in Suite::run(), so unselected suites cost nothing.
@@ -46,6 +47,12 @@ struct ExperimentSuiteOptions {
   /// swings, its findings on the mean areas and the per-direction mean boundaries. 1 by default: 4
   /// would add about 35 minutes on two cores.
   int design_onsets = 1;
+  /// The older suite: the older person's walker ("" = dataPath("trained/walk-older")), its default device
+  /// ("" = getDeviceDir(older_device_root, "imu+encoder", "sagittal")) and the root of its devices
+  /// ("" = dataPath("trained/older")), and its onsets (each person's with/without pair at this many
+  /// successive left swings). The young person is walk_policy with device.
+  std::string older_walk_policy, older_device, older_device_root;
+  int older_onsets = 4;
   std::vector<double> timing_phases_pct{10, 30, 60, 90};
   double timing_push_N = 300.0;               ///< COM-velocity push of the timing suite, forward, 40 ms
   int torque_trials = 50;
@@ -59,7 +66,7 @@ struct ExperimentSuiteOptions {
 /// DIR/recovery-SENSORS-ACTUATION, e.g. trained/recovery-imu+encoder-sagittal.
 std::string getDeviceDir(const std::string& root, const std::string& sensors, const std::string& actuation);
 
-/// The four suites, named stability, timing, torques and design. They share the regions they have in
+/// The five suites, named stability, timing, torques, design and older. They share the regions they have in
 /// common (the same walker, device and search): each is computed by the first suite that needs it and
 /// reused by the others, whose wall-time metric says so. Run them one after another (not concurrently).
 std::vector<std::shared_ptr<const Suite>> makeExperimentSuites(const ExperimentSuiteOptions& options);

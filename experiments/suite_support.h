@@ -125,5 +125,6 @@ std::shared_ptr<const Suite> makeStabilitySuite(const ExperimentSuiteOptions& o,
 std::shared_ptr<const Suite> makeTimingSuite(const ExperimentSuiteOptions& o, std::shared_ptr<RegionMemo> memo);
 std::shared_ptr<const Suite> makeTorquesSuite(const ExperimentSuiteOptions& o);
 std::shared_ptr<const Suite> makeDesignSuite(const ExperimentSuiteOptions& o, std::shared_ptr<RegionMemo> memo);
+std::shared_ptr<const Suite> makeOlderSuite(const ExperimentSuiteOptions& o, std::shared_ptr<RegionMemo> memo);
 
 }  // namespace exoguard::validation::suite_support

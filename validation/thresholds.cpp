@@ -27,7 +27,7 @@ const std::vector<ThresholdSpec>& getThresholdSpecs() {
       {"grf_fore_aft_pearson_r", "1", false},      {"step_time_asymmetry", "%", false},
       {"experiment_inputs_available", "1", true},  {"paper_finding_reproduced", "1", true},
       {"device_region_area_gain", "%", false},     {"push_timing_area_difference", "%", false},
-      {"device_region_area_gain_ci_low", "%", false},
+      {"device_region_area_gain_ci_low", "%", false}, {"older_gain_difference", "%", false},
       {"device_hip_torque_peak", "N*m", false},    {"hip_torque_profile_change", "%", false},
       {"region_boundary_within_search", "1", true},
   };

@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_CASE(missing_policies_are_failed_checks_naming_the_directory) {
   o.region = cheapOptions();
   const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
   const auto suites = ev::makeExperimentSuites(o);
-  BOOST_TEST(suites.size() == 4u);
+  BOOST_TEST(suites.size() == 5u);
   for (const auto& suite : suites) {
     BOOST_TEST_CONTEXT(suite->getName()) {
       const ev::SuiteResult r = suite->run(th);
@@ -199,7 +199,7 @@ BOOST_AUTO_TEST_CASE(suites_of_one_run_compute_a_shared_region_once) {
   o.stability_phase_pct = o.region.phase_pct;
   const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
   const auto suites = ev::makeExperimentSuites(o);
-  BOOST_REQUIRE(suites.size() == 4u);
+  BOOST_REQUIRE(suites.size() == 5u);
   BOOST_REQUIRE(suites[0]->getName() == "stability" && suites[3]->getName() == "design");
   const ev::SuiteResult stability = suites[0]->run(th);
   const ev::SuiteResult design = suites[3]->run(th);
@@ -376,3 +376,42 @@ BOOST_AUTO_TEST_CASE(the_timing_and_design_suites_at_two_onsets_use_the_mean_are
              }) == 1);
   BOOST_TEST(design.tables.size() == 14u);  // the walker alone and six devices at two onsets
 }
+
+// validate --suite older, cheaply: the shipped walker and default device as both people (so every older
+// region is the young one, reused from the memo); the gain difference is then exactly 0 with an interval
+// around it, and a missing older walker is a failed input check naming it.
+BOOST_AUTO_TEST_CASE(the_older_suite_compares_each_persons_paired_gain) {
+  ev::ExperimentSuiteOptions o = shippedWalkerSuiteOptions();
+  o.older_onsets = 2;
+  o.older_walk_policy = exoguard::dataPath("trained/walk");
+  o.older_device = exoguard::dataPath("trained/recovery-imu+encoder-sagittal");
+  const ev::Thresholds th = ev::Thresholds::load(ev::Thresholds::getDefaultPath());
+  const auto suites = ev::makeExperimentSuites(o);
+  BOOST_REQUIRE(suites.at(4)->getName() == "older");
+  const ev::SuiteResult r = suites[4]->run(th);
+  const ev::Section& s = r.sections.at(0);
+  const ev::Metric* gy = findMetric(s, "older.young.area_change");
+  const ev::Metric* go = findMetric(s, "older.older.area_change");
+  const ev::Metric* d = findMetric(s, "older.gain_difference");
+  const ev::Metric* lo = findMetric(s, "older.gain_difference_ci_low");
+  const ev::Metric* hi = findMetric(s, "older.gain_difference_ci_high");
+  BOOST_REQUIRE(gy && go && d && lo && hi);
+  BOOST_TEST(gy->value == go->value);
+  BOOST_TEST(d->value == 0.0);
+  BOOST_TEST(lo->value <= 0.0);
+  BOOST_TEST(hi->value >= 0.0);
+  BOOST_TEST(r.tables.size() == 8u);  // each person's two regions at two onsets
+  const ev::Metric* wall = findMetric(s, "older.older.no_device.wall_time");
+  BOOST_TEST_INFO("the older person's regions are the young one's, reused");
+  BOOST_TEST((wall == nullptr || wall->description.find("reused") != std::string::npos));
+  o.older_walk_policy = "/nonexistent/older-walker";
+  const ev::SuiteResult m = ev::makeExperimentSuites(o)[4]->run(th);
+  bool named = false, failed = false;
+  for (const auto& c : m.sections.at(0).checks) {
+    named |= !c.pass && c.description.find("/nonexistent/older-walker") != std::string::npos;
+    failed |= c.name == "older.gain_difference" && !c.pass;
+  }
+  BOOST_TEST(named);
+  BOOST_TEST(failed);
+}
+
