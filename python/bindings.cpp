@@ -32,6 +32,16 @@ using namespace exoguard;
 
 namespace {
 
+/// An exported policy's deterministic action μ(o), in float as the command line runs it.
+Eigen::VectorXd meanAction(const learning::ExportedPolicy& p, const Eigen::VectorXd& observation) {
+    if (observation.size() != p.getObservationSize())
+        throw InputError(fmt::format("observation has {} entries, expected {}", observation.size(), p.getObservationSize()));
+    const Eigen::VectorXf o = observation.cast<float>();
+    Eigen::VectorXf a(p.getActionSize());
+    p.calcAction(o.data(), a.data());
+    return a.cast<double>();
+}
+
 /// The model of `exoguard model --human-profile P --exo E`.
 class PyModel {
 public:
@@ -129,16 +139,7 @@ private:
 class PyWalker {
 public:
     explicit PyWalker(const std::string& dir) : m_walker(learning::loadWalkerPolicy(dir)) {}
-    Eigen::VectorXd act(const Eigen::VectorXd& observation) const {
-        const auto& p = m_walker.policy;
-        if (observation.size() != p.getObservationSize())
-            throw InputError(fmt::format("observation has {} entries, expected {}", observation.size(),
-                                         p.getObservationSize()));
-        const Eigen::VectorXf o = observation.cast<float>();
-        Eigen::VectorXf a(p.getActionSize());
-        p.calcAction(o.data(), a.data());
-        return a.cast<double>();
-    }
+    Eigen::VectorXd act(const Eigen::VectorXd& observation) const { return meanAction(m_walker.policy, observation); }
     int observationSize() const { return m_walker.policy.getObservationSize(); }
     int actionSize() const { return m_walker.policy.getActionSize(); }
     long long trainingIteration() const { return m_walker.policy.getTrainingIteration(); }
@@ -213,16 +214,7 @@ private:
 class PyDevice {
 public:
     explicit PyDevice(const std::string& dir) : m_device(learning::loadRecoveryDevice(dir)) {}
-    Eigen::VectorXd act(const Eigen::VectorXd& observation) const {
-        const auto& p = m_device.policy;
-        if (observation.size() != p.getObservationSize())
-            throw InputError(fmt::format("observation has {} entries, expected {}", observation.size(),
-                                         p.getObservationSize()));
-        const Eigen::VectorXf o = observation.cast<float>();
-        Eigen::VectorXf a(p.getActionSize());
-        p.calcAction(o.data(), a.data());
-        return a.cast<double>();
-    }
+    Eigen::VectorXd act(const Eigen::VectorXd& observation) const { return meanAction(m_device.policy, observation); }
     std::string sensors() const { return m_device.config.sensors; }
     std::string actuation() const { return m_device.config.actuation; }
     double torqueLimit() const { return m_device.config.torque_limit; }

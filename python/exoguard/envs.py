@@ -32,6 +32,15 @@ class Box:
         return f"Box({self.low.min()}, {self.high.max()}, {self.shape}, {self.dtype})"
 
 
+def _episode_seed(seed):
+    """An episode's seed: an integer >= 0, or a fresh one for None."""
+    if seed is None:
+        return int(np.random.default_rng().integers(0, 2**63))
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
+        raise ValueError(f"seed = {seed!r}: expected an integer >= 0")
+    return int(seed)
+
+
 class Walk:
     """The walking task (tasks/walk/walk_task.h): the 53-D state 40 ms old, PD target offsets on
     the 23 actuated joints (and the reference clock's rate when the walker was trained with it),
@@ -64,10 +73,7 @@ class Walk:
         pushes = options.pop("pushes", None)
         if options:
             raise ValueError(f"options: unknown keys {sorted(options)}; expected 'pushes'")
-        if seed is None:
-            seed = int(np.random.default_rng().integers(0, 2**63))
-        if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
-            raise ValueError(f"seed = {seed!r}: expected an integer >= 0")
+        seed = _episode_seed(seed)
         obs = self._env.reset(int(seed))
         if pushes is not None:
             keys = ("magnitude", "direction", "start", "duration")
@@ -113,10 +119,7 @@ class Recovery:
         draws one). No options are defined yet."""
         if options:
             raise ValueError(f"options: unknown keys {sorted(options)}; expected none")
-        if seed is None:
-            seed = int(np.random.default_rng().integers(0, 2**63))
-        if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
-            raise ValueError(f"seed = {seed!r}: expected an integer >= 0")
+        seed = _episode_seed(seed)
         obs = self._env.reset(int(seed))
         return obs, {"seed": int(seed)}
 
