@@ -16,8 +16,9 @@ import numpy as np
 from . import _exoguard
 from ._exoguard import InputError
 from . import envs
+from .commands import stability, validate
 
-__all__ = ["InputError", "Model", "Walker", "Device", "envs"]
+__all__ = ["InputError", "Model", "Walker", "Device", "envs", "stability", "validate"]
 
 
 class Model:

@@ -171,3 +171,38 @@ def test_recovery_bad_arguments_raise_value_error():
     env.reset(seed=1)
     with pytest.raises(ValueError, match="expected 2"):
         env.step(np.zeros(3))
+
+
+def strip_wall_times(x):
+    """The JSON without what depends on the machine's speed (wall times)."""
+    if isinstance(x, dict):
+        return {k: strip_wall_times(v) for k, v in x.items() if "wall" not in k}
+    if isinstance(x, list):
+        return [strip_wall_times(v) for v in x]
+    return x
+
+
+def test_stability_from_python_is_the_clis_json():
+    flags = ["--directions", "4", "--resolution", "400", "--ladder-step", "400", "--max", "2400", "--settle", "1.5"]
+    theirs = json.loads(cli("stability", "--policy", WALKER, "--json", *flags).stdout)
+    ours = exoguard.stability(policy=WALKER, directions=4, resolution=400, ladder_step=400, max=2400, settle=1.5)
+    assert strip_wall_times(ours) == strip_wall_times(theirs)
+    assert len(ours["max_survived_N_by_direction"]) == 4 and ours["area_N2"] > 0
+    with pytest.raises(ValueError, match="directions"):
+        exoguard.stability(policy=WALKER, directions=0)
+
+
+def test_validate_from_python_is_the_clis_report(tmp_path):
+    out = tmp_path / "py"
+    ours = exoguard.validate(out=out, policy=WALKER, suites=["gait_cycle"], no_figures=True)
+    cli("validate", "--policy", WALKER, "--suite", "gait_cycle", "--no-figures", "--quiet", "--out",
+        str(tmp_path / "cli"), expect=ours["exit_status"])
+    with open(tmp_path / "cli" / "metrics.json") as f:
+        theirs = json.load(f)
+    keep = lambda d: strip_wall_times({k: v for k, v in d.items() if k not in ("exit_status", "report")})
+    assert keep(ours) == keep(theirs)
+    assert ours["exit_status"] in (0, 1) and ours["report"] == str(out / "index.html")
+    # A temporary report is removed; bad input is a ValueError with the command line's message.
+    assert exoguard.validate(policy=WALKER, suites=["gait_cycle"], no_figures=True)["report"] is None
+    with pytest.raises(ValueError, match="stability-directions"):
+        exoguard.validate(policy=WALKER, suites=["stability"], stability_directions=0)
