@@ -8,6 +8,9 @@ set(_fuzz_targets
   csv_table=exoguard::validation
   thresholds=exoguard::validation
   ppo_config=exoguard::rl
+  push_spec=exoguard::model
+  human_description=exoguard::model
+  model_config=exoguard::model
 )
 foreach(entry ${_fuzz_targets})
   string(REPLACE "=" ";" parts ${entry})
