@@ -337,3 +337,9 @@ add_test(NAME cli_evaluate_predictor_operating_point
   COMMAND sh -c "set -e; rm -rf d.csv pred; \"$0\" dataset falls --policy \"$1\" --samples 80 --push-dv 0.4 1.0 --push-duration 0.04 --out d.csv --quiet > /dev/null; \"$0\" train predictor --sensors imu+encoder --data d.csv --out pred --folds 3 --C 10 --gamma 0.1 > /dev/null; \"$0\" evaluate predictor pred --folds 3 --trials 6 --walk-seconds 20 --json > ev.json; python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); rows=d[\"by_alarm_persistence\"]; f=d[\"pushed_falls\"]; assert all(r[\"recall\"] == (r[\"falls_warned\"] / f if f else None) for r in rows), rows; op=d[\"at_most_one_false_alarm_per_minute\"]; ok=[r for r in rows if r[\"false_alarms_per_minute\"] is not None and r[\"false_alarms_per_minute\"] <= 1.0]; assert (op[\"persistence_ms\"] == ok[0][\"persistence_ms\"] and op[\"recall\"] == ok[0][\"recall\"]) if ok else (\"note\" in op and \"persistence_ms\" not in op), (op, rows)' ev.json"
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk)
 set_tests_properties(cli_evaluate_predictor_operating_point PROPERTIES LABELS unit)
+# The bad-input table: every row exits 2, names its phrase and writes nothing (tests/cli/bad_inputs.tsv).
+add_test(NAME cli_bad_input_table
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_table.sh ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.tsv
+          ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal
+          ${PROJECT_SOURCE_DIR}/configs/walk_v4.toml)
+set_tests_properties(cli_bad_input_table PROPERTIES LABELS unit)
