@@ -50,7 +50,10 @@ WalkTaskConfig WalkSchedule::apply(const WalkTaskConfig& base, long long it) con
     if (!w_tau.points.empty()) c.w_tau = w_tau.at(it);
     if (!w_rate.points.empty()) c.w_rate = w_rate.at(it);
     if (!phase_rate_max.points.empty()) c.phase_rate_max = phase_rate_max.at(it);
-    for (const auto& [name, value] : pd_gain_scale) {
+    for (const auto& entry : pd_gain_scale) {
+        // Named, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+        const std::string& name = entry.first;
+        const ScheduledValue& value = entry.second;
         auto hit = std::find_if(c.pd_gain_scale.begin(), c.pd_gain_scale.end(),
                                 [&](const auto& e) { return e.first == name; });
         if (hit != c.pd_gain_scale.end()) hit->second = value.at(it);

@@ -11,6 +11,8 @@ set(_fuzz_targets
   push_spec=exoguard::model
   human_description=exoguard::model
   model_config=exoguard::model
+  walk_task_config=exoguard::tasks_walk
+  device_config=exoguard::tasks_recovery
 )
 foreach(entry ${_fuzz_targets})
   string(REPLACE "=" ";" parts ${entry})
