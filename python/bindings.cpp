@@ -42,6 +42,15 @@ Eigen::VectorXd meanAction(const learning::ExportedPolicy& p, const Eigen::Vecto
     return a.cast<double>();
 }
 
+/// What both environments' step() asks of the call: an episode under way and a whole, finite action.
+void checkStep(bool started, bool ended, const Eigen::VectorXd& action, int actionSize) {
+    if (!started) throw InputError("step() before reset(): call reset(seed=...) first");
+    if (ended) throw InputError("step() after the episode ended: call reset(seed=...)");
+    if (action.size() != actionSize)
+        throw InputError(fmt::format("action has {} entries, expected {}", action.size(), actionSize));
+    if (!action.allFinite()) throw InputError("action has a value that is not finite");
+}
+
 /// The model of `exoguard model --human-profile P --exo E`.
 class PyModel {
 public:
@@ -103,11 +112,7 @@ public:
         m_env->setPushes(std::move(out));
     }
     py::tuple step(const Eigen::VectorXd& action) {
-        if (!m_started) throw InputError("step() before reset(): call reset(seed=...) first");
-        if (m_ended) throw InputError("step() after the episode ended: call reset(seed=...)");
-        if (action.size() != m_env->getActionSize())
-            throw InputError(fmt::format("action has {} entries, expected {}", action.size(), m_env->getActionSize()));
-        if (!action.allFinite()) throw InputError("action has a value that is not finite");
+        checkStep(m_started, m_ended, action, m_env->getActionSize());
         const learning::StepResult r = m_env->step(action);
         m_ended = r.end != learning::StepEnd::kContinue;
         const learning::WalkRewardTerms& t = m_env->getLastRewardTerms();
@@ -185,11 +190,7 @@ public:
         return m_env->reset(seed);
     }
     py::tuple step(const Eigen::VectorXd& action) {
-        if (!m_started) throw InputError("step() before reset(): call reset(seed=...) first");
-        if (m_ended) throw InputError("step() after the episode ended: call reset(seed=...)");
-        if (action.size() != m_env->getActionSize())
-            throw InputError(fmt::format("action has {} entries, expected {}", action.size(), m_env->getActionSize()));
-        if (!action.allFinite()) throw InputError("action has a value that is not finite");
+        checkStep(m_started, m_ended, action, m_env->getActionSize());
         const learning::StepResult r = m_env->step(action);
         m_ended = r.end != learning::StepEnd::kContinue;
         py::dict info;
