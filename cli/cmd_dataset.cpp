@@ -21,14 +21,19 @@ namespace exoguard::cli {
 
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
                                                             learning::FallPushDistribution* pushes,
-                                                            std::optional<model::HumanProfile> profile) {
+                                                            std::optional<model::HumanProfile> profile,
+                                                            const std::string& exo) {
     if (policy == "standing") {
         if (pushes) *pushes = learning::pushDistributionOf(learning::WalkTaskConfig{});
         model::ModelConfig mc;
         if (profile) mc.human.profile = *profile;
+        if (!exo.empty()) mc.exo.variant = model::parseExoVariant(exo, "--exo");
         return learning::makeStandingWalker(mc);
     }
-    const learning::WalkerPolicy w = learning::loadWalkerPolicy(policy, profile);
+    learning::WalkerPolicy w = learning::loadWalkerPolicy(policy, profile);
+    // The exo worn (unpowered): a device's predictor learns the person dressed as the device will dress
+    // them. It is recorded in the file's header ("walker": "exo").
+    if (!exo.empty()) w.task.exo = model::toString(model::parseExoVariant(exo, "--exo"));
     if (pushes) *pushes = learning::pushDistributionOf(w.task);
     return learning::makePolicyWalker(w.policy, w.task, policy);
 }
@@ -49,6 +54,7 @@ struct DatasetFlags {
     std::optional<double> push_duration;
     bool quiet = false;
     HumanProfileFlag profile;
+    std::string exo;
 };
 }  // namespace
 
@@ -91,6 +97,10 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
     falls->add_option("--chunk", f->chunk, "Rollouts per rank between writes")->capture_default_str();
     falls->add_flag("--quiet", f->quiet, "No progress bar");
     f->profile.add(*falls);
+    falls->add_option("--exo", f->exo,
+                      "The exoskeleton the person wears, unpowered: none, sagittal or sagittal+frontal (default: the one "
+                      "the walker was trained wearing). Give the device's, so that its predictor learns the person as "
+                      "the device will dress them");
     return withDatasetPackCommand(*cmd, [f, commandLine]() {
         if (f->policy.empty())
             throw InputError("--policy: trained/walk does not exist yet: give a walking policy directory (e.g. "
@@ -109,7 +119,7 @@ Runner addDatasetCommand(CLI::App& app, const std::string& commandLine) {
         opt.command = commandLine;
         opt.commit = sourceCommit();
         model::delayInSteps(f->delay, 0.002, "--delay");
-        const auto walker = makeFallWalker(f->policy, &opt.pushes, f->profile.get());
+        const auto walker = makeFallWalker(f->policy, &opt.pushes, f->profile.get(), f->exo);
         if (!f->onset.empty()) {
             if (!(f->onset[0] >= 0.05 && f->onset[1] >= f->onset[0] && f->onset[1] <= 60))
                 throw InputError(fmt::format("--push-onset {} {}: expected 0.05 <= MIN <= MAX <= 60 s", f->onset[0],

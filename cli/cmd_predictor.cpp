@@ -22,7 +22,8 @@ namespace exoguard::cli {
 // Defined in cmd_dataset.cpp.
 std::unique_ptr<learning::FallDatasetWalker> makeFallWalker(const std::string& policy,
                                                             learning::FallPushDistribution* pushes,
-                                                            std::optional<model::HumanProfile> profile);
+                                                            std::optional<model::HumanProfile> profile,
+                                                            const std::string& exo);
 
 namespace {
 
@@ -131,7 +132,9 @@ Runner withEvaluatePredictorCommand(CLI::App& evaluate, Runner other) {
             throw InputError(fmt::format("--trials = {}, --walk-seconds = {}: expected >= 0 and > 0", f->trials,
                                          f->walk_seconds));
         std::unique_ptr<learning::FallDatasetWalker> walker;
-        if (policy != "none") walker = makeFallWalker(policy, nullptr, f->profile.get());
+        // The online trials dress the person as the data did (the header's "walker": "exo").
+        const std::string exo = data.header.contains("walker") ? data.header["walker"].value("exo", std::string()) : std::string();
+        if (policy != "none") walker = makeFallWalker(policy, nullptr, f->profile.get(), exo);
         learning::PredictorEvaluationOptions opt;
         opt.folds = f->folds;
         opt.seed = f->seed;

@@ -25,6 +25,7 @@ namespace {
 struct StabilityFlags {
     std::string policy = dataPath("trained/walk");
     std::string device = "none";
+    std::string exo;  ///< without a device: the exo worn unpowered ("" = the walker's [env] exo)
     std::string phase_of = "left-swing";
     validation::RegionExperimentOptions region;
     int onsets = 1;
@@ -42,6 +43,10 @@ Runner addStabilityCommand(CLI::App& app) {
     cmd->add_option("--policy", f->policy, "Walking policy directory")->capture_default_str();
     cmd->add_option("--device", f->device, "Recovery device directory (exoguard train recovery --out), or none")
         ->capture_default_str();
+    cmd->add_option("--exo", f->exo,
+                    "Without --device: the exoskeleton worn unpowered (none, sagittal or sagittal+frontal; default: the "
+                    "one the walker was trained wearing). To compare with a device, give its actuation: the pair then "
+                    "differs in the device's control only");
     cmd->add_option("--phase", r.phase_pct, "Push onset, % of the interval --phase-of names")->capture_default_str();
     cmd->add_option("--phase-of", f->phase_of,
                     "left-swing (left toe-off to heel strike, from the walk's ground forces), left-cycle (left heel "
@@ -81,11 +86,16 @@ Runner addStabilityCommand(CLI::App& app) {
         o.timing = validation::parsePushTiming(f->phase_of, "--phase-of");
         o.use_mpi = true;  // only when launched with several ranks
         validation::checkRegionOptions(o, "--");  // bad input before any loading, naming the flag
+        std::optional<model::ExoVariant> unpowered;
+        if (!f->exo.empty()) unpowered = model::parseExoVariant(f->exo, "--exo");
         auto walker = std::make_shared<const learning::WalkerPolicy>(learning::loadWalkerPolicy(f->policy, f->profile.get()));
         std::shared_ptr<const learning::RecoveryDevice> device;
         if (f->device != "none")
             device = std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
-        const validation::WalkingScene scene(walker, device);
+        if (unpowered && device && *unpowered != device->config.getExoVariant())
+                throw InputError(fmt::format("--exo {} disagrees with --device {}, whose actuation is {}", f->exo, f->device,
+                                             device->config.actuation));
+        const validation::WalkingScene scene(walker, device, unpowered);
         const std::vector<double> warmups =
             validation::successiveOnsetWarmups(scene, o.timing, o.phase_pct, o.warmup, f->onsets, "--onsets");
         std::vector<validation::RegionExperimentResult> results;
@@ -101,6 +111,7 @@ Runner addStabilityCommand(CLI::App& app) {
         j["policy"] = f->policy;
         j["human_profile"] = model::toString(walker->task.human_profile);
         j["device"] = f->device;
+        j["exo"] = model::toString(scene.getExoVariant());
         j["phase_pct"] = o.phase_pct;
         j["phase_of"] = f->phase_of;
         j["push_duration_s"] = o.push_duration;

@@ -40,7 +40,7 @@ class DesignSuite : public Suite {
     const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
     const std::vector<double> warmups =
-        walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error) : std::vector<double>{ro.warmup};
+        walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error, model::ExoVariant::Sagittal) : std::vector<double>{ro.warmup};
     if (K > 1 && walker)
       s.checks.push_back(inputCheck(th, "design.onsets", fmt::format("the walk has {} successive left swings", K), onset_error));
     // One scene's regions at every onset, with their metrics, checks and tables (leaf: "no_device" or the design's
@@ -72,7 +72,8 @@ class DesignSuite : public Suite {
     // The walker alone, against which each design's region is measured (the stability suite's, when it ran).
     std::vector<StabilityRegion> alone;
     if (walker) {
-      const WalkingScene scene(walker, nullptr);
+      // Unpowered sagittal exo (the default device's; the frontal one has the same masses, model_config.h).
+      const WalkingScene scene(walker, nullptr, model::ExoVariant::Sagittal);
       std::string why;
       alone = regionsAtOnsets(scene, "", "no_device", "region_without_device", "walking policy alone",
                               "the walking policy alone", &why);

@@ -113,13 +113,13 @@ class OlderSuite : public Suite {
       who.why = !walker ? "walking policy " + who.walk + " missing or unusable" : "device " + who.device + " missing or unusable";
       return;
     }
-    const std::vector<double> warmups = onsetWarmups(walker, ro, K, "--older-onsets", &onset_err);
+    const std::vector<double> warmups = onsetWarmups(walker, ro, K, "--older-onsets", &onset_err, unpoweredExoOf(device));
     if (static_cast<int>(warmups.size()) < K) {
       s.checks.push_back(inputCheck(th, pre + ".onsets", fmt::format("the walk has {} successive left swings", K), onset_err));
       who.why = onset_err;
       return;
     }
-    const WalkingScene alone(walker, nullptr), assisted(walker, device);
+    const WalkingScene alone(walker, nullptr, unpoweredExoOf(device)), assisted(walker, device);
     for (std::size_t k = 0; k < warmups.size(); ++k) {
       RegionExperimentOptions rk = ro;
       rk.warmup = warmups[k];

@@ -54,16 +54,21 @@ PushTiming parsePushTiming(const std::string& text, const std::string& what) {
 // ---- WalkingScene -------------------------------------------------------------------------------
 
 WalkingScene::WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker,
-                           std::shared_ptr<const learning::RecoveryDevice> device)
-    : m_walker(std::move(walker)), m_device(std::move(device)) {
+                           std::shared_ptr<const learning::RecoveryDevice> device,
+                           std::optional<model::ExoVariant> unpowered_exo)
+    : m_walker(std::move(walker)), m_device(std::move(device)), m_unpowered_exo(unpowered_exo) {
   m_scene = makeWalkerScene();
   m_initial = m_scene->makeStartState(0.0);
 }
 
 learning::WalkerSceneOptions WalkingScene::makeSceneOptions() const {
   learning::WalkerSceneOptions o;
-  o.exo = m_device ? model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation")
-                   : model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
+  if (m_device)
+    o.exo = model::parseExoVariant(m_device->config.actuation, "device.toml [env] actuation");
+  else if (m_unpowered_exo)
+    o.exo = *m_unpowered_exo;
+  else
+    o.exo = model::parseExoVariant(m_walker->task.exo, m_walker->dir + "/train_config.toml [env] exo");
   if (m_device) o.exo_torque_limit = m_device->config.torque_limit;
   return o;
 }

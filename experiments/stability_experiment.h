@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,15 @@ struct PushOnset {
 /// branches of an experiment (which only read it).
 class WalkingScene {
  public:
-  /// @param device a loaded recovery device or null (the human alone, exo variant as the walking
-  ///        policy's [env] exo). With a device the person wears its actuation's exoskeleton and the
-  ///        device's sensors have its delay.
-  WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker, std::shared_ptr<const learning::RecoveryDevice> device);
+  /// @param device a loaded recovery device or null (the human alone). With a device the person
+  ///        wears its actuation's exoskeleton and the device's sensors have its delay.
+  /// @param unpowered_exo without a device: the exoskeleton the person wears unpowered (default: the
+  ///        walking policy's [env] exo). A with/without comparison passes the device's own, so that
+  ///        the pair differs in the device's control only, not in the exo's 4.2 kg.
+  WalkingScene(std::shared_ptr<const learning::WalkerPolicy> walker, std::shared_ptr<const learning::RecoveryDevice> device,
+               std::optional<model::ExoVariant> unpowered_exo = std::nullopt);
+  /// The exoskeleton this scene's person wears.
+  model::ExoVariant getExoVariant() const { return getSystem().getConfig().exo.variant; }
 
   const model::HumanExoSystem& getSystem() const { return m_scene->getSystem(); }
   const model::ReferenceMotion& getReference() const { return m_scene->getReference(); }
@@ -93,6 +99,7 @@ class WalkingScene {
  private:
   std::shared_ptr<const learning::WalkerPolicy> m_walker;
   std::shared_ptr<const learning::RecoveryDevice> m_device;
+  std::optional<model::ExoVariant> m_unpowered_exo;
   learning::WalkerSceneOptions makeSceneOptions() const;
   std::unique_ptr<learning::WalkerScene> m_scene;
   SimTK::State m_initial;

@@ -41,7 +41,7 @@ class StabilitySuite : public Suite {
     bool none_reused = false, with_reused = false;
     std::unique_ptr<WalkingScene> scene, dscene;
     if (walker) {
-      scene = std::make_unique<WalkingScene>(walker, nullptr);
+      scene = std::make_unique<WalkingScene>(walker, nullptr, unpoweredExoOf(device));
       RegionAttempt a = m_memo->get(*scene, p.walk, "", ro);
       none_reused = a.reused;
       s.checks.push_back(inputCheck(th, "stability.region_without_device",

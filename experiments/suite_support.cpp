@@ -101,13 +101,19 @@ std::string regionSettings(const RegionExperimentOptions& o) {
                                    : std::string());
 }
 
+std::optional<model::ExoVariant> unpoweredExoOf(const std::shared_ptr<const learning::RecoveryDevice>& device) {
+  if (!device) return std::nullopt;
+  return device->config.getExoVariant();
+}
+
 std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }
 
 std::vector<double> onsetWarmups(const std::shared_ptr<const learning::WalkerPolicy>& walker, const RegionExperimentOptions& ro,
-                                 int count, const std::string& what, std::string* error) {
+                                 int count, const std::string& what, std::string* error,
+                                 std::optional<model::ExoVariant> exo) {
   if (count <= 1) return {ro.warmup};
   try {
-    return successiveOnsetWarmups(WalkingScene(walker, nullptr), ro.timing, ro.phase_pct, ro.warmup, count, what);
+    return successiveOnsetWarmups(WalkingScene(walker, nullptr, exo), ro.timing, ro.phase_pct, ro.warmup, count, what);
   } catch (const InputError& e) {
     *error = e.what();
     return {ro.warmup};

@@ -67,8 +67,9 @@ class RegionMemo {
                     const RegionExperimentOptions& o) {
     // Threads and ranks are left out: they change the wall time, not the region.
     const std::string key = fmt::format(
-        "{}|{}|{}|{:.17g}|{:.17g}|{}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{}|{:.17g}", canonical(walk_dir),
-        device_dir.empty() ? std::string("none") : canonical(device_dir), toString(o.timing), o.phase_pct,
+        "{}|{}|{}|{}|{:.17g}|{:.17g}|{}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{:.17g}|{}|{:.17g}", canonical(walk_dir),
+        device_dir.empty() ? std::string("none") : canonical(device_dir), model::toString(scene.getExoVariant()),
+        toString(o.timing), o.phase_pct,
         o.push_duration, o.directions, o.resolution_N, o.max_magnitude_N, o.ladder_step_N, o.warmup, o.settle,
         o.repeats, o.repeats > 1 ? o.jitter_s : 0.0);
     if (auto it = m_done.find(key); it != m_done.end()) {
@@ -105,8 +106,15 @@ std::string agreeWord(bool agrees);
 // The warm-ups of a suite's @p count onsets: the walker alone's successive left swings from ro.warmup
 // (successiveOnsetWarmups), as the stability suite takes them, so that the suites share the regions they
 // have in common. For one onset {ro.warmup}; if the walk has too few swings, {ro.warmup} and *error.
+// @p exo: the exoskeleton the walker wears unpowered meanwhile (unpoweredExoOf).
 std::vector<double> onsetWarmups(const std::shared_ptr<const learning::WalkerPolicy>& walker, const RegionExperimentOptions& ro,
-                                 int count, const std::string& what, std::string* error);
+                                 int count, const std::string& what, std::string* error,
+                                 std::optional<model::ExoVariant> exo = std::nullopt);
+
+// What the walker alone wears in a comparison with @p device: the device's exoskeleton, unpowered, so
+// that the two arms differ in the device's control only (the walker may have learned without an exo);
+// without a device, nothing is imposed (the walker's own [env] exo).
+std::optional<model::ExoVariant> unpoweredExoOf(const std::shared_ptr<const learning::RecoveryDevice>& device);
 
 // The prefix of onset k's (0-based) metrics and checks: "design" for the first, "design.onset2" for the second.
 std::string onsetPrefix(const std::string& suite, std::size_t k);

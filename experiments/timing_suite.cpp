@@ -63,7 +63,7 @@ class TimingSuite : public Suite {
         res.tables.push_back(regionTable("timing_" + tag, a.result->region));
         if (K > 1) {  // the same timing at the next left swings; the checks take the mean area
           std::string onset_error;
-          const std::vector<double> warmups = onsetWarmups(walker, ro, K, "--timing-onsets", &onset_error);
+          const std::vector<double> warmups = onsetWarmups(walker, ro, K, "--timing-onsets", &onset_error, unpoweredExoOf(device));
           s.checks.push_back(inputCheck(th, "timing." + tag + ".onsets",
                                         fmt::format("the walk has {} successive left swings", K), onset_error));
           std::vector<double> areas{a.result->region.area_N2};

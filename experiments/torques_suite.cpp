@@ -131,7 +131,7 @@ class TorquesSuite : public Suite {
     std::optional<TorqueTrials> alone, with;
     if (walker) {
       std::string e1;
-      alone = trials(WalkingScene(walker, nullptr), "human_alone", &e1);
+      alone = trials(WalkingScene(walker, nullptr, unpoweredExoOf(device)), "human_alone", &e1);
       s.checks.push_back(inputCheck(th, "torques.trials_without_device", "the trials without a device can be run", e1));
       if (device) {
         std::string e2;
