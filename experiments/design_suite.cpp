@@ -39,8 +39,14 @@ class DesignSuite : public Suite {
     std::string walk_err, onset_error;
     const auto walker = tryWalker(p.walk, &walk_err, p.human_profile);
     s.checks.push_back(inputCheck(th, "design.walking_policy", "walking policy " + p.walk, walk_err));
+    // The walker alone wears the default design's exo (imu+encoder, sagittal) unpowered, as in the
+    // stability suite, so that the two suites share its regions; the frontal exo has the same masses
+    // (model_config.h). Without that device, the walker's own exo.
+    std::string ref_err;
+    const std::optional<model::ExoVariant> alone_exo =
+        unpoweredExoOf(tryDevice(getDeviceDir(p.root, "imu+encoder", "sagittal"), &ref_err));
     const std::vector<double> warmups =
-        walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error, model::ExoVariant::Sagittal) : std::vector<double>{ro.warmup};
+        walker ? onsetWarmups(walker, ro, K, "--design-onsets", &onset_error, alone_exo) : std::vector<double>{ro.warmup};
     if (K > 1 && walker)
       s.checks.push_back(inputCheck(th, "design.onsets", fmt::format("the walk has {} successive left swings", K), onset_error));
     // One scene's regions at every onset, with their metrics, checks and tables (leaf: "no_device" or the design's
@@ -72,8 +78,7 @@ class DesignSuite : public Suite {
     // The walker alone, against which each design's region is measured (the stability suite's, when it ran).
     std::vector<StabilityRegion> alone;
     if (walker) {
-      // Unpowered sagittal exo (the default device's; the frontal one has the same masses, model_config.h).
-      const WalkingScene scene(walker, nullptr, model::ExoVariant::Sagittal);
+      const WalkingScene scene(walker, nullptr, alone_exo);
       std::string why;
       alone = regionsAtOnsets(scene, "", "no_device", "region_without_device", "walking policy alone",
                               "the walking policy alone", &why);

@@ -19,6 +19,7 @@
 #include "config/input_error.h"
 #include "experiments/experiment_suites.h"
 #include "experiments/stability_experiment.h"
+#include "experiments/suite_support.h"
 #include "validation/thresholds.h"
 
 namespace ev = exoguard::validation;
@@ -221,6 +222,28 @@ BOOST_AUTO_TEST_CASE(suites_of_one_run_compute_a_shared_region_once) {
   BOOST_REQUIRE(wc);
   BOOST_TEST(wc->description.find("reused") == std::string::npos);
   BOOST_TEST(findMetric(design2.sections.at(0), "design.no_device.area")->value == a->value);
+}
+
+// The walker alone in a with/without comparison wears the device's exo unpowered: the scene dresses
+// the person as told (the interim walker learned without an exo), and the suites' region memo keeps
+// regions of differently dressed people apart.
+BOOST_AUTO_TEST_CASE(the_walker_alone_wears_the_exo_it_is_given_unpowered) {
+  auto walker = std::make_shared<const exoguard::learning::WalkerPolicy>(exoguard::learning::loadWalkerPolicy(kWalker));
+  const ev::WalkingScene own(walker, nullptr), dressed(walker, nullptr, exoguard::model::ExoVariant::Sagittal);
+  BOOST_TEST(walker->task.exo == "none");
+  BOOST_TEST((own.getExoVariant() == exoguard::model::ExoVariant::None));
+  BOOST_TEST((dressed.getExoVariant() == exoguard::model::ExoVariant::Sagittal));
+  BOOST_TEST(dressed.getSystem().hasExo());
+  ev::RegionExperimentOptions o = cheapOptions();
+  o.settle = 1.0;  // dressed, the interim walker falls unpushed at 1.44 s
+  ev::suite_support::RegionMemo memo;
+  const ev::suite_support::RegionAttempt a = memo.get(own, kWalker, "", o);
+  const ev::suite_support::RegionAttempt b = memo.get(dressed, kWalker, "", o);
+  const ev::suite_support::RegionAttempt c = memo.get(dressed, kWalker, "", o);
+  BOOST_REQUIRE_MESSAGE(a.result && b.result && c.result, a.error + " / " + b.error);
+  BOOST_TEST(!b.reused);  // not the undressed walker's region
+  BOOST_TEST(c.reused);
+  BOOST_TEST(c.result->region.area_N2 == b.result->region.area_N2);
 }
 
 // `exoguard stability --onsets K` and `validate --stability-onsets K`: the K onsets lie in K
