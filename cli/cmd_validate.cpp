@@ -345,6 +345,9 @@ Runner addValidateCommand(CLI::App& app, const std::string& commandLine) {
         opt.suites = f->suites;
         opt.make_figures = !f->no_figures;
         opt.progress = !f->quiet;
+        opt.write_motion = [](const std::filesystem::path& dir, const validation::SectionMotion& m) {
+            return writeMotionViewer(dir, m.files, std::cerr);
+        };
         validation::ExperimentSuiteOptions ex = f->experiments;
         if (!f->policy.empty()) ex.walk_policy = f->policy;
         ex.human_profile = f->profile.get();

@@ -13,13 +13,10 @@ const std::vector<std::filesystem::path>& motionViewerFiles() {
     return files;
 }
 
-bool writeMotionViewer(const std::filesystem::path& dir, const model::HumanExoSystem& system,
-                       const std::vector<controllers::RecordedStep>& steps, const std::vector<model::Push>& pushes,
-                       const controllers::MotionBodiesInfo& info, std::ostream& err) {
+namespace {
+// Copies the viewer's files into dir; false (and a warning) if the data root lacks one.
+bool copyViewerFiles(const std::filesystem::path& dir, std::ostream& err) {
     namespace fs = std::filesystem;
-    const std::string json = (dir / "motion_bodies.json").string();
-    controllers::writeMotionBodiesJson(json, system, steps, pushes, info);
-    controllers::writeMotionBodiesScript((dir / "motion_bodies.js").string(), json);
     // Every source file is checked before any is copied: no half viewer.
     const fs::path source = dataPath("validation/viewer");
     for (const fs::path& f : motionViewerFiles())
@@ -37,6 +34,26 @@ bool writeMotionViewer(const std::filesystem::path& dir, const model::HumanExoSy
                                              ec.message()));
     }
     return true;
+}
+}  // namespace
+
+bool writeMotionViewer(const std::filesystem::path& dir, const model::HumanExoSystem& system,
+                       const std::vector<controllers::RecordedStep>& steps, const std::vector<model::Push>& pushes,
+                       const controllers::MotionBodiesInfo& info, std::ostream& err) {
+    const std::string json = (dir / "motion_bodies.json").string();
+    controllers::writeMotionBodiesJson(json, system, steps, pushes, info);
+    controllers::writeMotionBodiesScript((dir / "motion_bodies.js").string(), json);
+    return copyViewerFiles(dir, err);
+}
+
+bool writeMotionViewer(const std::filesystem::path& dir, const std::vector<validation::SectionMotion::File>& motions,
+                       std::ostream& err) {
+    for (const auto& m : motions) {
+        const std::string json = (dir / (m.stem + ".json")).string();
+        controllers::writeMotionBodiesText(json, m.json);
+        controllers::writeMotionBodiesScript((dir / (m.stem + ".js")).string(), json);
+    }
+    return copyViewerFiles(dir, err);
 }
 
 }  // namespace exoguard::cli

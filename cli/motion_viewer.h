@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controllers/motion_bodies.h"
+#include "validation/report.h"
 
 namespace exoguard::cli {
 
@@ -25,5 +26,10 @@ const std::vector<std::filesystem::path>& motionViewerFiles();
 bool writeMotionViewer(const std::filesystem::path& dir, const model::HumanExoSystem& system,
                        const std::vector<controllers::RecordedStep>& steps, const std::vector<model::Push>& pushes,
                        const controllers::MotionBodiesInfo& info, std::ostream& err);
+
+/// A suite's motions (validation::SectionMotion): `dir`/STEM.json and STEM.js for each, and the
+/// viewer's files, as above.
+bool writeMotionViewer(const std::filesystem::path& dir, const std::vector<validation::SectionMotion::File>& motions,
+                       std::ostream& err);
 
 }  // namespace exoguard::cli

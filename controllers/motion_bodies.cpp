@@ -118,10 +118,9 @@ void writeRows(std::ostream& out, const char* key, const std::vector<std::string
 
 }  // namespace
 
-void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem& sys,
-                           const std::vector<RecordedStep>& steps, const std::vector<model::Push>& pushes,
-                           const MotionBodiesInfo& info) {
-    if (steps.empty()) throw InputError(fmt::format("{}: no recorded steps to write", path));
+std::string makeMotionBodiesJson(const model::HumanExoSystem& sys, const std::vector<RecordedStep>& steps,
+                                 const std::vector<model::Push>& pushes, const MotionBodiesInfo& info) {
+    if (steps.empty()) throw InputError(fmt::format("{}: no recorded steps to write", info.label));
     const double dt = steps.size() > 1 ? steps[1].t - steps[0].t : 0.0;
     // Every k-th step: 500 Hz of control steps is ten times what the eye needs.
     int stride = 1;
@@ -207,8 +206,7 @@ void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem&
         {"push", {"F_GPush_x_N", "F_GPush_y_N", "F_GPush_z_N", "p_GPcom_x_m", "p_GPcom_y_m", "p_GPcom_z_m"}}};
     meta["any_push"] = anyPush;
 
-    std::ofstream out(path + ".tmp");
-    if (!out) throw InputError(fmt::format("{}: cannot write", path));
+    std::ostringstream out;
     const std::string head = meta.dump();
     out << head.substr(0, head.size() - 1) << ",\n\"bodies\": [\n";
     for (std::size_t b = 0; b < bodies.size(); ++b)
@@ -220,6 +218,20 @@ void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem&
     writeRows(out, "grf", grfs, false);
     writeRows(out, "push", pushRows, true);
     out << "}\n";
+    return out.str();
+}
+
+void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem& sys,
+                           const std::vector<RecordedStep>& steps, const std::vector<model::Push>& pushes,
+                           const MotionBodiesInfo& info) {
+    if (steps.empty()) throw InputError(fmt::format("{}: no recorded steps to write", path));
+    writeMotionBodiesText(path, makeMotionBodiesJson(sys, steps, pushes, info));
+}
+
+void writeMotionBodiesText(const std::string& path, const std::string& json) {
+    std::ofstream out(path + ".tmp");
+    if (!out) throw InputError(fmt::format("{}: cannot write", path));
+    out << json;
     out.close();
     if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
         throw InputError(fmt::format("{}: cannot write the finished file", path));

@@ -34,6 +34,15 @@ void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem&
                            const std::vector<RecordedStep>& steps, const std::vector<model::Push>& pushes,
                            const MotionBodiesInfo& info);
 
+/// The text writeMotionBodiesJson writes (for a file written later, e.g. by a report).
+/// @throws InputError if `steps` is empty.
+std::string makeMotionBodiesJson(const model::HumanExoSystem& system, const std::vector<RecordedStep>& steps,
+                                 const std::vector<model::Push>& pushes, const MotionBodiesInfo& info);
+
+/// Writes @p json (makeMotionBodiesJson's) to `path`, through a temporary file renamed into place.
+/// @throws InputError if it cannot be written.
+void writeMotionBodiesText(const std::string& path, const std::string& json);
+
 /// The same file as a script for a page opened from file:// (browsers refuse fetch() of local
 /// files): `(window.EXOGUARD_MOTIONS = window.EXOGUARD_MOTIONS || []).push(<the JSON>);`.
 /// @throws InputError if `jsonPath` cannot be read or `path` written.

@@ -66,6 +66,33 @@ class StabilitySuite : public Suite {
       addRegionMetrics(s, th, "stability.with_device", "with the device " + p.device, *with, with_reused);
       res.tables.push_back(regionTable("stability_with_device", with->region));
     }
+    if (none && with) {
+      // One push to watch in 3-D: where the device moved the boundary out the most, halfway between the
+      // two boundaries (a push it saves, if the search's boundaries hold for a single push); if it moved
+      // none out, just beyond the walker's own boundary, forward.
+      const auto& a = none->region.max_survived_N;
+      const auto& b = with->region.max_survived_N;
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < a.size(); ++i)
+        if (b[i] - a[i] > b[best] - a[best]) best = i;
+      const bool saved = !a.empty() && b[best] > a[best];
+      std::size_t fwd = 0;
+      for (std::size_t i = 1; i < a.size(); ++i)
+        if (std::abs(none->region.directions_rad[i]) < std::abs(none->region.directions_rad[fwd])) fwd = i;
+      if (!a.empty()) {
+        const std::size_t i = saved ? best : fwd;
+        const model::Push push{saved ? 0.5 * (a[i] + b[i]) : a[i] + std::max(ro.resolution_N, 0.1 * a[i]),
+                               none->region.directions_rad[i], none->onset.time, ro.push_duration};
+        try {
+          s.motions.push_back(makeWithWithoutMotion(
+              *scene, *dscene, push, push.start + push.duration + ro.settle, "viewer_stability",
+              saved ? "the push halfway between the two boundaries where the device moved the boundary out the most"
+                    : "a push just beyond the walker's own boundary, forward (the device moved no boundary out)"));
+        } catch (const InputError& e) {
+          s.skipped.push_back(std::string("the 3-D view of a push with and without the device: ") + e.what());
+        }
+      }
+    }
     double gain = kNaN;
     if (none && with && none->region.area_N2 > 0) gain = 100.0 * (with->region.area_N2 / none->region.area_N2 - 1.0);
     // More onsets: the same pair at the next left swings, each from its own saved state.

@@ -1,4 +1,5 @@
 #include "experiments/suite_support.h"
+#include "controllers/motion_bodies.h"
 
 namespace exoguard::validation::suite_support {
 
@@ -104,6 +105,33 @@ std::string regionSettings(const RegionExperimentOptions& o) {
 std::optional<model::ExoVariant> unpoweredExoOf(const std::shared_ptr<const learning::RecoveryDevice>& device) {
   if (!device) return std::nullopt;
   return device->config.getExoVariant();
+}
+
+SectionMotion makeWithWithoutMotion(const WalkingScene& without, const WalkingScene& with, const model::Push& push,
+                                    double duration, const std::string& folder, const std::string& what) {
+  auto outcome = [](const controllers::RolloutResult& r) {
+    return r.diverged ? std::string("the simulation diverged")
+                      : r.fell ? fmt::format("fell at {:.2f} s", r.fall_time) : std::string("walked on");
+  };
+  SectionMotion m;
+  m.folder = folder;
+  std::string outcomes;
+  for (const WalkingScene* scene : {&with, &without}) {
+    const controllers::RolloutResult r = scene->simulate({push}, duration, true);
+    const bool device = scene->getDevice() != nullptr;
+    controllers::MotionBodiesInfo info;
+    info.label = fmt::format("{} ({}): {}", device ? "with the device" : "without the device",
+                             model::toString(scene->getExoVariant()) + std::string(" exo"), outcome(r));
+    info.command = "exoguard validate, " + what;
+    m.files.push_back({device ? "with_device" : "without_device",
+                       controllers::makeMotionBodiesJson(scene->getSystem(), r.steps, {push}, info)});
+    outcomes += fmt::format("{}{} {}", outcomes.empty() ? "" : "; ", device ? "with the device it" : "without, the walker",
+                            outcome(r));
+  }
+  m.caption = fmt::format("{}: {:.0f} N for {:.0f} ms at {:.0f} deg (0 forward, +90 left), {:.3f} s after the start; "
+                          "{}. Side by side on one clock, the device's first (on the walker's left); the legend names each.",
+                          what, push.magnitude, push.duration * 1000, push.direction * 180.0 / M_PI, push.start, outcomes);
+  return m;
 }
 
 std::string agreeWord(bool agrees) { return agrees ? "agrees" : "DOES NOT agree"; }

@@ -116,6 +116,13 @@ std::vector<double> onsetWarmups(const std::shared_ptr<const learning::WalkerPol
 // without a device, nothing is imposed (the walker's own [env] exo).
 std::optional<model::ExoVariant> unpoweredExoOf(const std::shared_ptr<const learning::RecoveryDevice>& device);
 
+// The same push with and without the device, each recorded from the clip's first frame for
+// @p duration s, as a pair of motions for the report's 3-D viewer: the device's first (left of the
+// pair), then the walker alone. The caption says what the push is (@p what) and each outcome.
+// @throws InputError if a rollout cannot be run.
+SectionMotion makeWithWithoutMotion(const WalkingScene& without, const WalkingScene& with, const model::Push& push,
+                                    double duration, const std::string& folder, const std::string& what);
+
 // The prefix of onset k's (0-based) metrics and checks: "design" for the first, "design.onset2" for the second.
 std::string onsetPrefix(const std::string& suite, std::size_t k);
 

@@ -139,6 +139,18 @@ class TorquesSuite : public Suite {
         s.checks.push_back(inputCheck(th, "torques.trials_with_device", "the trials with the device can be run", e2));
       }
     }
+    if (walker && device && alone && with && !draws.empty()) {
+      // The first of the trials' pushes, with and without the device, to watch in 3-D (3 s past the push).
+      try {
+        const WalkingScene without(walker, nullptr, unpoweredExoOf(device)), assisted(walker, device);
+        const PushOnset onset = without.findPushOnset(PushTiming::LeftGaitCycle, m_o.torque_phase_pct, m_o.region.warmup);
+        const model::Push push{draws.front().first, draws.front().second, onset.time, m_o.torque_push_duration};
+        s.motions.push_back(makeWithWithoutMotion(without, assisted, push, push.start + push.duration + 3.0, "viewer_torques",
+                                                  "the first of the trials' pushes"));
+      } catch (const InputError& e) {
+        s.skipped.push_back(std::string("the 3-D view of a push with and without the device: ") + e.what());
+      }
+    }
     const double limit = device ? device->config.torque_limit : 30.0;
     const char* legName[2] = {"left", "right"};
     for (int leg = 0; leg < 2; ++leg) {

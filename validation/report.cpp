@@ -274,6 +274,16 @@ int runValidation(const ValidateOptions& o, const std::vector<std::shared_ptr<co
                                 escapeHtml(m.name), fmtValue(m.value), escapeHtml(m.unit), escapeHtml(m.description));
           body << "</table>\n";
         }
+        for (const auto& m : sec.motions) {
+          if (!o.write_motion || m.files.empty()) continue;
+          const std::filesystem::path dir = o.out_dir / m.folder;
+          std::filesystem::create_directories(dir);
+          if (!o.write_motion(dir, m)) continue;
+          std::string list;
+          for (const auto& f : m.files) list += (list.empty() ? "" : ",") + f.stem + ".js";
+          body << fmt::format("<p>In 3-D: <a href=\"{}/viewer.html?motion={}\">watch it</a> &mdash; {}</p>\n",
+                              escapeHtml(m.folder), escapeHtml(list), escapeHtml(m.caption));
+        }
         for (const auto& s : sec.skipped) body << "<p class=\"skip\">Not evaluated: " << escapeHtml(s) << "</p>\n";
         body << "</section>\n";
       }

@@ -14,6 +14,7 @@
 /// threshold there and in getThresholdSpecs()). Throw InputError for bad input.
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <memory>
@@ -50,6 +51,20 @@ struct Figure {
   std::string gnuplot;  ///< e.g. "plot $hip using 1:2 with lines title 'simulated'"
 };
 
+/// Recorded motions a section shows in the 3-D viewer (validation/viewer/README.md) side by side on
+/// one clock, e.g. the same push with and without the device. The report links
+/// `<folder>/viewer.html?motion=<stem>.js,...`; whoever writes the report writes the files
+/// (`exoguard validate`: cli/motion_viewer.h), since a suite's library draws no web pages.
+struct SectionMotion {
+  struct File {
+    std::string stem;  ///< file name without extension, [a-z0-9_]+
+    std::string json;  ///< the motion, format exoguard_motion_bodies (controllers/motion_bodies.h)
+  };
+  std::string folder;   ///< relative to the report, [a-z0-9_]+, e.g. "viewer_stability"
+  std::string caption;  ///< plain text: what the motions are, in order (the viewer places them side by side)
+  std::vector<File> files;
+};
+
 /// One comparison of the report.
 struct Section {
   std::string id;        ///< HTML anchor, unique
@@ -60,6 +75,7 @@ struct Section {
   std::vector<Check> checks;
   std::vector<Metric> metrics;
   std::vector<std::string> skipped;     ///< checks that could not be evaluated, with the reason
+  std::vector<SectionMotion> motions;   ///< linked "watch in 3-D"
 };
 
 /// A CSV file a suite writes, relative to the output folder.
@@ -119,6 +135,9 @@ struct ValidateOptions {
   std::string gnuplot = "";                             ///< executable; empty = the one CMake found, else "gnuplot"
   std::optional<Baseline> baseline;                     ///< a column beside the checks (Baseline)
   bool progress = true;  ///< a line on `err` as each suite starts and ends (suite k of N, its time, the elapsed)
+  /// Writes a section's motions and the viewer into the folder given (out_dir / motion.folder,
+  /// created), returning whether the viewer is there to link. Unset: motions are not shown.
+  std::function<bool(const std::filesystem::path& dir, const SectionMotion& motion)> write_motion;
 };
 
 /// `path` (under o.out_dir, or o.out_dir itself) as it will be named once the report is in

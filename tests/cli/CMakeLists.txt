@@ -260,6 +260,11 @@ add_test(NAME cli_validate_writes_viewer
   COMMAND sh -c "rm -rf rep; rc=0; \"$0\" validate --policy \"$1\" --suite gait_cycle --no-figures --quiet --out rep > v.txt 2>&1 || rc=$?; test $rc -le 1 || { cat v.txt; exit 1; }; grep -q 'href=\"viewer/viewer.html\"' rep/index.html || exit 1; python3 \"$2\" rep/viewer 20 19 4 0"
   ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${CMAKE_CURRENT_SOURCE_DIR}/check_motion_bodies.py)
 set_tests_properties(cli_simulate_motion_bodies cli_validate_writes_viewer PROPERTIES LABELS unit)
+# The stability and torques suites show one push with and without the device in the 3-D viewer.
+add_test(NAME cli_validate_suite_viewers
+  COMMAND sh -c "rm -rf rep; rc=0; \"$0\" validate --policy \"$1\" --device \"$2\" --suite stability --suite torques --stability-directions 4 --stability-onsets 1 --stability-resolution 200 --torque-trials 2 --no-figures --quiet --out rep > v.txt 2>&1 || rc=$?; test $rc -le 1 || { cat v.txt; exit 1; }; python3 \"$3\" rep viewer_stability && python3 \"$3\" rep viewer_torques"
+  ${EXO} ${PROJECT_SOURCE_DIR}/trained/walk ${PROJECT_SOURCE_DIR}/trained/recovery-imu+encoder-sagittal ${CMAKE_CURRENT_SOURCE_DIR}/check_suite_viewer.py)
+set_tests_properties(cli_validate_suite_viewers PROPERTIES LABELS integration TIMEOUT 600)
 # The viewer in headless Chromium from file://: no errors, a canvas that is not blank, the slider
 # moves the person, and a pushed walk with the recovery device beside the same push without it.
 # Its screenshots (viewer_t0.png, viewer_t1.png at the push, viewer_pair.png) stay in its work
