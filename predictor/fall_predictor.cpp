@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <libsvm/svm.h>
@@ -17,7 +20,112 @@ namespace exoguard::learning {
 
 namespace {
 constexpr int kMaxFeatures = 64;
+
+// A whole number of text, all of it (strtod stops at the first character it cannot use).
+bool parseFiniteNumber(const std::string& token, double* value) {
+    if (token.empty()) return false;
+    char* end = nullptr;
+    *value = std::strtod(token.c_str(), &end);
+    return end == token.c_str() + token.size() && std::isfinite(*value);
 }
+
+std::vector<std::string> splitSpaces(const std::string& line) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && line[i] == ' ') ++i;
+        std::size_t j = i;
+        while (j < line.size() && line[j] != ' ') ++j;
+        if (j > i) out.push_back(line.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+// libsvm's reader (svm_load_model) trusts its file: it reads as many support vectors as the
+// header's total_sv says without noticing a file cut short, leaks on a header line it cannot parse
+// and reads numbers with fscanf. So the file is checked here first, line by line, as `exoguard
+// train predictor` writes it: a two-class c_svc with an rbf kernel and probabilities, every number
+// whole and finite, support vectors of feature indices 1..dim in increasing order, as many as
+// total_sv and the sum of nr_sv. @throws InputError naming the line.
+void checkLibsvmModelFile(const std::string& path, int dim) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    long long lineNo = 0, totalSv = -1, svLines = 0, nrSvSum = -1;
+    bool inSv = false;
+    std::set<std::string> seen;
+    auto bad = [&](const std::string& what) {
+        return InputError(fmt::format("{}:{}: {}: expected a libsvm model file as exoguard train predictor writes it", path,
+                                      lineNo, what));
+    };
+    auto numbers = [&](const std::vector<std::string>& t, std::size_t count, bool integers) {
+        if (t.size() != count + 1) throw bad(fmt::format("{} takes {} value(s), found {}", t[0], count, t.size() - 1));
+        std::vector<double> v(count);
+        for (std::size_t i = 0; i < count; ++i)
+            if (!parseFiniteNumber(t[i + 1], &v[i]) || (integers && (v[i] != std::floor(v[i]) || std::abs(v[i]) > 1e9)))
+                throw bad(fmt::format("{} value '{}' is not a finite {}", t[0], t[i + 1], integers ? "integer" : "number"));
+        return v;
+    };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (inSv) {
+            if (line.empty()) continue;
+            const std::vector<std::string> t = splitSpaces(line);
+            double coef = 0;
+            if (t.empty() || !parseFiniteNumber(t[0], &coef)) throw bad("a support vector's coefficient is not a finite number");
+            int last = 0;
+            for (std::size_t i = 1; i < t.size(); ++i) {
+                const std::size_t colon = t[i].find(':');
+                double idx = 0, value = 0;
+                if (colon == std::string::npos || !parseFiniteNumber(t[i].substr(0, colon), &idx) ||
+                    !parseFiniteNumber(t[i].substr(colon + 1), &value) || idx != std::floor(idx) || idx <= last || idx > dim)
+                    throw bad(fmt::format("'{}' is not index:value with an index after {} and at most {}", t[i], last, dim));
+                last = static_cast<int>(idx);
+            }
+            ++svLines;
+            continue;
+        }
+        if (line == "SV") {
+            inSv = true;
+            continue;
+        }
+        const std::vector<std::string> t = splitSpaces(line);
+        if (t.empty()) throw bad("an empty header line");
+        if (!seen.insert(t[0]).second) throw bad(t[0] + " given twice");
+        if (t[0] == "svm_type") {
+            if (t.size() != 2 || t[1] != "c_svc") throw bad("svm_type must be c_svc");
+        } else if (t[0] == "kernel_type") {
+            if (t.size() != 2 || t[1] != "rbf") throw bad("kernel_type must be rbf");
+        } else if (t[0] == "gamma") {
+            if (numbers(t, 1, false)[0] <= 0) throw bad("gamma must be > 0");
+        } else if (t[0] == "nr_class") {
+            if (numbers(t, 1, true)[0] != 2) throw bad("nr_class must be 2");
+        } else if (t[0] == "total_sv") {
+            totalSv = static_cast<long long>(numbers(t, 1, true)[0]);
+            if (totalSv < 1) throw bad("total_sv must be >= 1");
+        } else if (t[0] == "rho" || t[0] == "probA" || t[0] == "probB") {
+            numbers(t, 1, false);
+        } else if (t[0] == "label") {
+            numbers(t, 2, true);
+        } else if (t[0] == "nr_sv") {
+            const std::vector<double> v = numbers(t, 2, true);
+            if (v[0] < 0 || v[1] < 0) throw bad("nr_sv must be >= 0");
+            nrSvSum = static_cast<long long>(v[0] + v[1]);
+        } else if (t[0] == "degree" || t[0] == "coef0") {
+            numbers(t, 1, false);
+        } else {
+            throw bad("unknown header key '" + t[0] + "'");
+        }
+    }
+    for (const char* key : {"svm_type", "kernel_type", "gamma", "nr_class", "total_sv", "rho", "label", "probA", "probB", "nr_sv"})
+        if (!seen.count(key)) throw InputError(fmt::format("{}: no {} line in the header (truncated?)", path, key));
+    if (!inSv || svLines != totalSv || nrSvSum != totalSv)
+        throw InputError(fmt::format("{}: {} support vector lines, the header's total_sv = {} and nr_sv sum to {}: expected a "
+                                     "whole libsvm model file (truncated?)",
+                                     path, svLines, totalSv, nrSvSum));
+}
+}  // namespace
 
 FallPredictor FallPredictor::load(const std::string& dir) {
     namespace fs = std::filesystem;
@@ -39,26 +147,7 @@ FallPredictor FallPredictor::load(const std::string& dir) {
     if (f.m_scaling.size() != f.m_dim)
         throw InputError(fmt::format("{}: {} features, but sensors {} have {}", scalePath, f.m_scaling.size(),
                                      model::toString(f.m_sensors), f.m_dim));
-    // libsvm reads as many support vectors as the header's total_sv says and does not notice a file
-    // cut short: count the lines after "SV" first.
-    long long svLines = -1, totalSv = -1;
-    {
-        std::ifstream in(svmPath);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (svLines >= 0) {
-                if (!line.empty()) ++svLines;
-            } else if (line == "SV") {
-                svLines = 0;
-            } else if (line.rfind("total_sv ", 0) == 0) {
-                totalSv = std::atoll(line.c_str() + 9);
-            }
-        }
-    }
-    if (svLines < 0 || totalSv < 1 || svLines != totalSv)
-        throw InputError(fmt::format("{}: {} support vector lines, the header's total_sv = {}: expected a whole libsvm "
-                                     "model file (truncated?)",
-                                     svmPath, std::max(svLines, 0LL), totalSv));
+    checkLibsvmModelFile(svmPath, f.m_dim);
     quietLibsvm();
     SvmModelPtr m(svm_load_model(svmPath.c_str()));
     if (!m) throw InputError(fmt::format("{}: not a libsvm model file", svmPath));

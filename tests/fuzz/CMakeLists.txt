@@ -13,6 +13,8 @@ set(_fuzz_targets
   model_config=exoguard::model
   walk_task_config=exoguard::tasks_walk
   device_config=exoguard::tasks_recovery
+  fall_dataset=exoguard::tasks_falls
+  svm_model=exoguard::predictor
 )
 foreach(entry ${_fuzz_targets})
   string(REPLACE "=" ";" parts ${entry})
@@ -28,3 +30,4 @@ foreach(entry ${_fuzz_targets})
             $<TARGET_FILE:fuzz_${name}> ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 7200)
 endforeach()
+target_compile_definitions(fuzz_svm_model PRIVATE EXOGUARD_FUZZ_PREDICTOR_DIR="${PROJECT_SOURCE_DIR}/tests/data/tiny_predictor")

@@ -4,7 +4,10 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 #include <random>
 
 #include <libsvm/svm.h>
@@ -13,6 +16,7 @@
 #include "tasks/falls/fall_predictor_training.h"
 #include "predictor/svm_scaling.h"
 #include "predictor/svm_training.h"
+#include "config/data_paths.h"
 #include "config/input_error.h"
 #include "tests/scratch_dir.h"
 
@@ -244,5 +248,55 @@ BOOST_AUTO_TEST_CASE(missing_files_are_errors) {
         BOOST_FAIL("loaded an empty directory");
     } catch (const InputError& e) {
         BOOST_CHECK(test::contains(e.what(), "metadata.json is missing"));
+    }
+}
+
+// model.svm is checked line by line before libsvm reads it (libsvm trusts its file: it leaked on a
+// header number it could not parse, found by fuzz_svm_model): the tiny predictor of tests/data
+// loads, and each corruption of it is an InputError naming the line.
+BOOST_AUTO_TEST_CASE(a_malformed_model_svm_is_refused_naming_its_line) {
+    const std::string src = exoguard::dataPath("tests/data/tiny_predictor");
+    const FallPredictor ok = FallPredictor::load(src);
+    BOOST_TEST(ok.supportVectorCount() == 21);
+    std::ifstream in(src + "/model.svm");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    BOOST_REQUIRE(lines.size() == 32u && lines[7].rfind("probA ", 0) == 0 && lines[10] == "SV");
+    struct Case {
+        std::size_t line;     // 0-based line replaced (or, with erase, removed)
+        std::string text;
+        bool erase;
+        std::string message;  // part of the error
+    };
+    const std::vector<Case> cases = {
+        {7, "probA $0.8", false, "model.svm:8: probA value '$0.8' is not a finite number"},
+        {7, "probA nan", false, "model.svm:8: probA value 'nan' is not a finite number"},
+        {2, "gamma 0.1 0.2", false, "model.svm:3: gamma takes 1 value(s), found 2"},
+        {0, "svm_type nu_svc", false, "model.svm:1: svm_type must be c_svc"},
+        {3, "nr_class 3", false, "model.svm:4: nr_class must be 2"},
+        {3, "weights 1", false, "model.svm:4: unknown header key 'weights'"},
+        {4, "rho 0", false, "model.svm:6: rho given twice"},
+        {8, "", true, "no probB line in the header"},
+        {11, "1.5 2:0.1 1:0.2", false, "model.svm:12: '1:0.2' is not index:value with an index after 2"},
+        {11, "1.5 1:0.1 99:0.2", false, "model.svm:12: '99:0.2' is not index:value"},
+        {11, "x 1:0.1", false, "model.svm:12: a support vector's coefficient is not a finite number"},
+        {31, "", true, "20 support vector lines, the header's total_sv = 21"},
+    };
+    for (const Case& c : cases) {
+        ScratchDir dir("svm_bad");
+        for (const char* f : {"metadata.json", "scaling.txt"})
+            std::filesystem::copy_file(src + "/" + f, dir.path() / f);
+        std::ofstream out(dir.path() / "model.svm");
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (i != c.line) out << lines[i] << '\n';
+            else if (!c.erase) out << c.text << '\n';
+        out.close();
+        try {
+            FallPredictor::load(dir.path().string());
+            BOOST_ERROR("loaded a model.svm with " + c.message);
+        } catch (const InputError& e) {
+            BOOST_TEST_INFO(c.message);
+            BOOST_CHECK(test::contains(e.what(), c.message));
+        }
     }
 }
