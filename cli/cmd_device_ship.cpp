@@ -21,6 +21,7 @@
 #include "config/input_error.h"
 #include "config/strict_toml.h"
 #include "tasks/recovery/recovery_device.h"
+#include "tasks/walk/walking_policy.h"
 
 namespace exoguard::cli {
 
@@ -171,6 +172,9 @@ int ship(const ShipFlags& f) {
             throw InputError(fmt::format("RUN_DIR {}: field '{}' missing (expected the metadata.json of exoguard "
                                          "train recovery)",
                                          (run / "metadata.json").string(), k));
+    if (!train["walking_policy"].is_string())
+        throw InputError(fmt::format("RUN_DIR {}: walking_policy: expected the walker's directory", (run / "metadata.json").string()));
+    (void)learning::loadWalkerPolicy(train["walking_policy"].get<std::string>());  // the walker it is scored with loads
     const auto log = readCsvRows(run / "log.csv");
     if (log.empty() || !log.back().count("wall_time_s"))
         throw InputError(fmt::format("RUN_DIR {}: no rows with wall_time_s (expected the log.csv of exoguard train "
@@ -202,7 +206,9 @@ int ship(const ShipFlags& f) {
     if (fs::is_directory(run / "predictor")) fs::copy(run / "predictor", t / "predictor", fs::copy_options::recursive);
     const auto t0 = std::chrono::steady_clock::now();
     const std::string pushes = std::to_string(f.pushes);
-    std::vector<std::string> evaluate = {"evaluate", "walk", "--device", ts, "--pushes", pushes, "--seed", "1"};
+    // Scored with the walker it was trained with, not the shipped default one.
+    const std::string walk = train["walking_policy"].get<std::string>();
+    std::vector<std::string> evaluate = {"evaluate", "walk", "--policy", walk, "--device", ts, "--pushes", pushes, "--seed", "1"};
     std::vector<std::string> evaluateOwn = evaluate;
     evaluateOwn.insert(evaluateOwn.end(), own.begin(), own.end());
     evaluate.push_back("--json");
@@ -210,7 +216,7 @@ int ship(const ShipFlags& f) {
     runSelfStep(evaluate, t / "evaluate_walk_device_seed1.json");
     runSelfStep(evaluateOwn, t / "evaluate_walk_device_own_pushes_seed1.json");
     // validate exits 1 when a check fails, which is a score, not a failure of the scoring.
-    const int rc = runSelf({"validate", "--device", ts, "--suite", "torques", "--out", (t / "validate_torques").string()},
+    const int rc = runSelf({"validate", "--policy", walk, "--device", ts, "--suite", "torques", "--out", (t / "validate_torques").string()},
                            t / "validate_torques.log", true);
     if (rc > 1) {
         std::ifstream logFile(t / "validate_torques.log");
@@ -242,9 +248,9 @@ int ship(const ShipFlags& f) {
                       {"evaluate_walk_device_own_pushes_seed1", paired(evOwn)},
                       {"validate_torques", torqueScores(t / "validate_torques" / "metrics.json")}};
     meta["score_commands"] = {
-        fmt::format("exoguard evaluate walk --device {} --pushes {} --seed 1 --json", ds, pushes),
-        fmt::format("exoguard evaluate walk --device {} --pushes {} --seed 1 {} --json", ds, pushes, ownFlags),
-        fmt::format("exoguard validate --device {} --suite torques", ds),
+        fmt::format("exoguard evaluate walk --policy {} --device {} --pushes {} --seed 1 --json", walk, ds, pushes),
+        fmt::format("exoguard evaluate walk --policy {} --device {} --pushes {} --seed 1 {} --json", walk, ds, pushes, ownFlags),
+        fmt::format("exoguard validate --policy {} --device {} --suite torques", walk, ds),
     };
     meta["score_wall_time_s"] = scoreSeconds;
     meta["score_note"] = "scored in a temporary directory under trained/ that was then renamed to the shipped one";
