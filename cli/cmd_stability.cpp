@@ -93,8 +93,8 @@ Runner addStabilityCommand(CLI::App& app) {
         if (f->device != "none")
             device = std::make_shared<const learning::RecoveryDevice>(learning::loadRecoveryDevice(f->device));
         if (unpowered && device && *unpowered != device->config.getExoVariant())
-                throw InputError(fmt::format("--exo {} disagrees with --device {}, whose actuation is {}", f->exo, f->device,
-                                             device->config.actuation));
+            throw InputError(fmt::format("--exo {} disagrees with --device {}, whose actuation is {}", f->exo, f->device,
+                                         device->config.actuation));
         const validation::WalkingScene scene(walker, device, unpowered);
         const std::vector<double> warmups =
             validation::successiveOnsetWarmups(scene, o.timing, o.phase_pct, o.warmup, f->onsets, "--onsets");

@@ -49,9 +49,8 @@ bool writeMotionViewer(const std::filesystem::path& dir, const model::HumanExoSy
 bool writeMotionViewer(const std::filesystem::path& dir, const std::vector<validation::SectionMotion::File>& motions,
                        std::ostream& err) {
     for (const auto& m : motions) {
-        const std::string json = (dir / (m.stem + ".json")).string();
-        controllers::writeMotionBodiesText(json, m.json);
-        controllers::writeMotionBodiesScript((dir / (m.stem + ".js")).string(), json);
+        controllers::writeMotionBodiesText((dir / (m.stem + ".json")).string(), m.json);
+        controllers::writeMotionBodiesScriptText((dir / (m.stem + ".js")).string(), m.json, m.stem + ".json");
     }
     return copyViewerFiles(dir, err);
 }

@@ -242,14 +242,14 @@ void writeMotionBodiesScript(const std::string& path, const std::string& jsonPat
     if (!in) throw InputError(fmt::format("{}: cannot read", jsonPath));
     std::ostringstream json;
     json << in.rdbuf();
-    std::ofstream out(path + ".tmp");
-    if (!out) throw InputError(fmt::format("{}: cannot write", path));
-    out << "// " << jsonPath.substr(jsonPath.find_last_of('/') + 1)
-        << " as a script: a page opened from file:// may load scripts but not fetch() files.\n"
-        << "(window.EXOGUARD_MOTIONS = window.EXOGUARD_MOTIONS || []).push(" << json.str() << ");\n";
-    out.close();
-    if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
-        throw InputError(fmt::format("{}: cannot write the finished file", path));
+    writeMotionBodiesScriptText(path, json.str(), jsonPath.substr(jsonPath.find_last_of('/') + 1));
+}
+
+void writeMotionBodiesScriptText(const std::string& path, const std::string& json, const std::string& jsonName) {
+    writeMotionBodiesText(path, "// " + jsonName +
+                                    " as a script: a page opened from file:// may load scripts but not fetch() files.\n"
+                                    "(window.EXOGUARD_MOTIONS = window.EXOGUARD_MOTIONS || []).push(" +
+                                    json + ");\n");
 }
 
 }  // namespace exoguard::controllers

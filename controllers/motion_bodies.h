@@ -39,7 +39,8 @@ void writeMotionBodiesJson(const std::string& path, const model::HumanExoSystem&
 std::string makeMotionBodiesJson(const model::HumanExoSystem& system, const std::vector<RecordedStep>& steps,
                                  const std::vector<model::Push>& pushes, const MotionBodiesInfo& info);
 
-/// Writes @p json (makeMotionBodiesJson's) to `path`, through a temporary file renamed into place.
+/// Writes @p json (makeMotionBodiesJson's, or any text) to `path`, through a temporary file renamed
+/// into place.
 /// @throws InputError if it cannot be written.
 void writeMotionBodiesText(const std::string& path, const std::string& json);
 
@@ -47,5 +48,8 @@ void writeMotionBodiesText(const std::string& path, const std::string& json);
 /// files): `(window.EXOGUARD_MOTIONS = window.EXOGUARD_MOTIONS || []).push(<the JSON>);`.
 /// @throws InputError if `jsonPath` cannot be read or `path` written.
 void writeMotionBodiesScript(const std::string& path, const std::string& jsonPath);
+/// The same from the JSON text itself (makeMotionBodiesJson's), named @p jsonName in its comment.
+/// @throws InputError if `path` cannot be written.
+void writeMotionBodiesScriptText(const std::string& path, const std::string& json, const std::string& jsonName);
 
 }  // namespace exoguard::controllers

@@ -130,7 +130,7 @@ SectionMotion makeWithWithoutMotion(const WalkingScene& without, const WalkingSc
   }
   m.caption = fmt::format("{}: {:.0f} N for {:.0f} ms at {:.0f} deg (0 forward, +90 left), {:.3f} s after the start; "
                           "{}. Side by side on one clock, the device's first (on the walker's left); the legend names each.",
-                          what, push.magnitude, push.duration * 1000, push.direction * 180.0 / M_PI, push.start, outcomes);
+                          what, push.magnitude, push.duration * 1000, push.direction * kRadToDeg, push.start, outcomes);
   return m;
 }
 
