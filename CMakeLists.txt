@@ -28,13 +28,23 @@ include(cmake/ExoGuardHelpers.cmake)
 # Fuzzing (tests/fuzz/README.md): clang with libFuzzer, ASan and UBSan; builds only the libraries
 # the fuzzed parsers live in and their targets (tools/run_fuzzers.sh).
 option(EXOGUARD_FUZZ "Build the libFuzzer targets under tests/fuzz (clang) instead of the project" OFF)
-if(EXOGUARD_FUZZ)
+# The sanitizer build (tools/run_sanitized_tests.sh): the same instrumentation for the whole project,
+# its C++ tests and the fuzz targets in one tree, so that one compile serves both the unit tests
+# under ASan + UBSan and the fuzzers. The Python module is left out: an instrumented extension needs
+# the sanitizer runtime preloaded into the interpreter.
+option(EXOGUARD_SANITIZE "Build the project, its tests and the fuzz targets with ASan + UBSan (clang)" OFF)
+if(EXOGUARD_FUZZ OR EXOGUARD_SANITIZE)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "EXOGUARD_FUZZ needs clang (cmake -DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+    message(FATAL_ERROR "EXOGUARD_FUZZ and EXOGUARD_SANITIZE need clang (cmake -DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
   endif()
+  # fuzzer-no-link adds libFuzzer's coverage hooks; outside a fuzz target the sanitizer runtime
+  # answers them with no-ops, so the tests link without libFuzzer.
+  # Line tables are enough for the sanitizers' stack traces, and compile in half the time of -g.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(EXOGUARD_FUZZ AND NOT EXOGUARD_SANITIZE)
   add_subdirectory(config)
   add_subdirectory(model)
   add_subdirectory(controllers)
@@ -60,6 +70,9 @@ if(NOT DEFINED Python_EXECUTABLE)
 endif()
 find_package(pybind11 CONFIG QUIET)
 option(EXOGUARD_BUILD_PYTHON "Build the exoguard Python module under build/python/" ${pybind11_FOUND})
+if(EXOGUARD_SANITIZE)
+  set(EXOGUARD_BUILD_PYTHON OFF CACHE BOOL "" FORCE)
+endif()
 if(EXOGUARD_BUILD_PYTHON)
   if(NOT pybind11_FOUND)
     message(FATAL_ERROR "EXOGUARD_BUILD_PYTHON is ON but pybind11 was not found: apt-get install pybind11-dev python3-dev")
@@ -88,4 +101,7 @@ add_subdirectory(bench)
 if(EXOGUARD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(EXOGUARD_SANITIZE)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()

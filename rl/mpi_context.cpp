@@ -5,8 +5,28 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define EXOGUARD_LSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EXOGUARD_LSAN 1
+#endif
+#endif
+#ifdef EXOGUARD_LSAN
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace exoguard::learning {
 namespace {
+
+/// Under the sanitizer build (tools/run_sanitized_tests.sh) the leak checker ignores what Open MPI
+/// allocates while it starts and stops: its components keep their allocations until exit and are
+/// unloaded before the check, so their leaks cannot be named by a suppression. Elsewhere: nothing.
+struct IgnoreMpiLeaks {
+#ifdef EXOGUARD_LSAN
+  __lsan::ScopedDisabler disabler;
+#endif
+};
 
 /// Finalises MPI at exit if this library initialised it.
 struct MpiFinalizer {
@@ -14,7 +34,10 @@ struct MpiFinalizer {
   ~MpiFinalizer() {
     int finalized = 0;
     MPI_Finalized(&finalized);
-    if (owned && !finalized) MPI_Finalize();
+    if (owned && !finalized) {
+      IgnoreMpiLeaks ignore;
+      MPI_Finalize();
+    }
   }
 };
 
@@ -35,6 +58,7 @@ MpiContext& MpiContext::get() {
     int initialized = 0;
     MPI_Initialized(&initialized);
     if (!initialized) {
+      IgnoreMpiLeaks ignore;
       check(MPI_Init(nullptr, nullptr), "MPI_Init");
       finalizer.owned = true;
     }

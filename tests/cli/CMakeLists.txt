@@ -41,6 +41,12 @@ add_test(NAME cli_train_walk_resume_on_other_ranks_exits_2
   COMMAND sh -c "rm -rf cli_resume_out; \"$1\" train walk --config \"$2\" --out cli_resume_out > r1.txt 2>&1 || { cat r1.txt; exit 1; }; test -s cli_resume_out/checkpoint.bin || exit 1; \"$0\" --allow-run-as-root --oversubscribe -n 2 \"$1\" train walk --config \"$2\" --resume --out cli_resume_out > r2.txt 2>&1; rc=$?; if test $rc -ne 2; then cat r2.txt; echo \"exit $rc, expected 2\"; exit 1; fi; grep -q \"exoguard: error: checkpoint.*field 'rank_count'\" r2.txt || { cat r2.txt; exit 1; }"
   ${MPIEXEC_EXECUTABLE} ${EXO} ${CMAKE_CURRENT_SOURCE_DIR}/data/walk_tiny.toml)
 set_tests_properties(cli_train_walk_resume_on_other_ranks_exits_2 PROPERTIES LABELS unit TIMEOUT 300)
+if(EXOGUARD_SANITIZE)
+  # Stopped right after MPI_Init, Open MPI's libevent thread leaves 32 bytes behind. Its stack has no
+  # frame pointers: only the slow unwinder reaches libevent for tools/lsan_suppressions.txt.
+  set_tests_properties(cli_train_walk_resume_on_other_ranks_exits_2 PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
 # Kill-and-resume is bit-identical: walk and recovery training killed with SIGKILL at 5 random
 # iterations each (after the first checkpoint) and resumed end with the unbroken run's policy, log
 # and curriculum; the walker also on 2 ranks.

@@ -3,7 +3,7 @@
 // first-order response, the reflex delay, the older profile's published age differences, and the
 // state it keeps (snapshots branch with it).
 #define BOOST_TEST_MODULE human_profile
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <random>

@@ -1,7 +1,7 @@
 // The data-driven Floquet estimate (numerics/poincare_fit.h): strides of a known linear map with
 // noise give back its eigenvalues; too few strides are refused.
 #define BOOST_TEST_MODULE poincare_fit
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <random>
 

@@ -50,12 +50,15 @@ ev::GaitTrial makeWalk(const Walk& w) {
     f.p_GToe.setZero(3, n);
     f.contact.setZero(n);
   }
-  auto footprint = [&](int k) {
+  auto footprint = [&](std::size_t k) {
     // The heel lands level with the COM at that instant, 0.1 m to its side (left is -z when facing +x).
-    const double s = w.v * hs[k];
+    // A strike after the last (the standing foot of a trial with no second strike) is where the
+    // next one would land, at the last strike's time.
+    const double s = w.v * (k < hs.size() ? hs[k] : hs.back());
+    const int foot = k < side.size() ? side[k] : 1 - side.back();
     const Eigen::Vector2d u = w.tangent(s);
     const Eigen::Vector2d left(u.y(), -u.x());  // the tangent turned 90 deg to the person's left, in (x, z)
-    return Eigen::Vector2d(w.path(s) + (side[k] == 0 ? 0.1 : -0.1) * left);
+    return Eigen::Vector2d(w.path(s) + (foot == 0 ? 0.1 : -0.1) * left);
   };
   for (int i = 0; i < n; ++i) {
     const double time = t.time(i);
