@@ -38,8 +38,8 @@ if(EXOGUARD_FUZZ OR EXOGUARD_SANITIZE)
     message(FATAL_ERROR "EXOGUARD_FUZZ and EXOGUARD_SANITIZE need clang (cmake -DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
   endif()
   # fuzzer-no-link adds libFuzzer's coverage hooks; outside a fuzz target the sanitizer runtime
-  # answers them with no-ops, so the tests link without libFuzzer.
-  # Line tables are enough for the sanitizers' stack traces, and compile in half the time of -g.
+  # answers them with no-ops, so the tests link without libFuzzer. Line tables are all the
+  # sanitizers' stack traces need, and compile faster than -g.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
