@@ -4,7 +4,7 @@ add_executable(exoguard
   model_setup.cpp
   policy_setup.cpp
   motion_viewer.cpp
-  source_commit.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp
   cmd_model.cpp
   cmd_simulate.cpp
   cmd_bench.cpp
@@ -29,6 +29,13 @@ add_executable(exoguard
   policy_score.cpp
   self_process.cpp
 )
+# The commit the program is built from (cli/source_commit.h), regenerated at every build.
+add_custom_target(exoguard_source_commit
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/source_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/SourceCommit.cmake
+  COMMENT "The commit exoguard is built from")
+add_dependencies(exoguard exoguard_source_commit)
 target_include_directories(exoguard PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(exoguard PRIVATE exoguard::experiments exoguard::identification exoguard::numerics
   exoguard::tasks_falls exoguard::tasks_recovery exoguard::tasks_walk exoguard::tasks_cartpole exoguard::predictor
