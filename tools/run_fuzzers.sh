@@ -11,7 +11,4 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DEXOGUARD_FUZZ=ON -DCMAKE_BUILD_T
   -DEXOGUARD_FUZZ_SECONDS="$seconds" > /dev/null
 cmake --build build-fuzz -j2
 ctest --test-dir build-fuzz -L fuzz --output-on-failure
-for log in build-fuzz/Testing/Temporary/LastTest.log; do
-  grep -E "^[0-9]+/[0-9]+ Testing: |stat::number_of_executed_units" "$log" | paste - - | \
-    sed -E 's/^[0-9]+\/[0-9]+ Testing: ([a-z_]+).*stat::number_of_executed_units: *([0-9]+)/\1: \2 executions/' || true
-done
+bash tools/print_fuzz_executions.sh build-fuzz

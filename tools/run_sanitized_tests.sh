@@ -23,5 +23,4 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 ctest --test-dir build-sanitize -L unit -E '^(experiments_stability_experiment|cli_scale_winter_table_a1)$' \
   --output-on-failure -j2
 ctest --test-dir build-sanitize -L fuzz --output-on-failure -j2
-grep -E "^[0-9]+/[0-9]+ Testing: |stat::number_of_executed_units" build-sanitize/Testing/Temporary/LastTest.log | \
-  paste - - | sed -E 's/^[0-9]+\/[0-9]+ Testing: ([a-z_]+).*stat::number_of_executed_units: *([0-9]+)/\1: \2 executions/' || true
+bash tools/print_fuzz_executions.sh build-sanitize
